@@ -23,7 +23,7 @@ catkin_package(
 
 # The ROS-free core: the arm model (urdfdom), the plant (Bullet), IK and the world model.
 add_library(tlrps_core src/arm_model.cpp src/kinematics.cpp src/scene.cpp src/plant.cpp src/world_model.cpp
-  src/collision_world.cpp src/planner.cpp)
+  src/collision_world.cpp src/planner.cpp src/pick_place.cpp src/executor.cpp)
 target_include_directories(tlrps_core PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${BULLET_INCLUDE_DIRS}
   ${URDFDOM_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(tlrps_core ${catkin_LIBRARIES} ${BULLET_LIBRARIES} ${URDFDOM_LIBRARIES} ${OMPL_LIBRARIES})
@@ -49,7 +49,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(unit plant kinematics collision_world planner world_model)
+  foreach(unit plant kinematics collision_world planner world_model executor)
     catkin_add_gtest(${unit}_test test/${unit}_test.cpp)
     if(TARGET ${unit}_test)
       target_compile_definitions(${unit}_test PRIVATE

@@ -161,6 +161,13 @@ private:
 
   void onTrajectory(const trajectory_msgs::JointTrajectory& msg)
   {
+    ++trajectories_;
+    if (msg.points.empty())
+    {
+      // as ros_control's trajectory controllers do: an empty trajectory stops the arm where it is
+      plant_->stop();
+      return;
+    }
     const auto& axes = plant_->model().axes();
     std::vector<int> index;
     for (const auto& a : axes)
@@ -204,8 +211,10 @@ private:
     if (!std::isfinite(msg.data))
     {
       ROS_ERROR("arm_sim: gripper command ignored: the opening is not finite");
+      ++gripper_commands_;
       return;
     }
+    ++gripper_commands_;
     plant_->setGripper(msg.data);
   }
 
@@ -322,9 +331,12 @@ private:
     s.force_switch = plant_->forceSwitch();
     s.stopped_by = plant_->stoppedBy().object;
     s.stopped_link = plant_->stoppedBy().link;
+    s.trajectories = trajectories_;
+    s.gripper_commands = gripper_commands_;
     if (!force && s.moving == last_status_.moving && s.gripper_closed == last_status_.gripper_closed &&
         s.force_switch == last_status_.force_switch && s.stopped_by == last_status_.stopped_by &&
-        s.stopped_link == last_status_.stopped_link)
+        s.stopped_link == last_status_.stopped_link && s.trajectories == last_status_.trajectories &&
+        s.gripper_commands == last_status_.gripper_commands)
       return;
     if (s.force_switch != last_status_.force_switch || s.moving != last_status_.moving)
       changed_ = true;  // an object was picked up or put down
@@ -348,6 +360,8 @@ private:
   std::vector<std::pair<std::string, bool>> last_health_;
   workcell_msgs::ArmStatus last_status_;
   std::string last_reported_stop_;
+  std::uint32_t trajectories_ = 0;      // received, for /arm/status
+  std::uint32_t gripper_commands_ = 0;
   bool changed_ = true;  // the ground truth changed: publish it now rather than at the next tick
 };
 }  // namespace

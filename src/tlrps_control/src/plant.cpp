@@ -174,6 +174,7 @@ void Plant::stop()
 void Plant::setGripper(double opening)
 {
   const bool close = !(opening > 0.0);
+  const std::string held_before = held_;
   if (!close && !held_.empty())
   {
     PlantObject& o = objects_.at(held_);
@@ -187,43 +188,15 @@ void Plant::setGripper(double opening)
     placeAtRest(o);
     updateInstallation(o);
   }
+  const std::string released = close ? "" : held_before;
   closing_ = close;
   finger_target_ = close ? arm_.finger().lower : std::min(opening / 2.0, arm_.finger().upper);
   finger_stopped_ = false;
-  grasping_.clear();
+  // the fingers part from the object they let go: it may touch them until they have stopped
+  grasping_ = released;
 }
 
-double Plant::extentAcross(const PlantObject& o, const Eigen::Vector3d& dir) const
-{
-  const auto& ty = types_.at(o.type);
-  if (ty.shape == "cylinder")
-    return ty.size[0];
-  std::vector<Eigen::Vector2d> pts;
-  if (ty.shape == "box")
-  {
-    for (double sx : { -0.5, 0.5 })
-      for (double sy : { -0.5, 0.5 })
-        pts.emplace_back(sx * ty.size[0], sy * ty.size[1]);
-  }
-  else
-  {
-    const double r = ty.size[0] / std::sqrt(3.0);
-    for (int k = 0; k < 3; ++k)
-      pts.emplace_back(r * std::cos(k * 2.0 * M_PI / 3.0), r * std::sin(k * 2.0 * M_PI / 3.0));
-  }
-  const Eigen::Rotation2Dd rot(o.theta * DEG);
-  const Eigen::Vector2d d = Eigen::Vector2d(dir.x(), dir.y()).normalized();
-  double lo = 1e9, hi = -1e9;
-  for (const auto& p : pts)
-  {
-    const double v = (rot * p).dot(d);
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  return hi - lo;
-}
-
-std::string Plant::graspCandidate(const LinkPoses& poses, double finger, double* width) const
+std::string Plant::graspCandidate(const LinkPoses& poses, double finger, double* width, double* centre) const
 {
   const Eigen::Isometry3d& hand = poses.at(arm_.finger().parent);
   const Eigen::Vector3d along = hand.linear().col(0);
@@ -243,15 +216,17 @@ std::string Plant::graspCandidate(const LinkPoses& poses, double finger, double*
     const double overlap = std::min(p.x() + h / 2.0, pad_x_max_) - std::max(p.x() - h / 2.0, pad_x_min_);
     if (overlap < params_.pad_overlap || std::abs(p.z()) > pad_half_z_)
       continue;
-    const double w = extentAcross(o, across);
-    if (std::abs(p.y()) + w / 2.0 > finger + 1e-4)
+    double lo, hi;
+    extentRange(types_.at(o.type), o.theta, std::atan2(across.y(), across.x()) / DEG, &lo, &hi);
+    if (p.y() + hi > finger + 1e-4 || p.y() + lo < -finger - 1e-4)
       continue;  // not between the fingers
     const double score = std::abs(p.y()) + std::abs(p.z());
     if (score < best_score)
     {
       best_score = score;
       best = o.id;
-      *width = w;
+      *width = hi - lo;
+      *centre = (lo + hi) / 2.0;
     }
   }
   return best;
@@ -295,6 +270,7 @@ void Plant::step(double dt)
       trajectory_.erase(trajectory_.begin());
   }
   bool grasp_now = false;
+  bool releasing_done = false;
   double grasp_width = 0.0;
   if (!finger_stopped_)
   {
@@ -302,7 +278,7 @@ void Plant::step(double dt)
     if (closing_)
     {
       if (held_.empty())
-        grasping_ = graspCandidate(linkPoses(state_), state_.finger, &grasp_width);
+        grasping_ = graspCandidate(linkPoses(state_), state_.finger, &grasp_width, &grasp_centre_);
       const double target = grasping_.empty() ? lower : grasp_width / 2.0;
       next.finger = std::max(target, state_.finger - params_.finger_speed * dt);
       if (next.finger <= target + 1e-9)
@@ -318,6 +294,8 @@ void Plant::step(double dt)
       next.finger = std::abs(d) <= stepd ? finger_target_ : state_.finger + (d > 0 ? stepd : -stepd);
       next.finger = std::min(std::max(next.finger, lower), upper);
       finger_stopped_ = next.finger == finger_target_;
+      if (finger_stopped_)
+        releasing_done = true;
     }
   }
   Contact c;
@@ -331,12 +309,14 @@ void Plant::step(double dt)
     return;
   }
   state_ = next;
+  if (releasing_done)
+    grasping_.clear();
   if (grasp_now)
   {
     PlantObject& o = objects_.at(grasping_);
     const Eigen::Isometry3d hand = linkPoses(state_).at(arm_.finger().parent);
     held_in_hand_ = hand.inverse() * objectPose(o);
-    held_in_hand_.translation().y() = 0.0;  // the closing fingers centre the object
+    held_in_hand_.translation().y() = -grasp_centre_;  // the closing fingers centre the object's outline
     held_ = o.id;
     scene_.attach(held_, held_in_hand_);
     o.held = true;

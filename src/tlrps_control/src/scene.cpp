@@ -237,6 +237,62 @@ bool Scene::hasObject(const std::string& id) const
   return bullet_->objects.count(id) > 0;
 }
 
+bool Scene::objectPose(const std::string& id, Eigen::Isometry3d* pose) const
+{
+  const auto it = bullet_->objects.find(id);
+  if (it == bullet_->objects.end())
+    return false;
+  const btTransform& t = it->second->getWorldTransform();
+  Eigen::Matrix3d m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      m(r, c) = t.getBasis()[r][c];
+  pose->linear() = m;
+  pose->translation() = Eigen::Vector3d(t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z());
+  return true;
+}
+
+void extentRange(const workcell_description::ComponentType& ty, double theta_deg, double direction_deg, double* lo,
+                 double* hi)
+{
+  if (ty.shape == "cylinder")
+  {
+    *lo = -ty.size[0] / 2.0;
+    *hi = ty.size[0] / 2.0;
+    return;
+  }
+  std::vector<Eigen::Vector2d> pts;
+  if (ty.shape == "box")
+  {
+    for (double sx : { -0.5, 0.5 })
+      for (double sy : { -0.5, 0.5 })
+        pts.emplace_back(sx * ty.size[0], sy * ty.size[1]);
+  }
+  else
+  {
+    const double r = ty.size[0] / std::sqrt(3.0);
+    for (int k = 0; k < 3; ++k)
+      pts.emplace_back(r * std::cos(k * 2.0 * M_PI / 3.0), r * std::sin(k * 2.0 * M_PI / 3.0));
+  }
+  const Eigen::Rotation2Dd rot(theta_deg * DEG);
+  const Eigen::Vector2d d(std::cos(direction_deg * DEG), std::sin(direction_deg * DEG));
+  *lo = 1e9;
+  *hi = -1e9;
+  for (const auto& p : pts)
+  {
+    const double v = (rot * p).dot(d);
+    *lo = std::min(*lo, v);
+    *hi = std::max(*hi, v);
+  }
+}
+
+double extentAcross(const workcell_description::ComponentType& ty, double theta_deg, double direction_deg)
+{
+  double lo, hi;
+  extentRange(ty, theta_deg, direction_deg, &lo, &hi);
+  return hi - lo;
+}
+
 double Scene::restHeight(const std::string& id, const Eigen::Isometry3d& from)
 {
   Bullet& b = *bullet_;

@@ -123,6 +123,8 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
       next.push_back(Candidate{ d.type, d.x, d.y, d.theta, frames });
   }
   candidates_ = next;
+  if (!changes.empty())
+    ++revision_;
   return changes;
 }
 
@@ -149,20 +151,23 @@ std::vector<Change> WorldModel::full(double wx, double wy, double wtheta) const
 
 void WorldModel::setHeld(const std::string& id)
 {
+  ++revision_;
   for (auto& kv : objects_)
     kv.second.held = kv.first == id;
 }
 
-void WorldModel::placed(const std::string& id, double x, double y, double theta)
+Change WorldModel::placed(const std::string& id, double x, double y, double theta)
 {
   const auto it = objects_.find(id);
   if (it == objects_.end())
-    return;
+    return Change{ Change::DELETE, "", "", 0.0, 0.0, 0.0 };
+  ++revision_;
   it->second.held = false;
   it->second.x = x;
   it->second.y = y;
   it->second.theta = theta;
   it->second.missed = 0;
+  return Change{ Change::MOVE, id, "", x, y, theta };
 }
 
 }  // namespace tlrps_control

@@ -8,3 +8,6 @@ bool gripper_closed      # the last gripper command was close (and the fingers h
 bool force_switch        # the fingers closed on an object (the Alpha I's only sensor)
 string stopped_by        # non-empty when the last trajectory stopped at contact: what was hit
 string stopped_link      # the arm link (or held object) that made the contact
+uint32 trajectories      # trajectories received so far (an empty one stops the arm): lets a client tell
+                         # a status that answers its command from one sent before it arrived
+uint32 gripper_commands  # gripper commands received so far

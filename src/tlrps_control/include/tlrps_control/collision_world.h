@@ -38,6 +38,10 @@ public:
   {
     return scene_;
   }
+  const Scene& scene() const
+  {
+    return scene_;
+  }
 
 private:
   ArmModel arm_;

@@ -142,8 +142,7 @@ private:
   void placeAtRest(PlantObject& o);
   void updateInstallation(PlantObject& o);
   void syncObject(const PlantObject& o);
-  std::string graspCandidate(const LinkPoses& poses, double finger, double* width) const;
-  double extentAcross(const PlantObject& o, const Eigen::Vector3d& direction) const;
+  std::string graspCandidate(const LinkPoses& poses, double finger, double* width, double* centre) const;
   PlantObject& get(const std::string& id);
 
   ArmModel arm_;
@@ -162,6 +161,7 @@ private:
   std::string held_;
   Eigen::Isometry3d held_in_hand_ = Eigen::Isometry3d::Identity();
   std::string grasping_;  // candidate object while the fingers close on it
+  double grasp_centre_ = 0.0;  // where its outline's middle is from its centre, across the fingers
   Contact stopped_by_;
   double time_ = 0.0;
   // finger pad geometry in the hand frame, from the URDF

@@ -27,6 +27,14 @@ struct Contact
   }
 };
 
+/** @brief Width of a component type's outline, turned by theta_deg, measured along the table
+ *  direction direction_deg: what the fingers must open to when they close along that direction. */
+double extentAcross(const workcell_description::ComponentType& type, double theta_deg, double direction_deg);
+/** @brief The same outline's extent along direction_deg as an interval from its centre (a triangle's is
+ *  not symmetric: its centroid is nearer a side than the opposite vertex). */
+void extentRange(const workcell_description::ComponentType& type, double theta_deg, double direction_deg, double* lo,
+                 double* hi);
+
 class Scene
 {
 public:
@@ -41,6 +49,8 @@ public:
   void setObject(const std::string& id, const std::string& type, const Eigen::Isometry3d& pose);
   void removeObject(const std::string& id);
   bool hasObject(const std::string& id) const;
+  /** @brief The object's pose (its centre), table frame; false if there is no such object. */
+  bool objectPose(const std::string& id, Eigen::Isometry3d* pose) const;
 
   /** @brief Height of the object's centre when dropped from `from` onto what is below it (not the arm). */
   double restHeight(const std::string& id, const Eigen::Isometry3d& from);
@@ -50,6 +60,10 @@ public:
   const std::string& attached() const
   {
     return attached_;
+  }
+  const Eigen::Isometry3d& inHand() const
+  {
+    return in_hand_;
   }
 
   /** @brief Pose the arm (and what it holds) at s. */

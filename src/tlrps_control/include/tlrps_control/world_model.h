@@ -92,8 +92,15 @@ public:
 
   /** @brief The executor tells the world model what the arm holds ("" for nothing). */
   void setHeld(const std::string& id);
-  /** @brief The executor put the held object down at a known pose. */
-  void placed(const std::string& id, double x, double y, double theta);
+  /** @brief The executor put the held object down at a known pose: the Move that tells the others
+   *  (an empty change, kind DELETE with no object, if the id is unknown). */
+  Change placed(const std::string& id, double x, double y, double theta);
+
+  /** @brief Increases whenever the objects change (poses, adds, deletes, held): a cheap staleness test. */
+  unsigned long revision() const
+  {
+    return revision_;
+  }
 
   const std::map<std::string, WorldObject>& objects() const
   {
@@ -115,6 +122,7 @@ private:
   std::map<std::string, int> counters_;
   std::vector<Candidate> candidates_;
   std::map<std::string, bool> health_;
+  unsigned long revision_ = 0;
 };
 
 }  // namespace tlrps_control

@@ -1,0 +1,215 @@
+// TLRPS's executor (no ROS): carries out one task-level command at a time on the arm.
+//
+// A command is checked first (REJECTED: unknown object or compartment, occupied compartment, bad or
+// off-table coordinates, nothing held, busy, not in control) and then planned as far as it can be
+// before any motion: the grasp and the release hand poses (UNREACHABLE_OBJECT, UNREACHABLE_LOCATION,
+// or COLLISION when an object is in the way of all of them). Execution is a sequence of steps
+// (approach above, open, descend, close, lift, transit, descend, release, retreat). Each motion is
+// planned from where the arm is, cut into short pieces and sent piece by piece; the simulation runs
+// one step ahead of the arm: the next piece, and what is left of the current one, are checked again
+// against the latest world model before the next piece is sent. A piece that would collide, or an arm
+// that stopped at contact, starts the recovery: back out of the contact, return a held object to where
+// it was picked up, go to the home pose by a checked path, then report COLLISION naming the held
+// object and the object in the path. A grasp whose force switch does not close is FAILED_GRASP.
+//
+// The executor never talks to the arm itself: tick() takes what the arm last said (ArmFeedback) and
+// returns the commands to send (ArmCommand), so the same code runs under the node, in the gtests
+// against the plant, and in benchmarks.
+#pragma once
+
+#include "tlrps_control/pick_place.h"
+#include "tlrps_control/planner.h"
+#include "tlrps_control/plant.h"
+#include "tlrps_control/task.h"
+#include "tlrps_control/world_model.h"
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace tlrps_control
+{
+/** @brief Parameters of the executor, with their defaults. */
+struct ExecutorParams
+{
+  PickPlaceParams pick_place;
+  PlannerParams planner;
+  std::vector<double> home{ 0.13, 0.0, 0.10 };  // tool point (x y z, table frame) of the safe pose, hand down
+  double home_opening_deg = 90.0;
+  double piece_duration = 0.25;   // s of motion per piece sent to the arm
+  double goal_tolerance = 0.003;  // rad: a piece has ended when every axis is this close to its end
+  double timeout_margin = 3.0;    // s beyond a piece's (or the gripper's) expected duration
+  double gripper_speed = 0.02;    // m/s of each finger, for the gripper's timeout
+  double check_resolution = 0.01; // rad between the states checked along a piece
+  std::string mode = "csr";       // who is in control at start: csr | user
+};
+
+/** @brief What the arm last said: /joint_states and the status of arm_sim (or a real controller). */
+struct ArmFeedback
+{
+  bool valid = false;  // a joint state and a status have been received
+  ArmState state;
+  bool moving = false;          // a trajectory or the fingers are moving
+  bool force_switch = false;    // the fingers closed on an object
+  std::string stopped_by;       // the last trajectory stopped at contact (what the controller says it hit)
+  std::uint32_t trajectories = 0;     // trajectories the arm has received so far
+  std::uint32_t gripper_commands = 0; // gripper commands the arm has received so far
+};
+
+/** @brief One thing to send to the arm. */
+struct ArmCommand
+{
+  enum Kind
+  {
+    TRAJECTORY,  // follow points (the first is where the arm is, at time 0)
+    GRIPPER,     // opening (m, full width); <= 0 closes until the force switch closes
+    STOP,        // an empty trajectory: stop where it is
+  };
+  Kind kind = STOP;
+  std::vector<TrajectoryPoint> points;
+  double opening = 0.0;
+};
+
+class Executor
+{
+public:
+  /** @brief Throws std::runtime_error if the home pose is out of reach or in collision. */
+  Executor(const ArmModel& arm, const workcell_description::ComponentTypes& types,
+           const workcell_description::Workcell& workcell, WorldModel& model,
+           const ExecutorParams& params = ExecutorParams());
+
+  /** @brief Who may command: "csr" or "user". False (with the reason) for anything else, or while busy. */
+  bool setMode(const std::string& mode, std::string* detail);
+  const std::string& mode() const
+  {
+    return mode_;
+  }
+  bool busy() const
+  {
+    return busy_;
+  }
+
+  /** @brief Take a command. True when it ended at once (the report is filled: REJECTED, an UNREACHABLE_*
+   *  or COLLISION found before any motion, or DONE with nothing to do); false when it is under way. */
+  bool submit(const TaskCommand& cmd, const ArmFeedback& fb, double now, TaskReport* report);
+
+  /** @brief Advance the command under way with the arm's latest feedback at time now (s). Appends the
+   *  commands for the arm to `out` and the world model's own changes (an object put down) to
+   *  `changes`. True when the command ended: `report` is filled. */
+  bool tick(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out, TaskReport* report,
+            std::vector<Change>* changes);
+
+  /** @brief The object in the hand, "" if none. */
+  const std::string& held() const
+  {
+    return held_;
+  }
+  /** @brief The motion under way (planned waypoints), for display. */
+  const std::vector<ArmState>& path() const
+  {
+    return path_;
+  }
+  const ArmState& home() const
+  {
+    return home_;
+  }
+  /** @brief The places the arm hides from an overhead camera in state s (the world model's occluders). */
+  std::vector<Occluder> occluders(const ArmState& s) const;
+  CollisionWorld& world()
+  {
+    return world_;
+  }
+  /** @brief Pieces re-checked against a changed world model so far (the one-step-ahead simulation). */
+  long rechecks() const
+  {
+    return rechecks_;
+  }
+
+private:
+  struct Step
+  {
+    enum Kind
+    {
+      PLAN,      // a planned motion to `target`
+      LINE,      // along `line` (checked as it is, not planned)
+      BACK_OUT,  // straight back to `target`, the last state known free (leaving a contact)
+      OPEN,      // fingers to `width`
+      CLOSE,     // close until the force switch closes
+      GRASPED,   // the object is in the hand (if the force switch says so)
+      RELEASED,  // the held object was put down
+      PLACE,     // choose the release again with what the hand really holds, then carry it there
+    };
+    Kind kind;
+    ArmState target;
+    std::vector<ArmState> line;
+    double width = 0.0;
+  };
+
+  TaskReport reject(const TaskCommand& cmd, const std::string& detail) const;
+  TaskReport result(TaskReport::Outcome outcome, const std::string& detail) const;
+  bool validate(const TaskCommand& cmd, TaskReport* report) const;
+  void queuePick();
+  void queuePlace();
+  void startRecovery(const TaskReport& report, bool back_out);
+  bool startStep(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out, std::vector<Change>* changes);
+  bool startMotion(const ArmFeedback& fb, const std::vector<ArmState>& waypoints, const std::vector<double>& times,
+                   double now, std::vector<ArmCommand>* out);
+  void sendPiece(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out);
+  bool pieceFree(std::size_t k, const ArmState* from, Contact* c);
+  std::string blockerOf(const Contact& c) const;
+  void syncWorld();
+  void fail(const ArmFeedback& fb, TaskReport::Outcome outcome, const std::string& blocker, const std::string& detail,
+            std::vector<ArmCommand>* out, bool stop);
+  std::vector<ArmState> withFinger(std::vector<ArmState> path, double finger) const;
+
+  ArmModel arm_;
+  workcell_description::ComponentTypes types_;
+  workcell_description::Workcell workcell_;
+  WorldModel& model_;
+  ExecutorParams params_;
+  Kinematics ik_;
+  CollisionWorld world_;
+  PickPlace pick_place_;
+  Planner planner_;
+  ArmState home_;
+  std::string mode_;
+
+  bool busy_ = false;
+  TaskCommand cmd_;
+  std::string type_;
+  std::string compartment_;    // PUT_IN: the target
+  double place_x_ = 0.0, place_y_ = 0.0;
+  HandPose pick_, place_;
+  std::deque<Step> steps_;
+  bool step_active_ = false;
+  bool recovering_ = false;
+  TaskReport pending_;         // the outcome to report once the recovery is over
+  bool have_pending_ = false;
+
+  // the motion under way, piece by piece
+  std::vector<ArmState> path_;
+  std::vector<std::vector<ArmState>> pieces_;  // each: start, end
+  std::vector<double> durations_;
+  std::size_t piece_ = 0;
+  bool piece_sent_ = false;
+  bool stop_after_piece_ = false;
+  std::string ahead_blocker_;
+  std::string ahead_detail_;
+  ArmState piece_start_;
+  std::uint32_t traj_base_ = 0;  // the arm's trajectory count that acknowledges the piece sent
+  std::uint32_t grip_base_ = 0;  // the arm's gripper count that acknowledges the gripper command
+  bool waiting_gripper_ = false;
+  double deadline_ = 0.0;
+  unsigned long synced_revision_ = ~0ul;
+  unsigned long checked_revision_ = ~0ul;
+  std::string grasped_;        // object the fingers may touch in this motion (the one being grasped)
+  long rechecks_ = 0;
+
+  std::string held_;
+  Eigen::Isometry3d in_hand_ = Eigen::Isometry3d::Identity();
+  double held_width_ = 0.0;
+  bool force_switch_ = false;
+};
+
+}  // namespace tlrps_control

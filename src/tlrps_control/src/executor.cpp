@@ -1,0 +1,697 @@
+#include "tlrps_control/executor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace tlrps_control
+{
+namespace
+{
+const double DEG = M_PI / 180.0;
+
+std::string num(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+std::string at(double x, double y)
+{
+  return "(" + num(x) + ", " + num(y) + ")";
+}
+
+double yawOf(const Eigen::Isometry3d& t)
+{
+  return std::atan2(t.linear()(1, 0), t.linear()(0, 0)) / DEG;
+}
+
+Eigen::Isometry3d baseOf(const workcell_description::Workcell& wc)
+{
+  Eigen::Isometry3d b = Eigen::Isometry3d::Identity();
+  b.translation() = Eigen::Vector3d(wc.base_x, wc.base_y, 0.0);
+  b.linear() = Eigen::AngleAxisd(wc.base_theta * DEG, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return b;
+}
+}  // namespace
+
+std::string verbName(int verb)
+{
+  switch (verb)
+  {
+    case TaskCommand::PUT_IN:
+      return "put-in";
+    case TaskCommand::PUT_AT:
+      return "put-at";
+    case TaskCommand::PUT_DOWN:
+      return "put-down";
+  }
+  return "verb " + std::to_string(verb);
+}
+
+std::string outcomeName(int outcome)
+{
+  static const char* names[] = { "DONE", "FAILED_GRASP", "COLLISION", "UNREACHABLE_OBJECT", "UNREACHABLE_LOCATION",
+                                 "REJECTED" };
+  return outcome >= 0 && outcome <= 5 ? names[outcome] : "outcome " + std::to_string(outcome);
+}
+
+Executor::Executor(const ArmModel& arm, const workcell_description::ComponentTypes& types,
+                   const workcell_description::Workcell& workcell, WorldModel& model, const ExecutorParams& params)
+  : arm_(arm)
+  , types_(types)
+  , workcell_(workcell)
+  , model_(model)
+  , params_(params)
+  , ik_(arm, baseOf(workcell))
+  , world_(arm, types, workcell)
+  , pick_place_(arm, ik_, types, workcell, world_, params.pick_place)
+  , planner_(world_, arm, params.planner)
+{
+  if (params_.home.size() != 3)
+    throw std::runtime_error("executor: home must be [x, y, z]");
+  const IkResult r = ik_.topDown(params_.home[0], params_.home[1], params_.home[2], params_.home_opening_deg,
+                                 arm.finger().upper);
+  if (!r.ok)
+    throw std::runtime_error("executor: the home pose " + at(params_.home[0], params_.home[1]) + " is out of reach: " +
+                             r.why);
+  home_ = r.state;
+  Contact c;
+  if (!world_.valid(home_, &c))
+    throw std::runtime_error("executor: the home pose collides: " + c.link + " with " + c.object);
+  std::string why;
+  if (!setMode(params_.mode, &why))
+    throw std::runtime_error("executor: " + why);
+}
+
+bool Executor::setMode(const std::string& mode, std::string* detail)
+{
+  if (mode != "csr" && mode != "user")
+  {
+    *detail = "unknown control mode '" + mode + "': use csr or user";
+    return false;
+  }
+  if (busy_ && mode != mode_)
+  {
+    *detail = "busy with command " + std::to_string(cmd_.id) + ": the mode changes once it is reported";
+    return false;
+  }
+  mode_ = mode;
+  *detail = "TLRPS takes commands from " + mode;
+  return true;
+}
+
+std::vector<Occluder> Executor::occluders(const ArmState& s) const
+{
+  std::vector<Occluder> occ;
+  const LinkPoses poses = world_.scene().linkPoses(s);
+  for (const auto& ls : arm_.shapes())
+  {
+    const Eigen::Isometry3d t = poses.at(ls.link) * ls.origin;
+    double r = ls.type == LinkShape::BOX ? 0.5 * ls.size.norm() : std::max(ls.size.x(), 0.5 * ls.size.y());
+    occ.push_back(Occluder{ t.translation().x(), t.translation().y(), r + 0.01 });
+  }
+  return occ;
+}
+
+TaskReport Executor::reject(const TaskCommand& cmd, const std::string& detail) const
+{
+  TaskReport r;
+  r.command_id = cmd.id;
+  r.outcome = TaskReport::REJECTED;
+  r.object = cmd.object;
+  r.x = cmd.x;
+  r.y = cmd.y;
+  r.detail = detail;
+  return r;
+}
+
+TaskReport Executor::result(TaskReport::Outcome outcome, const std::string& detail) const
+{
+  TaskReport r;
+  r.command_id = cmd_.id;
+  r.outcome = outcome;
+  r.object = cmd_.object;
+  r.x = place_x_;
+  r.y = place_y_;
+  r.detail = detail;
+  return r;
+}
+
+bool Executor::validate(const TaskCommand& cmd, TaskReport* report) const
+{
+  auto no = [&](const std::string& d) {
+    *report = reject(cmd, d);
+    return false;
+  };
+  if (busy_)
+    return no("busy with command " + std::to_string(cmd_.id) + " (" + verbName(cmd_.verb) + " " + cmd_.object +
+              "): send the next command after its report");
+  if (cmd.source != mode_)
+    return no("TLRPS is under " + mode_ + " control and refuses commands from '" + cmd.source +
+              "' (switch with /tlrps/set_control)");
+  if (cmd.verb != TaskCommand::PUT_IN && cmd.verb != TaskCommand::PUT_AT && cmd.verb != TaskCommand::PUT_DOWN)
+    return no("unknown verb " + std::to_string(cmd.verb) + ": use PUT_IN (0), PUT_AT (1) or PUT_DOWN (2)");
+  if (cmd.verb == TaskCommand::PUT_DOWN)
+  {
+    if (held_.empty())
+      return no("put-down with nothing held: use put-at to move an object");
+    if (!cmd.object.empty() && cmd.object != held_)
+      return no("put-down of " + cmd.object + ", but the hand holds " + held_);
+  }
+  else
+  {
+    const WorldObject* o = model_.find(cmd.object);
+    if (cmd.object.empty())
+      return no(verbName(cmd.verb) + " names no object");
+    if (!o)
+      return no("unknown object '" + cmd.object + "': the world model has no such object");
+    if (!held_.empty() && cmd.object != held_)
+      return no("the hand holds " + held_ + ": put it down (put-down) before moving " + cmd.object);
+  }
+  const std::string obj = cmd.verb == TaskCommand::PUT_DOWN ? held_ : cmd.object;
+  const WorldObject* o = model_.find(obj);
+  if (cmd.verb == TaskCommand::PUT_IN)
+  {
+    const auto* cpt = workcell_.compartment(cmd.compartment);
+    if (!cpt)
+      return no("unknown compartment '" + cmd.compartment + "': the workcell has compartment-1-1 to compartment-" +
+                std::to_string(workcell_.rows) + "-" + std::to_string(workcell_.cols));
+    if (o && !cpt->acceptsType(o->type))
+      return no(cmd.compartment + " does not accept " + o->type + " (" + obj + ")");
+    for (const auto& kv : model_.objects())
+    {
+      if (kv.first == obj || kv.second.held)
+        continue;
+      if (workcell_.compartmentAt(kv.second.x, kv.second.y) == cpt)
+        return no(cmd.compartment + " is occupied by " + kv.first);
+    }
+  }
+  else
+  {
+    if (!std::isfinite(cmd.x) || !std::isfinite(cmd.y))
+      return no(verbName(cmd.verb) + ": the coordinates (" + std::to_string(cmd.x) + ", " + std::to_string(cmd.y) +
+                ") are not finite");
+    if (!workcell_.onTable(cmd.x, cmd.y))
+      return no(verbName(cmd.verb) + ": " + at(cmd.x, cmd.y) + " is off the table (x " + num(workcell_.table.x - workcell_.table.size_x / 2) +
+                " to " + num(workcell_.table.x + workcell_.table.size_x / 2) + ", y " +
+                num(workcell_.table.y - workcell_.table.size_y / 2) + " to " +
+                num(workcell_.table.y + workcell_.table.size_y / 2) + ")");
+    if (o && workcell_.inBin(cmd.x, cmd.y, types_.at(o->type).footprint() / 2.0))
+      return no(verbName(cmd.verb) + ": " + at(cmd.x, cmd.y) + " is over the bin: use put-in with a compartment");
+  }
+  return true;
+}
+
+bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now, TaskReport* report)
+{
+  (void)now;
+  if (!validate(cmd, report))
+    return true;
+  if (!fb.valid)
+  {
+    *report = reject(cmd, "no joint state or arm status has arrived yet: is the arm (arm_sim) running?");
+    return true;
+  }
+  cmd_ = cmd;
+  const bool carry = !held_.empty();  // put-down, or put-in / put-at of the object in the hand
+  if (carry)
+    cmd_.object = held_;
+  const WorldObject* o = model_.find(cmd_.object);
+  type_ = o ? o->type : "";
+  compartment_.clear();
+  if (cmd.verb == TaskCommand::PUT_IN)
+  {
+    compartment_ = cmd.compartment;
+    const auto* cpt = workcell_.compartment(compartment_);
+    place_x_ = cpt->x;
+    place_y_ = cpt->y;
+    if (!carry && workcell_.compartmentAt(o->x, o->y) == cpt)
+    {
+      *report = result(TaskReport::DONE, cmd_.object + " is already in " + compartment_ + ": nothing to do");
+      return true;
+    }
+  }
+  else
+  {
+    place_x_ = cmd.x;
+    place_y_ = cmd.y;
+  }
+  syncWorld();
+  Eigen::Isometry3d in_hand = in_hand_;
+  double width = held_width_, prefer = place_.ok ? place_.opening_deg : 90.0;
+  pick_ = HandPose();
+  if (!carry)
+  {
+    pick_ = pick_place_.pick(cmd_.object, type_);
+    if (!pick_.ok)
+    {
+      *report = result(pick_.failure, cmd_.object + ": " + pick_.why);
+      report->object_in_path = pick_.blocker;
+      return true;
+    }
+    in_hand = world_.scene().linkPoses(pick_.at).at(pick_place_.handLink()).inverse() * pick_.object;
+    width = pick_.held_width;
+    prefer = pick_.opening_deg;
+  }
+  place_ = pick_place_.place(cmd_.object, type_, in_hand, width, place_x_, place_y_, compartment_, prefer);
+  if (!place_.ok)
+  {
+    *report = result(place_.failure, cmd_.object + ": " + place_.why);
+    report->object_in_path = place_.blocker;
+    return true;
+  }
+  steps_.clear();
+  if (!carry)
+    queuePick();
+  queuePlace();
+  busy_ = true;
+  recovering_ = false;
+  have_pending_ = false;
+  step_active_ = false;
+  path_.clear();
+  return false;
+}
+
+void Executor::queuePick()
+{
+  Step plan{ Step::PLAN, pick_.above, {}, 0.0 };
+  steps_.push_back(plan);
+  steps_.push_back(Step{ Step::OPEN, {}, {}, pick_.width });
+  steps_.push_back(Step{ Step::LINE, {}, pick_.down, 0.0 });
+  steps_.push_back(Step{ Step::CLOSE, {}, {}, 0.0 });
+  steps_.push_back(Step{ Step::GRASPED, {}, {}, 0.0 });
+  std::vector<ArmState> up(pick_.down.rbegin(), pick_.down.rend());
+  steps_.push_back(Step{ Step::LINE, {}, up, 0.0 });
+}
+
+void Executor::queuePlace()
+{
+  steps_.push_back(Step{ Step::PLACE, {}, {}, 0.0 });
+}
+
+std::vector<ArmState> Executor::withFinger(std::vector<ArmState> path, double finger) const
+{
+  for (auto& s : path)
+    s.finger = finger;
+  return path;
+}
+
+void Executor::syncWorld()
+{
+  if (synced_revision_ == model_.revision())
+    return;
+  world_.sync(model_);
+  synced_revision_ = model_.revision();
+}
+
+std::string Executor::blockerOf(const Contact& c) const
+{
+  if (c.object.empty() || c.object == held_ || !model_.find(c.object))
+    return "";
+  return c.object;
+}
+
+bool Executor::pieceFree(std::size_t k, const ArmState* from, Contact* c)
+{
+  const ArmState& a = from ? *from : pieces_[k][0];
+  ArmState b = pieces_[k][1];
+  b.finger = a.finger;
+  ArmState a2 = a;
+  return world_.motionValid(a2, b, params_.check_resolution, c, nullptr, grasped_);
+}
+
+void Executor::fail(const ArmFeedback& fb, TaskReport::Outcome outcome, const std::string& blocker,
+                    const std::string& detail, std::vector<ArmCommand>* out, bool stop)
+{
+  (void)fb;
+  if (stop)
+    out->push_back(ArmCommand{ ArmCommand::STOP, {}, 0.0 });
+  if (recovering_)
+  {
+    pending_.detail += "; the recovery stopped: " + detail;
+    steps_.clear();
+    step_active_ = false;
+    pieces_.clear();
+    return;
+  }
+  TaskReport r = result(outcome, detail);
+  r.object_in_path = blocker;
+  startRecovery(r, stop || !fb.stopped_by.empty());
+}
+
+void Executor::startRecovery(const TaskReport& report, bool back_out)
+{
+  const ArmState back_to = piece_start_;
+  const bool had_motion = !pieces_.empty();
+  recovering_ = true;
+  pending_ = report;
+  have_pending_ = true;
+  steps_.clear();
+  step_active_ = false;
+  pieces_.clear();
+  waiting_gripper_ = false;
+  grasped_.clear();
+  if (back_out && had_motion)
+    steps_.push_back(Step{ Step::BACK_OUT, back_to, {}, 0.0 });
+  if (!held_.empty() && pick_.ok)
+  {
+    // return the object to where it was picked up: a place known to hold it
+    steps_.push_back(Step{ Step::PLAN, pick_.above, {}, 0.0 });
+    steps_.push_back(Step{ Step::LINE, {}, pick_.down, 0.0 });
+    // released as the fingers start to open, as the plant (and a camera) sees it
+    Step back{ Step::RELEASED, {}, {}, 0.0 };
+    back.width = -1.0;  // marks the return to the pick pose
+    steps_.push_back(back);
+    steps_.push_back(Step{ Step::OPEN, {}, {}, pick_.width });
+    std::vector<ArmState> up(pick_.down.rbegin(), pick_.down.rend());
+    steps_.push_back(Step{ Step::LINE, {}, up, 0.0 });
+  }
+  steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
+}
+
+bool Executor::startMotion(const ArmFeedback& fb, const std::vector<ArmState>& waypoints,
+                           const std::vector<double>& times, double now, std::vector<ArmCommand>* out)
+{
+  path_ = waypoints;
+  pieces_.clear();
+  durations_.clear();
+  for (std::size_t i = 1; i < waypoints.size(); ++i)
+  {
+    const double dt = times[i] - times[i - 1];
+    if (dt <= 1e-6)
+      continue;
+    const int n = std::max(1, static_cast<int>(std::ceil(dt / params_.piece_duration)));
+    for (int k = 0; k < n; ++k)
+    {
+      ArmState a = waypoints[i - 1], b = waypoints[i - 1];
+      for (std::size_t j = 0; j < a.q.size(); ++j)
+      {
+        a.q[j] += (waypoints[i].q[j] - waypoints[i - 1].q[j]) * k / n;
+        b.q[j] += (waypoints[i].q[j] - waypoints[i - 1].q[j]) * (k + 1) / n;
+      }
+      pieces_.push_back({ a, b });
+      durations_.push_back(dt / n);
+    }
+  }
+  piece_ = 0;
+  stop_after_piece_ = false;
+  if (pieces_.empty())
+    return false;  // already there
+  sendPiece(fb, now, out);
+  return true;
+}
+
+void Executor::sendPiece(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out)
+{
+  // the simulation one step ahead: the piece after this one, against the latest world model
+  stop_after_piece_ = false;
+  if (piece_ + 1 < pieces_.size())
+  {
+    Contact c;
+    if (!pieceFree(piece_ + 1, nullptr, &c))
+    {
+      stop_after_piece_ = true;
+      ahead_blocker_ = blockerOf(c);
+      ahead_detail_ = c.link + " would hit " + c.object;
+    }
+  }
+  ArmCommand cmd;
+  cmd.kind = ArmCommand::TRAJECTORY;
+  cmd.points.push_back(TrajectoryPoint{ pieces_[piece_][0].q, 0.0 });
+  cmd.points.push_back(TrajectoryPoint{ pieces_[piece_][1].q, durations_[piece_] });
+  // acknowledged once the arm has received this and every trajectory sent before it in this tick (a stop)
+  std::uint32_t before = 0;
+  for (const auto& c : *out)
+    before += c.kind == ArmCommand::GRIPPER ? 0 : 1;
+  out->push_back(cmd);
+  piece_start_ = pieces_[piece_][0];
+  piece_start_.finger = fb.state.finger;
+  traj_base_ = fb.trajectories + before + 1;
+  piece_sent_ = true;
+  deadline_ = now + durations_[piece_] + params_.timeout_margin;
+  checked_revision_ = model_.revision();
+}
+
+bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out,
+                         std::vector<Change>* changes)
+{
+  Step step = steps_.front();
+  steps_.pop_front();
+  const double finger = fb.state.finger;
+  switch (step.kind)
+  {
+    case Step::PLAN:
+    {
+      syncWorld();
+      ArmState goal = step.target;
+      goal.finger = finger;
+      const Plan plan = planner_.plan(fb.state, goal);
+      if (!plan.ok)
+      {
+        const std::string blocker = blockerOf(plan.contact);
+        const auto outcome = !blocker.empty() ? TaskReport::COLLISION :
+                             held_.empty() && !recovering_ ? TaskReport::UNREACHABLE_OBJECT :
+                                                             TaskReport::UNREACHABLE_LOCATION;
+        fail(fb, outcome, blocker, cmd_.object + ": " + plan.why, out, false);
+        return false;
+      }
+      return startMotion(fb, plan.waypoints, plan.times, now, out);
+    }
+    case Step::LINE:
+    case Step::BACK_OUT:
+    {
+      syncWorld();
+      std::vector<ArmState> wp{ fb.state };
+      if (step.kind == Step::LINE)
+      {
+        const auto line = withFinger(step.line, finger);
+        wp.insert(wp.end(), line.begin(), line.end());
+        // the line down to a grasp ends touching the object the fingers close on
+        grasped_ = held_.empty() && !recovering_ && !pick_.down.empty() && step.line.back().q == pick_.at.q ?
+                       cmd_.object :
+                       "";
+      }
+      else
+      {
+        ArmState t = step.target;
+        t.finger = finger;
+        wp.push_back(t);
+      }
+      const bool moving = startMotion(fb, wp, planner_.timeParameterise(wp), now, out);
+      if (moving && step.kind == Step::LINE)
+      {
+        Contact c;
+        if (!pieceFree(0, &fb.state, &c))
+        {
+          out->pop_back();  // not sent after all
+          fail(fb, blockerOf(c).empty() ? TaskReport::UNREACHABLE_LOCATION : TaskReport::COLLISION, blockerOf(c),
+               cmd_.object + ": " + c.link + " would hit " + c.object, out, false);
+          return false;
+        }
+      }
+      return moving;
+    }
+    case Step::OPEN:
+    case Step::CLOSE:
+    {
+      ArmCommand g;
+      g.kind = ArmCommand::GRIPPER;
+      g.opening = step.kind == Step::OPEN ? step.width : 0.0;
+      out->push_back(g);
+      grip_base_ = fb.gripper_commands + 1;
+      waiting_gripper_ = true;
+      deadline_ = now + arm_.finger().upper / params_.gripper_speed + params_.timeout_margin;
+      return true;
+    }
+    case Step::GRASPED:
+    {
+      if (fb.force_switch)
+      {
+        held_ = cmd_.object;
+        const Eigen::Isometry3d hand = world_.scene().linkPoses(fb.state).at(pick_place_.handLink());
+        in_hand_ = hand.inverse() * pick_.object;
+        held_width_ = pick_.held_width;
+        model_.setHeld(held_);
+        syncWorld();
+        world_.attach(held_, in_hand_);
+        grasped_.clear();
+        return false;
+      }
+      // the force switch did not close: the object is not where the world model has it
+      recovering_ = true;
+      pending_ = result(TaskReport::FAILED_GRASP, cmd_.object + ": the force switch did not close at " +
+                                                      at(pick_.object.translation().x(), pick_.object.translation().y()) +
+                                                      "; the hand opened and rose again");
+      have_pending_ = true;
+      steps_.clear();
+      steps_.push_back(Step{ Step::OPEN, {}, {}, pick_.width });
+      std::vector<ArmState> up(pick_.down.rbegin(), pick_.down.rend());
+      steps_.push_back(Step{ Step::LINE, {}, up, 0.0 });
+      return false;
+    }
+    case Step::RELEASED:
+    {
+      const Eigen::Isometry3d& where = step.width < 0.0 ? pick_.object : place_.object;
+      changes->push_back(model_.placed(held_, where.translation().x(), where.translation().y(), yawOf(where)));
+      if (step.width < 0.0)
+        pending_.detail += "; " + held_ + " was put back at " + at(where.translation().x(), where.translation().y());
+      world_.attach("");
+      held_.clear();
+      syncWorld();
+      return false;
+    }
+    case Step::PLACE:
+    {
+      syncWorld();
+      place_ = pick_place_.place(held_, type_, in_hand_, held_width_, place_x_, place_y_, compartment_,
+                                 pick_.ok ? pick_.opening_deg : place_.opening_deg);
+      if (!place_.ok)
+      {
+        fail(fb, place_.failure, place_.blocker, cmd_.object + ": " + place_.why, out, false);
+        return false;
+      }
+      std::deque<Step> next;
+      next.push_back(Step{ Step::PLAN, place_.above, {}, 0.0 });
+      next.push_back(Step{ Step::LINE, {}, place_.down, 0.0 });
+      next.push_back(Step{ Step::RELEASED, {}, {}, 0.0 });
+      next.push_back(Step{ Step::OPEN, {}, {}, place_.width });
+      std::vector<ArmState> up(place_.down.rbegin(), place_.down.rend());
+      next.push_back(Step{ Step::LINE, {}, up, 0.0 });
+      steps_.insert(steps_.begin(), next.begin(), next.end());
+      return false;
+    }
+  }
+  return false;
+}
+
+bool Executor::tick(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out, TaskReport* report,
+                    std::vector<Change>* changes)
+{
+  if (!busy_)
+    return false;
+  if (step_active_ && waiting_gripper_)
+  {
+    if (static_cast<std::int32_t>(fb.gripper_commands - grip_base_) >= 0 && !fb.moving)
+    {
+      waiting_gripper_ = false;
+      step_active_ = false;
+    }
+    else if (now > deadline_)
+    {
+      waiting_gripper_ = false;
+      step_active_ = false;
+      fail(fb, TaskReport::FAILED_GRASP, "", cmd_.object + ": the gripper did not finish within " +
+                                                 num(params_.timeout_margin) + " s of its time (is the arm running?)",
+           out, false);
+      steps_.clear();  // an arm that does not answer cannot be recovered
+    }
+  }
+  else if (step_active_)
+  {
+    const bool acknowledged = static_cast<std::int32_t>(fb.trajectories - traj_base_) >= 0;
+    // the one-step-ahead simulation: a changed world model re-checks the rest of this piece and the next
+    if (model_.revision() != checked_revision_)
+    {
+      checked_revision_ = model_.revision();
+      syncWorld();
+      ++rechecks_;
+      Contact c;
+      if (!pieceFree(piece_, &fb.state, &c))
+      {
+        step_active_ = false;
+        fail(fb, TaskReport::COLLISION, blockerOf(c),
+             cmd_.object + ": " + c.link + " would hit " + c.object + "; the arm was stopped", out, true);
+        return tick(fb, now, out, report, changes);
+      }
+      if (piece_ + 1 < pieces_.size() && !pieceFree(piece_ + 1, nullptr, &c))
+      {
+        stop_after_piece_ = true;
+        ahead_blocker_ = blockerOf(c);
+        ahead_detail_ = c.link + " would hit " + c.object;
+      }
+      else
+        stop_after_piece_ = false;
+    }
+    if (acknowledged && !fb.moving)
+    {
+      double err = 0.0;
+      for (std::size_t j = 0; j < fb.state.q.size(); ++j)
+        err = std::max(err, std::abs(fb.state.q[j] - pieces_[piece_][1].q[j]));
+      if (!fb.stopped_by.empty())
+      {
+        // the arm ran into something the world model did not have where it is: find it in the world model
+        Contact c;
+        pieceFree(piece_, &fb.state, &c);
+        std::string blocker = blockerOf(c);
+        std::string what = blocker.empty() ? fb.stopped_by : blocker;
+        step_active_ = false;
+        fail(fb, TaskReport::COLLISION, blocker,
+             cmd_.object + ": the arm stopped at contact with " + what + " (the controller names it " +
+                 fb.stopped_by + ")",
+             out, false);
+      }
+      else if (err <= params_.goal_tolerance)
+      {
+        ++piece_;
+        if (piece_ == pieces_.size())
+          step_active_ = false;
+        else if (stop_after_piece_)
+        {
+          step_active_ = false;
+          fail(fb, TaskReport::COLLISION, ahead_blocker_,
+               cmd_.object + ": " + ahead_detail_ + " in the next piece; the arm was stopped before it", out, false);
+        }
+        else
+          sendPiece(fb, now, out);
+      }
+    }
+    if (step_active_ && now > deadline_)
+    {
+      step_active_ = false;
+      fail(fb, TaskReport::COLLISION, "", cmd_.object + ": the arm did not finish its motion within " +
+                                              num(params_.timeout_margin) + " s of its time (is the arm running?)",
+           out, true);
+      steps_.clear();  // an arm that does not answer cannot be recovered
+    }
+  }
+  while (!step_active_)
+  {
+    if (steps_.empty())
+    {
+      if (have_pending_)
+      {
+        *report = pending_;
+        if (recovering_ && pending_.outcome == TaskReport::COLLISION)
+        {
+          double err = 0.0;
+          for (std::size_t j = 0; j < fb.state.q.size(); ++j)
+            err = std::max(err, std::abs(fb.state.q[j] - home_.q[j]));
+          if (err < 0.01)
+            report->detail += "; the arm is at the home pose";
+        }
+      }
+      else
+      {
+        *report = result(TaskReport::DONE, cmd_.object + (compartment_.empty() ? " put at " + at(place_x_, place_y_) :
+                                                                                 " put in " + compartment_));
+        report->x = place_.object.translation().x();
+        report->y = place_.object.translation().y();
+      }
+      if (!held_.empty())
+        report->detail += "; the hand still holds " + held_ + " (put-down puts it on the table)";
+      busy_ = false;
+      recovering_ = false;
+      have_pending_ = false;
+      pieces_.clear();
+      path_.clear();
+      return true;
+    }
+    step_active_ = startStep(fb, now, out, changes);
+  }
+  return false;
+}
+
+}  // namespace tlrps_control

@@ -1,0 +1,421 @@
+// The executor's decisions on a scripted world, no master: the real plant is the arm, a perfect
+// overhead "camera" (the plant's objects, minus what the arm hides) feeds the real world model, and
+// the test scripts what happens to the world while a command runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "tlrps_control/executor.h"
+#include "fixture.h"
+
+using namespace tlrps_control;
+
+namespace
+{
+struct Cell
+{
+  test::Description d;
+  Plant plant{ d.arm, d.types, d.wc };
+  WorldModel model;
+  std::unique_ptr<Executor> exec;
+  double t = 0.0;
+  bool camera = true;       // false: the world model gets no frames (the camera is blind)
+  std::uint32_t trajectories = 0, gripper_commands = 0;
+  std::vector<TaskReport> reports;
+  std::vector<Change> changes;
+  int stops = 0;
+
+  Cell()
+  {
+    exec = std::make_unique<Executor>(d.arm, d.types, d.wc, model);
+    plant.setArm(exec->home());
+  }
+
+  ArmFeedback feedback() const
+  {
+    ArmFeedback fb;
+    fb.valid = true;
+    fb.state = plant.arm();
+    fb.moving = plant.moving() || plant.fingersMoving();
+    fb.force_switch = plant.forceSwitch();
+    fb.stopped_by = plant.stoppedBy().object;
+    fb.trajectories = trajectories;
+    fb.gripper_commands = gripper_commands;
+    return fb;
+  }
+
+  void apply(const std::vector<ArmCommand>& out)
+  {
+    for (const auto& c : out)
+    {
+      if (c.kind == ArmCommand::GRIPPER)
+      {
+        ++gripper_commands;
+        plant.setGripper(c.opening);
+        continue;
+      }
+      ++trajectories;
+      if (c.kind == ArmCommand::STOP)
+      {
+        ++stops;
+        plant.stop();
+      }
+      else
+        plant.followTrajectory(c.points);
+    }
+  }
+
+  void frame()
+  {
+    std::vector<Detection> dets;
+    for (const auto& kv : plant.objects())
+      if (!kv.second.held)
+        dets.push_back(Detection{ kv.second.type, kv.second.position.x(), kv.second.position.y(), kv.second.theta, 1.0 });
+    model.update(dets, exec->occluders(plant.arm()));
+  }
+
+  /** @brief Run the plant, the camera at 10 Hz and the executor at 100 Hz for `seconds`, or until
+   *  `until` is true; `script` is called every step. Returns when a report came (true) or time ran out. */
+  bool run(double seconds, const std::function<void()>& script = nullptr)
+  {
+    const std::size_t before = reports.size();
+    const double end = t + seconds;
+    int k = 0;
+    while (t < end)
+    {
+      plant.step(0.005);
+      t += 0.005;
+      ++k;
+      if (script)
+        script();
+      if (camera && k % 20 == 0)
+        frame();
+      if (k % 2 == 0)
+      {
+        std::vector<ArmCommand> out;
+        TaskReport r;
+        if (exec->tick(feedback(), t, &out, &r, &changes))
+          reports.push_back(r);
+        apply(out);
+      }
+      if (reports.size() > before)
+        return true;
+    }
+    return false;
+  }
+
+  /** @brief Submit; a report that comes at once is returned, else the command runs until reported. */
+  TaskReport command(int verb, const std::string& object, const std::string& compartment, double x = 0.0,
+                     double y = 0.0, double seconds = 60.0, const std::function<void()>& script = nullptr)
+  {
+    TaskCommand c;
+    c.id = static_cast<std::uint32_t>(reports.size() + 1);
+    c.source = "csr";
+    c.verb = verb;
+    c.object = object;
+    c.compartment = compartment;
+    c.x = x;
+    c.y = y;
+    TaskReport r;
+    if (exec->submit(c, feedback(), t, &r))
+    {
+      reports.push_back(r);
+      return r;
+    }
+    if (!run(seconds, script))
+    {
+      r.outcome = TaskReport::REJECTED;
+      r.detail = "the test timed out";
+      return r;
+    }
+    return reports.back();
+  }
+
+  /** @brief The world model's id of the plant object `plant_id`: the nearest object of its type. */
+  std::string modelId(const std::string& plant_id) const
+  {
+    const PlantObject& p = plant.objects().at(plant_id);
+    std::string best;
+    double bd = 0.02;
+    for (const auto& kv : model.objects())
+    {
+      const double dd = std::hypot(kv.second.x - p.position.x(), kv.second.y - p.position.y());
+      if (kv.second.type == p.type && dd < bd)
+      {
+        bd = dd;
+        best = kv.first;
+      }
+    }
+    return best;
+  }
+
+  double toolZ() const
+  {
+    return plant.linkPoses(plant.arm()).at("tool_link").translation().z();
+  }
+  double fromHome() const
+  {
+    double e = 0.0;
+    for (std::size_t j = 0; j < 5; ++j)
+      e = std::max(e, std::abs(plant.arm().q[j] - exec->home().q[j]));
+    return e;
+  }
+};
+}  // namespace
+
+TEST(Executor, PutInCarriesAComponentFromTheTableIntoItsCompartment)
+{
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  c.run(1.0);
+  const std::string id = c.modelId(p);
+  ASSERT_FALSE(id.empty());
+  const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1");
+  EXPECT_EQ(r.outcome, TaskReport::DONE) << r.detail;
+  EXPECT_EQ(c.plant.objects().at(p).compartment, "compartment-1-1");
+  EXPECT_FALSE(c.plant.objects().at(p).held);
+  const auto* cpt = c.d.wc.compartment("compartment-1-1");
+  EXPECT_NEAR(c.plant.objects().at(p).position.x(), cpt->x, 0.004);
+  EXPECT_NEAR(c.plant.objects().at(p).position.y(), cpt->y, 0.004);
+  // the world model moved it without waiting for the camera, and said so
+  ASSERT_FALSE(c.changes.empty());
+  EXPECT_EQ(c.changes.back().kind, Change::MOVE);
+  EXPECT_EQ(c.changes.back().object, id);
+  EXPECT_EQ(c.exec->held(), "");
+  EXPECT_FALSE(c.exec->busy());
+}
+
+TEST(Executor, EveryShapeGoesInAndComesOutAgain)
+{
+  Cell c;
+  struct Case
+  {
+    std::string type, compartment;
+    double x, y, theta, to_x, to_y;
+  };
+  const std::vector<Case> cases{ { "box", "compartment-3-1", 0.06, 0.20, 37.0, 0.04, -0.22 },
+                                 { "triangle", "compartment-2-1", 0.14, 0.22, 71.0, 0.14, -0.20 },
+                                 { "cylinder", "compartment-2-3", 0.10, 0.24, 0.0, 0.09, -0.25 } };
+  for (const auto& k : cases)
+  {
+    const std::string p = c.plant.addObject(k.type, k.x, k.y, k.theta);
+    c.run(1.0);
+    const std::string id = c.modelId(p);
+    ASSERT_FALSE(id.empty()) << k.type;
+    TaskReport r = c.command(TaskCommand::PUT_IN, id, k.compartment);
+    EXPECT_EQ(r.outcome, TaskReport::DONE) << k.type << ": " << r.detail;
+    EXPECT_EQ(c.plant.objects().at(p).compartment, k.compartment) << k.type;
+    c.run(1.0);
+    r = c.command(TaskCommand::PUT_AT, id, "", k.to_x, k.to_y);
+    EXPECT_EQ(r.outcome, TaskReport::DONE) << k.type << ": " << r.detail;
+    EXPECT_EQ(c.plant.objects().at(p).compartment, "") << k.type;
+    EXPECT_NEAR(c.plant.objects().at(p).position.x(), k.to_x, 0.004) << k.type;
+    EXPECT_NEAR(c.plant.objects().at(p).position.y(), k.to_y, 0.004) << k.type;
+  }
+}
+
+TEST(Executor, BadCommandsAreRejectedAndNothingMoves)
+{
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  const std::string q = c.plant.addObject("box", 0.0, 0.0, 0.0);
+  c.plant.removeObject(q);
+  const std::string in = c.plant.addObject("cylinder", c.d.wc.compartment("compartment-1-2")->x,
+                                           c.d.wc.compartment("compartment-1-2")->y, 0.0);
+  c.run(1.0);
+  const std::string id = c.modelId(p);
+  const ArmState before = c.plant.arm();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Bad
+  {
+    int verb;
+    std::string object, compartment;
+    double x, y;
+    std::string says;
+  };
+  const std::vector<Bad> bad{
+    { TaskCommand::PUT_IN, "cylinder-99", "compartment-1-1", 0, 0, "unknown object" },
+    { TaskCommand::PUT_IN, id, "compartment-9-9", 0, 0, "unknown compartment" },
+    { TaskCommand::PUT_IN, id, "compartment-1-3", 0, 0, "does not accept" },
+    { TaskCommand::PUT_IN, id, "compartment-1-2", 0, 0, "occupied by" },
+    { TaskCommand::PUT_AT, id, "", nan, 0.1, "not finite" },
+    { TaskCommand::PUT_AT, id, "", 0.9, 0.1, "off the table" },
+    { TaskCommand::PUT_AT, id, "", 0.24, 0.0, "over the bin" },
+    { TaskCommand::PUT_DOWN, "", "", 0.1, 0.2, "nothing held" },
+    { 7, id, "", 0.1, 0.2, "unknown verb" },
+  };
+  for (const auto& b : bad)
+  {
+    const TaskReport r = c.command(b.verb, b.object, b.compartment, b.x, b.y);
+    EXPECT_EQ(r.outcome, TaskReport::REJECTED) << b.says;
+    EXPECT_NE(r.detail.find(b.says), std::string::npos) << r.detail;
+  }
+  // not in control
+  TaskCommand user;
+  user.source = "user";
+  user.object = id;
+  user.compartment = "compartment-1-1";
+  TaskReport r;
+  ASSERT_TRUE(c.exec->submit(user, c.feedback(), c.t, &r));
+  EXPECT_EQ(r.outcome, TaskReport::REJECTED);
+  EXPECT_NE(r.detail.find("under csr control"), std::string::npos) << r.detail;
+  // busy: a second command while the first runs
+  TaskCommand first;
+  first.id = 50;
+  first.source = "csr";
+  first.object = id;
+  first.compartment = "compartment-1-1";
+  ASSERT_FALSE(c.exec->submit(first, c.feedback(), c.t, &r));
+  TaskCommand second = first;
+  second.id = 51;
+  second.object = c.modelId(in);
+  second.verb = TaskCommand::PUT_AT;
+  second.x = 0.1;
+  second.y = -0.2;
+  ASSERT_TRUE(c.exec->submit(second, c.feedback(), c.t, &r));
+  EXPECT_EQ(r.outcome, TaskReport::REJECTED);
+  EXPECT_EQ(r.command_id, 51u);
+  EXPECT_NE(r.detail.find("busy with command 50"), std::string::npos) << r.detail;
+  std::string why;
+  EXPECT_FALSE(c.exec->setMode("user", &why)) << "the mode does not change under a running command";
+  // nothing moved for the refused ones
+  for (std::size_t j = 0; j < 5; ++j)
+    EXPECT_DOUBLE_EQ(c.plant.arm().q[j], before.q[j]);
+  ASSERT_TRUE(c.run(60.0));
+  EXPECT_EQ(c.reports.back().command_id, 50u);
+  EXPECT_EQ(c.reports.back().outcome, TaskReport::DONE) << c.reports.back().detail;
+  EXPECT_EQ(c.plant.objects().size(), 2u) << "nothing lost";
+  EXPECT_FALSE(c.exec->setMode("robot", &why));
+  EXPECT_TRUE(c.exec->setMode("user", &why));
+}
+
+TEST(Executor, TargetsOutOfReachAreReportedBeforeAnyMotion)
+{
+  Cell c;
+  const std::string far = c.plant.addObject("cylinder", 0.45, 0.05, 0.0);
+  const std::string near = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  c.run(1.0);
+  const ArmState before = c.plant.arm();
+  TaskReport r = c.command(TaskCommand::PUT_IN, c.modelId(far), "compartment-1-1");
+  EXPECT_EQ(r.outcome, TaskReport::UNREACHABLE_OBJECT) << r.detail;
+  r = c.command(TaskCommand::PUT_AT, c.modelId(near), "", 0.45, 0.30);
+  EXPECT_EQ(r.outcome, TaskReport::UNREACHABLE_LOCATION) << r.detail;
+  EXPECT_NEAR(r.x, 0.45, 1e-9);
+  EXPECT_NEAR(r.y, 0.30, 1e-9);
+  for (std::size_t j = 0; j < 5; ++j)
+    EXPECT_DOUBLE_EQ(c.plant.arm().q[j], before.q[j]);
+  EXPECT_EQ(c.trajectories, 0u);
+}
+
+TEST(Executor, AnObjectPutIntoThePathIsCaughtAheadAndTheArmReturnsWhatItHeldAndGoesHome)
+{
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  c.run(1.0);
+  const std::string id = c.modelId(p);
+  std::vector<std::string> stack;
+  bool touched = false;
+  // as the arm starts to carry the cylinder across, two boxes stacked under the middle of its path are
+  // taller than the carried cylinder's bottom; the camera sees them at once
+  const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1", 0, 0, 60.0, [&] {
+    touched = touched || !c.plant.stoppedBy().empty();
+    if (!stack.empty() || c.exec->held().empty() || c.toolZ() < 0.08 || c.exec->path().size() < 2)
+      return;
+    const Eigen::Vector3d a = c.plant.linkPoses(c.exec->path().front()).at("tool_link").translation();
+    const Eigen::Vector3d b = c.plant.linkPoses(c.exec->path().back()).at("tool_link").translation();
+    if ((b - a).head<2>().norm() < 0.05)
+      return;  // not the transit yet
+    ArmState mid = c.exec->path().front();
+    for (std::size_t j = 0; j < 5; ++j)
+      mid.q[j] = 0.5 * (c.exec->path().front().q[j] + c.exec->path().back().q[j]);
+    const Eigen::Vector3d m = c.plant.linkPoses(mid).at("tool_link").translation();
+    stack.push_back(c.plant.addObject("box", m.x(), m.y(), 0.0));
+    stack.push_back(c.plant.addObject("box", m.x(), m.y(), 0.0));
+    for (int k = 0; k < 3; ++k)
+      c.frame();
+  });
+  ASSERT_EQ(stack.size(), 2u) << "the script never ran";
+  EXPECT_GT(c.plant.objects().at(stack[1]).position.z(), 0.05) << "stacked";
+  EXPECT_EQ(r.outcome, TaskReport::COLLISION) << r.detail;
+  EXPECT_EQ(r.object, id);
+  const WorldObject* in_path = c.model.find(r.object_in_path);
+  ASSERT_NE(in_path, nullptr) << r.object_in_path << ": " << r.detail;
+  EXPECT_EQ(in_path->type, "box");
+  EXPECT_LT(std::hypot(in_path->x - c.plant.objects().at(stack[0]).position.x(),
+                       in_path->y - c.plant.objects().at(stack[0]).position.y()),
+            0.005)
+      << "one of the stacked boxes";
+  EXPECT_FALSE(touched) << "caught in the simulation before the arm got there";
+  EXPECT_LT(c.fromHome(), 0.01) << "the arm ends in the home pose: " << r.detail;
+  EXPECT_EQ(c.exec->held(), "");
+  EXPECT_FALSE(c.plant.objects().at(p).held);
+  EXPECT_NEAR(c.plant.objects().at(p).position.x(), 0.10, 0.004) << "put back where it was picked up";
+  EXPECT_NEAR(c.plant.objects().at(p).position.y(), 0.20, 0.004);
+  EXPECT_GT(c.exec->rechecks(), 0);
+}
+
+TEST(Executor, AContactTheWorldModelDidNotKnowIsACollisionToo)
+{
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  c.run(1.0);
+  const std::string id = c.modelId(p);
+  const auto* cpt = c.d.wc.compartment("compartment-1-1");
+  std::string intruder;
+  // the camera goes blind, and a box appears in the compartment the arm is lowering into
+  const TaskReport r = c.command(TaskCommand::PUT_IN, id, cpt->id, 0, 0, 60.0, [&] {
+    if (intruder.empty() && !c.exec->held().empty() && c.toolZ() < 0.075)
+    {
+      c.camera = false;
+      intruder = c.plant.addObject("box", cpt->x, cpt->y, 0.0);
+    }
+  });
+  ASSERT_FALSE(intruder.empty());
+  EXPECT_EQ(r.outcome, TaskReport::COLLISION) << r.detail;
+  EXPECT_NE(r.detail.find("stopped at contact"), std::string::npos) << r.detail;
+  EXPECT_EQ(c.exec->held(), "");
+  EXPECT_LT(c.fromHome(), 0.01) << r.detail;
+}
+
+TEST(Executor, AGraspOnAnObjectThatWasMovedIsAFailedGrasp)
+{
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  c.run(1.0);
+  const std::string id = c.modelId(p);
+  c.camera = false;  // the camera does not see it go
+  c.plant.moveObject(p, 0.05, 0.25, 0.0);
+  const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1");
+  EXPECT_EQ(r.outcome, TaskReport::FAILED_GRASP) << r.detail;
+  EXPECT_EQ(r.object, id);
+  EXPECT_EQ(c.exec->held(), "");
+  EXPECT_FALSE(c.plant.forceSwitch());
+  EXPECT_GT(c.toolZ(), 0.07) << "the hand rose again";
+}
+
+TEST(Executor, AGraspBlockedByNeighboursNamesOne)
+{
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  // six cylinders 2 mm from it all round leave the fingers no way down
+  std::vector<std::string> around;
+  for (int k = 0; k < 6; ++k)
+    around.push_back(
+        c.plant.addObject("cylinder", 0.10 + 0.032 * std::cos(k * M_PI / 3), 0.20 + 0.032 * std::sin(k * M_PI / 3), 0.0));
+  c.run(1.0);
+  const TaskReport r = c.command(TaskCommand::PUT_IN, c.modelId(p), "compartment-1-1");
+  EXPECT_EQ(r.outcome, TaskReport::COLLISION) << r.detail;
+  bool named = false;
+  for (const auto& a : around)
+    named = named || r.object_in_path == c.modelId(a);
+  EXPECT_TRUE(named) << r.object_in_path << ": " << r.detail;
+  EXPECT_EQ(c.trajectories, 0u) << "found before any motion";
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
