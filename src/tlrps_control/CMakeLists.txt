@@ -7,12 +7,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs sensor_msgs trajectory_msgs rosgraph_msgs workcell_msgs
-  workcell_description)
+find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs sensor_msgs trajectory_msgs rosgraph_msgs
+  visualization_msgs workcell_msgs workcell_description vision_classifier)
 find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED bullet)
 pkg_check_modules(URDFDOM REQUIRED urdfdom)
+pkg_check_modules(LCM REQUIRED lcm)
 find_package(ompl REQUIRED)
 
 catkin_package(
@@ -34,6 +35,13 @@ add_executable(arm_sim src/arm_sim_node.cpp)
 target_link_libraries(arm_sim tlrps_core ${catkin_LIBRARIES})
 add_dependencies(arm_sim ${catkin_EXPORTED_TARGETS})
 
+# tlrps_node: TLRPS itself (world model, executor, the CSR interface); reads vision on LCM or ROS.
+add_executable(tlrps_node src/tlrps_node.cpp)
+target_include_directories(tlrps_node PRIVATE ${LCM_INCLUDE_DIRS})
+target_link_libraries(tlrps_node tlrps_core ${catkin_LIBRARIES} ${LCM_LIBRARIES})
+add_dependencies(tlrps_node ${catkin_EXPORTED_TARGETS})
+target_compile_options(tlrps_node PRIVATE -Wall -Wextra)
+
 # plant_bench: the plant's step cost and real-time factor (run by scripts/bench).
 add_executable(plant_bench src/plant_bench.cpp)
 target_link_libraries(plant_bench tlrps_core)
@@ -41,7 +49,8 @@ target_link_libraries(plant_bench tlrps_core)
 add_executable(tlrps_bench src/tlrps_bench.cpp)
 target_link_libraries(tlrps_bench tlrps_core)
 
-install(TARGETS tlrps_core arm_sim plant_bench tlrps_bench
+catkin_install_python(PROGRAMS scripts/tlrps_cmd DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS tlrps_core arm_sim tlrps_node plant_bench tlrps_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

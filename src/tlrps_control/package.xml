@@ -13,6 +13,10 @@
   <depend>sensor_msgs</depend>
   <depend>trajectory_msgs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>vision_classifier</depend>
+  <depend>liblcm-dev</depend>
+  <exec_depend>rospy</exec_depend>
   <depend>workcell_msgs</depend>
   <depend>workcell_description</depend>
   <depend>eigen</depend>

@@ -7,6 +7,10 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>roslib</depend>
   <depend>workcell_msgs</depend>
   <depend>workcell_description</depend>
+  <depend>sensor_msgs</depend>
+  <test_depend>rostest</test_depend>
 </package>

@@ -66,7 +66,7 @@ Executor::Executor(const ArmModel& arm, const workcell_description::ComponentTyp
   , model_(model)
   , params_(params)
   , ik_(arm, baseOf(workcell))
-  , world_(arm, types, workcell)
+  , world_(arm, types, workcell, -params.safety_margin)
   , pick_place_(arm, ik_, types, workcell, world_, params.pick_place)
   , planner_(world_, arm, params.planner)
 {
@@ -316,11 +316,11 @@ std::string Executor::blockerOf(const Contact& c) const
 
 bool Executor::pieceFree(std::size_t k, const ArmState* from, Contact* c)
 {
-  const ArmState& a = from ? *from : pieces_[k][0];
+  ArmState a = from ? *from : pieces_[k][0];
+  a.finger = pieces_[k][0].finger;  // as planned: the joint states may lag the gripper
   ArmState b = pieces_[k][1];
   b.finger = a.finger;
-  ArmState a2 = a;
-  return world_.motionValid(a2, b, params_.check_resolution, c, nullptr, grasped_);
+  return world_.motionValid(a, b, params_.check_resolution, c, nullptr, grasped_);
 }
 
 void Executor::fail(const ArmFeedback& fb, TaskReport::Outcome outcome, const std::string& blocker,
@@ -428,7 +428,6 @@ void Executor::sendPiece(const ArmFeedback& fb, double now, std::vector<ArmComma
     before += c.kind == ArmCommand::GRIPPER ? 0 : 1;
   out->push_back(cmd);
   piece_start_ = pieces_[piece_][0];
-  piece_start_.finger = fb.state.finger;
   traj_base_ = fb.trajectories + before + 1;
   piece_sent_ = true;
   deadline_ = now + durations_[piece_] + params_.timeout_margin;
@@ -440,7 +439,10 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
 {
   Step step = steps_.front();
   steps_.pop_front();
-  const double finger = fb.state.finger;
+  // the fingers as last commanded: /joint_states may not have caught up with the gripper yet
+  const double finger = finger_ >= 0.0 ? finger_ : fb.state.finger;
+  ArmState from = fb.state;
+  from.finger = finger;
   switch (step.kind)
   {
     case Step::PLAN:
@@ -448,7 +450,7 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
       syncWorld();
       ArmState goal = step.target;
       goal.finger = finger;
-      const Plan plan = planner_.plan(fb.state, goal);
+      const Plan plan = planner_.plan(from, goal);
       if (!plan.ok)
       {
         const std::string blocker = blockerOf(plan.contact);
@@ -464,7 +466,7 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
     case Step::BACK_OUT:
     {
       syncWorld();
-      std::vector<ArmState> wp{ fb.state };
+      std::vector<ArmState> wp{ from };
       if (step.kind == Step::LINE)
       {
         const auto line = withFinger(step.line, finger);
@@ -484,7 +486,7 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
       if (moving && step.kind == Step::LINE)
       {
         Contact c;
-        if (!pieceFree(0, &fb.state, &c))
+        if (!pieceFree(0, &from, &c))
         {
           out->pop_back();  // not sent after all
           fail(fb, blockerOf(c).empty() ? TaskReport::UNREACHABLE_LOCATION : TaskReport::COLLISION, blockerOf(c),
@@ -501,6 +503,7 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
       g.kind = ArmCommand::GRIPPER;
       g.opening = step.kind == Step::OPEN ? step.width : 0.0;
       out->push_back(g);
+      finger_ = step.kind == Step::OPEN ? std::min(step.width / 2.0, arm_.finger().upper) : -1.0;
       grip_base_ = fb.gripper_commands + 1;
       waiting_gripper_ = true;
       deadline_ = now + arm_.finger().upper / params_.gripper_speed + params_.timeout_margin;
@@ -508,6 +511,7 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
     }
     case Step::GRASPED:
     {
+      finger_ = fb.force_switch ? pick_.held_width / 2.0 : arm_.finger().lower;
       if (fb.force_switch)
       {
         held_ = cmd_.object;

@@ -271,15 +271,16 @@ void Plant::step(double dt)
   }
   bool grasp_now = false;
   bool releasing_done = false;
-  double grasp_width = 0.0;
   if (!finger_stopped_)
   {
     const double lower = arm_.finger().lower, upper = arm_.finger().upper;
     if (closing_)
     {
-      if (held_.empty())
-        grasping_ = graspCandidate(linkPoses(state_), state_.finger, &grasp_width, &grasp_centre_);
-      const double target = grasping_.empty() ? lower : grasp_width / 2.0;
+      // the first object found between the closing fingers is the one they close on (its width and
+      // where its outline's middle is are kept: the fingers push it to the middle as they close)
+      if (held_.empty() && grasping_.empty())
+        grasping_ = graspCandidate(linkPoses(state_), state_.finger, &grasp_width_, &grasp_centre_);
+      const double target = grasping_.empty() ? lower : grasp_width_ / 2.0;
       next.finger = std::max(target, state_.finger - params_.finger_speed * dt);
       if (next.finger <= target + 1e-9)
       {

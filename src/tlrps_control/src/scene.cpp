@@ -286,6 +286,19 @@ void extentRange(const workcell_description::ComponentType& ty, double theta_deg
   }
 }
 
+double symmetryOf(const workcell_description::ComponentType& ty)
+{
+  return ty.shape == "box" ? 180.0 : ty.shape == "triangle" ? 120.0 : 0.0;
+}
+
+std::map<std::string, double> symmetries(const workcell_description::ComponentTypes& types)
+{
+  std::map<std::string, double> s;
+  for (const auto& kv : types)
+    s[kv.first] = symmetryOf(kv.second);
+  return s;
+}
+
 double extentAcross(const workcell_description::ComponentType& ty, double theta_deg, double direction_deg)
 {
   double lo, hi;

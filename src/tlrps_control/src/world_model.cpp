@@ -8,10 +8,14 @@ namespace tlrps_control
 {
 namespace
 {
-double angleDiff(double a, double b)
+/** @brief The smallest turn between two orientations of a shape that repeats every `period` degrees
+ *  (0: a shape that looks the same at any turn, 360: none repeats). */
+double angleDiff(double a, double b, double period)
 {
-  double d = std::fmod(std::abs(a - b), 360.0);
-  return d > 180.0 ? 360.0 - d : d;
+  if (period <= 0.0)
+    return 0.0;
+  double d = std::fmod(std::abs(a - b), period);
+  return d > period / 2.0 ? period - d : d;
 }
 }  // namespace
 
@@ -25,6 +29,12 @@ bool WorldModel::hidden(double x, double y, const std::vector<Occluder>& occ)
     if (std::hypot(x - o.x, y - o.y) <= o.radius)
       return true;
   return false;
+}
+
+double WorldModel::period(const std::string& type) const
+{
+  const auto it = params_.symmetry.find(type);
+  return it == params_.symmetry.end() ? 360.0 : it->second;
 }
 
 const WorldObject* WorldModel::find(const std::string& id) const
@@ -70,7 +80,7 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     matched_objects.insert(id);
     WorldObject& o = objects_[id];
     o.missed = 0;
-    if (std::get<0>(p) > params_.move_threshold || angleDiff(dets[i].theta, o.theta) > params_.move_threshold_deg)
+    if (std::get<0>(p) > params_.move_threshold || angleDiff(dets[i].theta, o.theta, period(o.type)) > params_.move_threshold_deg)
     {
       o.x = dets[i].x;
       o.y = dets[i].y;

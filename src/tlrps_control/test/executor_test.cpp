@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 
 #include "tlrps_control/executor.h"
 #include "fixture.h"
@@ -22,6 +23,8 @@ struct Cell
   std::unique_ptr<Executor> exec;
   double t = 0.0;
   bool camera = true;       // false: the world model gets no frames (the camera is blind)
+  double camera_noise = 0.0;  // m, standard deviation of the detections' x and y
+  std::mt19937 rng{ 5 };
   std::uint32_t trajectories = 0, gripper_commands = 0;
   std::vector<TaskReport> reports;
   std::vector<Change> changes;
@@ -72,7 +75,11 @@ struct Cell
     std::vector<Detection> dets;
     for (const auto& kv : plant.objects())
       if (!kv.second.held)
-        dets.push_back(Detection{ kv.second.type, kv.second.position.x(), kv.second.position.y(), kv.second.theta, 1.0 });
+      {
+        std::normal_distribution<double> n(0.0, camera_noise > 0.0 ? camera_noise : 1e-12);
+        dets.push_back(Detection{ kv.second.type, kv.second.position.x() + n(rng), kv.second.position.y() + n(rng),
+                                  kv.second.theta, 1.0 });
+      }
     model.update(dets, exec->occluders(plant.arm()));
   }
 
@@ -213,6 +220,28 @@ TEST(Executor, EveryShapeGoesInAndComesOutAgain)
     EXPECT_EQ(c.plant.objects().at(p).compartment, "") << k.type;
     EXPECT_NEAR(c.plant.objects().at(p).position.x(), k.to_x, 0.004) << k.type;
     EXPECT_NEAR(c.plant.objects().at(p).position.y(), k.to_y, 0.004) << k.type;
+  }
+}
+
+TEST(Executor, ComponentsInstalledAtTheStartComeOutOfEveryCompartment)
+{
+  Cell c;
+  c.camera_noise = 0.0005;  // as truth_vision's default
+  std::vector<std::pair<std::string, std::string>> installed;
+  for (const auto& cpt : c.d.wc.compartments)
+    installed.emplace_back(c.plant.addObject(cpt.accepts.front(), cpt.x, cpt.y, 0.0), cpt.id);
+  c.run(1.0);
+  int k = 0;
+  for (const auto& in : installed)
+  {
+    const double x = 0.02 + 0.06 * (k % 3), y = -0.18 - 0.06 * (k / 3);
+    ++k;
+    const std::string id = c.modelId(in.first);
+    ASSERT_FALSE(id.empty()) << in.first;
+    const TaskReport r = c.command(TaskCommand::PUT_AT, id, "", x, y);
+    EXPECT_EQ(r.outcome, TaskReport::DONE) << in.second << ": " << r.detail;
+    EXPECT_EQ(c.plant.objects().at(in.first).compartment, "") << in.second;
+    c.run(0.5);
   }
 }
 

@@ -65,6 +65,26 @@ TEST(WorldModel, TwoObjectsOfATypeKeepTheirIds)
   EXPECT_EQ(c[0].object, "cylinder-2");   // the one at 0.14 moved to 0.148; cylinder-1 stayed
 }
 
+TEST(WorldModel, ATurnBySymmetryIsNoMove)
+{
+  WorldModelParams p;
+  p.symmetry = { { "box", 180.0 }, { "triangle", 120.0 }, { "cylinder", 0.0 } };
+  WorldModel m(p);
+  for (int k = 0; k < 3; ++k)
+    m.update({ Detection{ "box", 0.1, 0.2, 0.2 }, Detection{ "triangle", 0.1, -0.2, 1.0 }, Detection{ "cylinder", 0.2, 0.2, 0.0 } }, {});
+  ASSERT_EQ(m.objects().size(), 3u);
+  // noise around 0 degrees wraps to nearly 180 (box) and 120 (triangle); a cylinder's angle means nothing
+  EXPECT_TRUE(m.update({ Detection{ "box", 0.1, 0.2, 179.7 }, Detection{ "triangle", 0.1, -0.2, 119.5 },
+                         Detection{ "cylinder", 0.2, 0.2, 77.0 } },
+                       {})
+                  .empty());
+  // a real turn still is a move
+  const auto c = m.update({ Detection{ "box", 0.1, 0.2, 90.0 }, Detection{ "triangle", 0.1, -0.2, 60.0 },
+                            Detection{ "cylinder", 0.2, 0.2, 0.0 } },
+                          {});
+  EXPECT_EQ(c.size(), 2u);
+}
+
 TEST(WorldModel, UnseenObjectsAreDeletedButNotWhenHiddenUnderTheArmOrHeld)
 {
   WorldModel wm;

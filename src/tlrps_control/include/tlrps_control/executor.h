@@ -42,6 +42,8 @@ struct ExecutorParams
   double timeout_margin = 3.0;    // s beyond a piece's (or the gripper's) expected duration
   double gripper_speed = 0.02;    // m/s of each finger, for the gripper's timeout
   double check_resolution = 0.01; // rad between the states checked along a piece
+  double safety_margin = 0.001;   // m: TLRPS keeps the arm this far from everything it has not to touch
+                                  // (the world model is a few tenths of a millimetre off the world)
   std::string mode = "csr";       // who is in control at start: csr | user
 };
 
@@ -209,7 +211,7 @@ private:
   std::string held_;
   Eigen::Isometry3d in_hand_ = Eigen::Isometry3d::Identity();
   double held_width_ = 0.0;
-  bool force_switch_ = false;
+  double finger_ = -1.0;  // the fingers' position as last commanded; < 0: take the arm's word for it
 };
 
 }  // namespace tlrps_control

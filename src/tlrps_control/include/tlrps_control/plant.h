@@ -161,7 +161,8 @@ private:
   std::string held_;
   Eigen::Isometry3d held_in_hand_ = Eigen::Isometry3d::Identity();
   std::string grasping_;  // candidate object while the fingers close on it
-  double grasp_centre_ = 0.0;  // where its outline's middle is from its centre, across the fingers
+  double grasp_centre_ = 0.0;
+  double grasp_width_ = 0.0;   // its width across the fingers  // where its outline's middle is from its centre, across the fingers
   Contact stopped_by_;
   double time_ = 0.0;
   // finger pad geometry in the hand frame, from the URDF

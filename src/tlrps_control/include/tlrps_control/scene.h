@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +35,12 @@ double extentAcross(const workcell_description::ComponentType& type, double thet
  *  not symmetric: its centroid is nearer a side than the opposite vertex). */
 void extentRange(const workcell_description::ComponentType& type, double theta_deg, double direction_deg, double* lo,
                  double* hi);
+
+/** @brief Degrees after which the type's outline seen from above repeats: box 180, triangle 120, cylinder 0 (any). */
+double symmetryOf(const workcell_description::ComponentType& type);
+
+/** @brief The symmetry of every type, for WorldModelParams::symmetry. */
+std::map<std::string, double> symmetries(const workcell_description::ComponentTypes& types);
 
 class Scene
 {

@@ -65,6 +65,9 @@ struct WorldModelParams
   int add_frames = 3;            // consecutive frames before a new object is added
   int delete_frames = 5;         // consecutive frames unseen before an object is deleted
   double min_confidence = 0.5;   // detections below are ignored ("unknown" always is)
+  // per type: degrees after which its outline repeats (box 180, triangle 120, cylinder 0 = any);
+  // a type not listed repeats only after a full turn
+  std::map<std::string, double> symmetry;
 };
 
 /** @brief A disc on the table where the camera cannot see (the arm from above), table frame. */
@@ -115,6 +118,7 @@ private:
     double x, y, theta;
     int frames;
   };
+  double period(const std::string& type) const;
   static bool hidden(double x, double y, const std::vector<Occluder>& occ);
 
   WorldModelParams params_;

@@ -1,0 +1,15 @@
+<launch>
+  <!-- TLRPS, headless: the world model, the executor and the CSR interface.
+       vision: lcm (LCM channel VISION_WORKSPACE, the default) or ros (/vision/workspace).
+       control: who may command at start, csr or user. -->
+  <arg name="vision" default="lcm"/>
+  <arg name="control" default="csr"/>
+  <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
+  <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
+  <node pkg="tlrps_control" type="tlrps_node" name="tlrps" output="screen" required="true">
+    <param name="vision" value="$(arg vision)"/>
+    <param name="control" value="$(arg control)"/>
+    <param name="workcell_file" value="$(arg workcell)"/>
+    <param name="component_types_file" value="$(arg component_types)"/>
+  </node>
+</launch>
