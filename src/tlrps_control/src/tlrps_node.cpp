@@ -138,6 +138,8 @@ public:
     if (p.marker_rate > 0.0)
       marker_timer_ = nh.createTimer(ros::Duration(1.0 / p.marker_rate), &TlrpsNode::onMarkers, this);
     names_ = arm_.jointNames();
+    // the safe pose as resolved by IK, for tools and tests (the five axes, base to wrist roll)
+    ros::NodeHandle("~").setParam("home_joints", exec_.home().q);
   }
 
   ~TlrpsNode()

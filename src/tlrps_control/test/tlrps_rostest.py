@@ -1,0 +1,263 @@
+#!/usr/bin/python3
+"""The real tlrps_node against the real arm_sim, its world model fed over LCM by truth_vision: each verb
+end to end, bad commands refused with nothing moved, unreachable targets, a grasp of a moved object, an
+object put into the path during a move, control modes and the full update for a new subscriber."""
+import math
+import subprocess
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from sensor_msgs.msg import JointState
+from visualization_msgs.msg import MarkerArray
+from workcell_msgs.msg import ArmStatus, SimState, TaskCommand, TaskReport, WorldUpdate
+from workcell_msgs.srv import MoveObject, SetControl, SpawnObject
+
+AXES = ['base_joint', 'shoulder_joint', 'elbow_joint', 'wrist_pitch_joint', 'wrist_roll_joint']
+
+
+class Latest(object):
+    def __init__(self, topic, cls):
+        self.msg = None
+        self.sub = rospy.Subscriber(topic, cls, self.put)
+
+    def put(self, msg):
+        self.msg = msg
+
+    def wait(self, predicate, timeout=30.0, what=''):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            if self.msg is not None and predicate(self.msg):
+                return self.msg
+            time.sleep(0.02)
+        raise AssertionError('timed out waiting for %s' % what)
+
+
+class TestTlrps(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('tlrps_rostest')
+        cls.lock = threading.Lock()
+        cls.reports = {}
+        cls.updates = []
+        cls.model = {}      # TLRPS's objects as its updates tell them: id -> (type, x, y)
+        rospy.Subscriber('/tlrps/report', TaskReport, cls.on_report)
+        rospy.Subscriber('/tlrps/update', WorldUpdate, cls.on_update)
+        cls.cmd = rospy.Publisher('/tlrps/command', TaskCommand, queue_size=10)
+        cls.objects = Latest('/sim/objects', SimState)
+        cls.joints = Latest('/joint_states', JointState)
+        cls.status = Latest('/arm/status', ArmStatus)
+        cls.markers = Latest('/tlrps/markers', MarkerArray)
+        for name in ('/sim/spawn', '/sim/move', '/tlrps/set_control'):
+            rospy.wait_for_service(name, timeout=60.0)
+        cls.spawn = rospy.ServiceProxy('/sim/spawn', SpawnObject)
+        cls.move = rospy.ServiceProxy('/sim/move', MoveObject)
+        cls.control = rospy.ServiceProxy('/tlrps/set_control', SetControl)
+        deadline = time.time() + 60
+        while cls.cmd.get_num_connections() == 0 and time.time() < deadline:
+            time.sleep(0.05)
+        cls.next_id = 100
+        cls.wait_for(lambda: len(cls.model) >= 10, 'the initial objects in the world model')
+
+    @classmethod
+    def on_report(cls, r):
+        with cls.lock:
+            cls.reports.setdefault(r.command_id, []).append(r)
+
+    @classmethod
+    def on_update(cls, u):
+        with cls.lock:
+            cls.updates.append(u)
+            for c in u.changes:
+                if c.kind == 0 and c.type != 'workcell':
+                    cls.model[c.object] = (c.type, c.x, c.y)
+                elif c.kind == 1 and c.object in cls.model:
+                    cls.model[c.object] = (cls.model[c.object][0], c.x, c.y)
+                elif c.kind == 2:
+                    cls.model.pop(c.object, None)
+
+    @classmethod
+    def wait_for(cls, predicate, what, timeout=60.0):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            with cls.lock:
+                if predicate():
+                    return
+            time.sleep(0.05)
+        raise AssertionError('timed out waiting for ' + what)
+
+    def send(self, verb, obj='', compartment='', x=0.0, y=0.0, source='user', wait=True, timeout=150.0,
+             during=None):
+        TestTlrps.next_id += 1
+        m = TaskCommand(id=TestTlrps.next_id, source=source, verb=verb, object=obj, compartment=compartment, x=x, y=y)
+        m.header.stamp = rospy.Time.now()
+        self.cmd.publish(m)
+        if not wait:
+            return m.id
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            if during is not None:
+                during()
+            with self.lock:
+                if m.id in self.reports:
+                    break
+            time.sleep(0.01)
+        with self.lock:
+            got = self.reports.get(m.id, [])
+        self.assertEqual(len(got), 1, 'exactly one report for command %d' % m.id)
+        return got[0]
+
+    def truth(self):
+        return dict((o.id, o) for o in self.objects.wait(lambda m: len(m.objects) > 0, what='/sim/objects').objects)
+
+    def model_id_at(self, x, y, kind):
+        """TLRPS's id of the object it sees near (x y)."""
+        self.wait_for(lambda: any(t == kind and math.hypot(ox - x, oy - y) < 0.01 for t, ox, oy in self.model.values()),
+                      '%s at (%.3f, %.3f) in the world model' % (kind, x, y))
+        with self.lock:
+            return min((math.hypot(ox - x, oy - y), i) for i, (t, ox, oy) in self.model.items() if t == kind)[1]
+
+    def at_home(self):
+        home = rospy.get_param('/tlrps/home_joints')
+        js = self.joints.wait(lambda m: True, what='joint states')
+        q = [js.position[js.name.index(a)] for a in AXES]
+        return max(abs(a - b) for a, b in zip(q, home)) < 0.01
+
+    def test_1_put_at_then_put_in(self):
+        r = self.send(TaskCommand.PUT_AT, 'box-2', x=0.10, y=-0.22)
+        self.assertEqual(r.outcome, TaskReport.DONE, r.detail)
+        self.objects.wait(lambda m: any(o.id == 'box-2' and not o.compartment and math.hypot(o.x - 0.10, o.y + 0.22) < 0.005
+                                        for o in m.objects), what='box-2 on the table at (0.10, -0.22)')
+        r = self.send(TaskCommand.PUT_IN, 'box-2', compartment='compartment-1-3')
+        self.assertEqual(r.outcome, TaskReport.DONE, r.detail)
+        self.objects.wait(lambda m: any(o.id == 'box-2' and o.compartment == 'compartment-1-3' for o in m.objects),
+                          what='box-2 installed again')
+
+    def test_2_bad_commands_are_rejected_and_nothing_moves(self):
+        before = sorted((o.id, round(o.x, 4), round(o.y, 4), o.compartment) for o in self.truth().values())
+        js = self.joints.wait(lambda m: True, what='joints').position
+        cases = [
+            (dict(verb=TaskCommand.PUT_IN, obj='cylinder-99', compartment='compartment-2-2'), 'unknown object'),
+            (dict(verb=TaskCommand.PUT_IN, obj='cylinder-3', compartment='compartment-7-1'), 'unknown compartment'),
+            (dict(verb=TaskCommand.PUT_IN, obj='cylinder-3', compartment='compartment-1-1'), 'occupied'),
+            (dict(verb=TaskCommand.PUT_IN, obj='cylinder-3', compartment='compartment-1-3'), 'does not accept'),
+            (dict(verb=TaskCommand.PUT_AT, obj='cylinder-3', x=float('nan'), y=0.1), 'not finite'),
+            (dict(verb=TaskCommand.PUT_AT, obj='cylinder-3', x=2.0, y=0.1), 'off the table'),
+            (dict(verb=TaskCommand.PUT_DOWN, x=0.1, y=0.2), 'nothing held'),
+            (dict(verb=9, obj='cylinder-3'), 'unknown verb'),
+            (dict(verb=TaskCommand.PUT_AT, obj='cylinder-3', x=0.1, y=-0.2, source='csr'), 'under user control'),
+        ]
+        for kw, says in cases:
+            r = self.send(**kw)
+            self.assertEqual(r.outcome, TaskReport.REJECTED, says)
+            self.assertIn(says, r.detail)
+        # busy: the second of two commands sent at once
+        first = self.send(TaskCommand.PUT_AT, 'triangle-3', x=0.05, y=-0.25, wait=False)
+        second = self.send(TaskCommand.PUT_AT, 'cylinder-3', x=0.0, y=-0.25)
+        self.assertEqual(second.outcome, TaskReport.REJECTED)
+        self.assertIn('busy with command %d' % first, second.detail)
+        after = sorted((o.id, round(o.x, 4), round(o.y, 4), o.compartment) for o in self.truth().values()
+                       if o.id != 'triangle-3')
+        self.assertEqual([b for b in before if b[0] != 'triangle-3'], after, 'nothing else moved')
+        self.wait_for(lambda: first in self.reports, 'the first command\'s report', timeout=150)
+        self.assertEqual(self.reports[first][0].outcome, TaskReport.DONE, self.reports[first][0].detail)
+
+    def test_3_unreachable_targets_are_reported_before_any_motion(self):
+        res = self.spawn(type='cylinder', x=0.45, y=0.05, theta=0.0)
+        self.assertTrue(res.ok, res.detail)
+        far = self.model_id_at(0.45, 0.05, 'cylinder')
+        moves = self.status.wait(lambda m: True, what='arm status').trajectories
+        r = self.send(TaskCommand.PUT_IN, far, compartment='compartment-2-2')
+        self.assertEqual(r.outcome, TaskReport.UNREACHABLE_OBJECT, r.detail)
+        r = self.send(TaskCommand.PUT_AT, 'cylinder-3', x=0.45, y=0.30)
+        self.assertEqual(r.outcome, TaskReport.UNREACHABLE_LOCATION, r.detail)
+        self.assertAlmostEqual(r.x, 0.45)
+        self.assertAlmostEqual(r.y, 0.30)
+        time.sleep(0.5)
+        self.assertEqual(self.status.msg.trajectories, moves, 'no motion')
+
+    def test_4_a_grasp_of_an_object_that_was_moved_fails(self):
+        obj = self.truth()['cylinder-3']
+        grips = self.status.wait(lambda m: True, what='arm status').gripper_commands
+        moved = []
+
+        def during():
+            # the hand opened above the cylinder and goes down: the cylinder is taken away
+            if not moved and self.status.msg.gripper_commands > grips:
+                res = self.move(id='cylinder-3', x=0.02, y=0.26, theta=0.0)
+                moved.append(res.ok)
+        r = self.send(TaskCommand.PUT_IN, 'cylinder-3', compartment='compartment-2-2', during=during)
+        self.assertEqual(moved, [True])
+        self.assertEqual(r.outcome, TaskReport.FAILED_GRASP, r.detail)
+        self.assertFalse(self.truth()['cylinder-3'].held)
+        self.assertFalse(self.status.msg.force_switch)
+        del obj
+
+    def test_5_an_object_put_into_the_path_is_a_collision_and_the_arm_goes_home(self):
+        truth = self.truth()
+        src = truth['box-4']
+        stack = []
+        where = []
+
+        def during():
+            # once the box is in the hand and its way across is planned (TLRPS shows it in rviz), two boxes
+            # stacked under that way, taller than the carried box's bottom
+            if stack or not any(o.id == 'box-4' and o.held for o in self.objects.msg.objects):
+                return
+            path = [m for m in (self.markers.msg.markers if self.markers.msg else []) if m.ns == 'planned_path']
+            if not path or len(path[0].points) < 10:
+                return
+            pts = path[0].points
+            if math.hypot(pts[-1].x - pts[0].x, pts[-1].y - pts[0].y) < 0.05:
+                return  # the lift, not the way across
+            p = pts[int(len(pts) * 0.6)]
+            where.append((p.x, p.y))
+            for _ in range(2):
+                stack.append(self.spawn(type='box', x=p.x, y=p.y, theta=0.0))
+        r = self.send(TaskCommand.PUT_IN, 'box-4', compartment='compartment-2-2', during=during)
+        self.assertEqual(len(stack), 2)
+        self.assertTrue(all(s.ok for s in stack), [s.detail for s in stack])
+        self.assertEqual(r.outcome, TaskReport.COLLISION, r.detail)
+        self.assertEqual(r.object, 'box-4')
+        with self.lock:
+            in_path = self.model.get(r.object_in_path)
+        self.assertIsNotNone(in_path, 'object_in_path %r is one TLRPS knows' % r.object_in_path)
+        self.assertLess(math.hypot(in_path[1] - where[0][0], in_path[2] - where[0][1]), 0.01, 'one of the stacked boxes')
+        self.assertTrue(self.at_home(), 'the arm ends in the safe pose: ' + r.detail)
+        box = self.truth()['box-4']
+        self.assertFalse(box.held)
+        self.assertLess(math.hypot(box.x - src.x, box.y - src.y), 0.005, 'put back where it was picked up')
+
+    def test_6_control_modes(self):
+        res = self.control('csr')
+        self.assertTrue(res.ok, res.detail)
+        r = self.send(TaskCommand.PUT_AT, 'triangle-3', x=0.1, y=-0.2, source='user')
+        self.assertEqual(r.outcome, TaskReport.REJECTED)
+        self.assertIn('under csr control', r.detail)
+        self.assertFalse(self.control('robot').ok)
+        r = self.send(TaskCommand.PUT_AT, 'triangle-3', x=0.12, y=-0.26, source='csr')
+        self.assertEqual(r.outcome, TaskReport.DONE, r.detail)
+        self.assertTrue(self.control('user').ok)
+
+    def test_7_a_new_subscriber_gets_a_full_update(self):
+        # a node of its own: a second subscription in this process would share the first's connection
+        probe = ('import rospy, sys\n'
+                 'from workcell_msgs.msg import WorldUpdate\n'
+                 'rospy.init_node("update_probe", anonymous=True)\n'
+                 'm = rospy.wait_for_message("/tlrps/update", WorldUpdate, timeout=30)\n'
+                 'print(int(m.full), " ".join(c.object for c in m.changes))\n')
+        out = subprocess.run(['/usr/bin/python3', '-c', probe], capture_output=True, text=True, timeout=60).stdout
+        full, _, names = out.strip().partition(' ')
+        self.assertEqual(full, '1', 'the first update a new subscriber gets is full: %r' % out)
+        self.assertIn('workcell', names.split())
+        self.assertIn('cylinder-1', names.split())
+        with self.lock:
+            seqs = [u.header.seq for u in self.updates]
+        self.assertEqual(seqs, list(range(seqs[0], seqs[0] + len(seqs))), 'seq increases by one per update')
+
+
+if __name__ == '__main__':
+    rostest.rosrun('tlrps_control', 'tlrps_against_arm_sim', TestTlrps)
