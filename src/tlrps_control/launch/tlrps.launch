@@ -5,11 +5,13 @@
   <arg name="vision" default="lcm"/>
   <arg name="control" default="csr"/>
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
+  <arg name="lcm_url" default=""/>   <!-- "" = LCM's default, udpm://239.255.76.67:7667?ttl=0 -->
   <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
   <node pkg="tlrps_control" type="tlrps_node" name="tlrps" output="screen" required="true">
     <param name="vision" value="$(arg vision)"/>
     <param name="control" value="$(arg control)"/>
     <param name="workcell_file" value="$(arg workcell)"/>
     <param name="component_types_file" value="$(arg component_types)"/>
+    <param name="lcm_url" value="$(arg lcm_url)"/>
   </node>
 </launch>

@@ -287,6 +287,35 @@ void Executor::queuePick()
   steps_.push_back(Step{ Step::LINE, {}, up, 0.0 });
 }
 
+void Executor::queueRelease()
+{
+  std::deque<Step> next;
+  next.push_back(Step{ Step::PLAN, place_.above, {}, 0.0 });
+  next.push_back(Step{ Step::LINE, {}, place_.down, 0.0 });
+  next.push_back(Step{ Step::RELEASED, {}, {}, 0.0 });
+  next.push_back(Step{ Step::OPEN, {}, {}, place_.width });
+  std::vector<ArmState> up(place_.down.rbegin(), place_.down.rend());
+  next.push_back(Step{ Step::LINE, {}, up, 0.0 });
+  steps_.insert(steps_.begin(), next.begin(), next.end());
+}
+
+std::vector<std::pair<double, double>> Executor::spotsNear(double x, double y) const
+{
+  std::vector<std::pair<double, std::pair<double, double>>> s;
+  const double margin = types_.count(type_) ? types_.at(type_).footprint() / 2.0 + 0.01 : 0.03;
+  for (double r : { 0.05, 0.08, 0.11 })
+    for (int k = 0; k < 12; ++k)
+    {
+      const double px = x + r * std::cos(k * M_PI / 6.0), py = y + r * std::sin(k * M_PI / 6.0);
+      if (workcell_.onTable(px, py) && !workcell_.inBin(px, py, margin) && workcell_.inReach(px, py))
+        s.push_back({ r, { px, py } });
+    }
+  std::vector<std::pair<double, double>> out;
+  for (const auto& e : s)
+    out.push_back(e.second);
+  return out;
+}
+
 void Executor::queuePlace()
 {
   steps_.push_back(Step{ Step::PLACE, {}, {}, 0.0 });
@@ -356,19 +385,8 @@ void Executor::startRecovery(const TaskReport& report, bool back_out)
   grasped_.clear();
   if (back_out && had_motion)
     steps_.push_back(Step{ Step::BACK_OUT, back_to, {}, 0.0 });
-  if (!held_.empty() && pick_.ok)
-  {
-    // return the object to where it was picked up: a place known to hold it
-    steps_.push_back(Step{ Step::PLAN, pick_.above, {}, 0.0 });
-    steps_.push_back(Step{ Step::LINE, {}, pick_.down, 0.0 });
-    // released as the fingers start to open, as the plant (and a camera) sees it
-    Step back{ Step::RELEASED, {}, {}, 0.0 };
-    back.width = -1.0;  // marks the return to the pick pose
-    steps_.push_back(back);
-    steps_.push_back(Step{ Step::OPEN, {}, {}, pick_.width });
-    std::vector<ArmState> up(pick_.down.rbegin(), pick_.down.rend());
-    steps_.push_back(Step{ Step::LINE, {}, up, 0.0 });
-  }
+  if (!held_.empty())
+    steps_.push_back(Step{ Step::RETURN, {}, {}, 0.0 });
   steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
 }
 
@@ -451,6 +469,15 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
       ArmState goal = step.target;
       goal.finger = finger;
       const Plan plan = planner_.plan(from, goal);
+      if (!plan.ok && !escaped_ && plan.why.rfind("the start is in contact", 0) == 0)
+      {
+        // the arm starts touching something (an object put against the hand): rise out of it, then plan
+        escaped_ = true;
+        steps_.push_front(step);
+        steps_.push_front(Step{ Step::ESCAPE, {}, {}, 0.0 });
+        return false;
+      }
+      escaped_ = false;
       if (!plan.ok)
       {
         const std::string blocker = blockerOf(plan.contact);
@@ -538,10 +565,8 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
     }
     case Step::RELEASED:
     {
-      const Eigen::Isometry3d& where = step.width < 0.0 ? pick_.object : place_.object;
+      const Eigen::Isometry3d& where = place_.object;
       changes->push_back(model_.placed(held_, where.translation().x(), where.translation().y(), yawOf(where)));
-      if (step.width < 0.0)
-        pending_.detail += "; " + held_ + " was put back at " + at(where.translation().x(), where.translation().y());
       world_.attach("");
       held_.clear();
       syncWorld();
@@ -557,15 +582,63 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
         fail(fb, place_.failure, place_.blocker, cmd_.object + ": " + place_.why, out, false);
         return false;
       }
-      std::deque<Step> next;
-      next.push_back(Step{ Step::PLAN, place_.above, {}, 0.0 });
-      next.push_back(Step{ Step::LINE, {}, place_.down, 0.0 });
-      next.push_back(Step{ Step::RELEASED, {}, {}, 0.0 });
-      next.push_back(Step{ Step::OPEN, {}, {}, place_.width });
-      std::vector<ArmState> up(place_.down.rbegin(), place_.down.rend());
-      next.push_back(Step{ Step::LINE, {}, up, 0.0 });
-      steps_.insert(steps_.begin(), next.begin(), next.end());
+      queueRelease();
       return false;
+    }
+    case Step::RETURN:
+    {
+      // where it came from first (a place known to hold it), else the nearest free spot on the table
+      syncWorld();
+      const double prefer = place_.ok ? place_.opening_deg : pick_.opening_deg;
+      std::vector<std::pair<double, double>> spots;
+      std::string cpt;
+      if (pick_.ok)
+      {
+        const double px = pick_.object.translation().x(), py = pick_.object.translation().y();
+        const auto* c = workcell_.compartmentAt(px, py);
+        cpt = c ? c->id : "";
+        place_ = pick_place_.place(held_, type_, in_hand_, held_width_, c ? c->x : px, c ? c->y : py, cpt, prefer);
+        if (place_.ok)
+        {
+          pending_.detail += "; " + held_ + " was put back " + (cpt.empty() ? "at " + at(px, py) : "in " + cpt);
+          queueRelease();
+          return false;
+        }
+        spots = spotsNear(px, py);
+      }
+      const Eigen::Vector3d tool = ik_.tool(fb.state).translation();
+      const auto here = spotsNear(tool.x(), tool.y());
+      spots.insert(spots.end(), here.begin(), here.end());
+      for (const auto& sp : spots)
+      {
+        place_ = pick_place_.place(held_, type_, in_hand_, held_width_, sp.first, sp.second, "", prefer);
+        if (place_.ok)
+        {
+          pending_.detail += "; " + held_ + " was put down at " + at(sp.first, sp.second);
+          queueRelease();
+          return false;
+        }
+      }
+      pending_.detail += "; no free place to put " + held_ + " down was found";
+      return false;
+    }
+    case Step::ESCAPE:
+    {
+      // straight up from where the hand is, unchecked: it leaves what it touches below it
+      const Eigen::Isometry3d tool = ik_.tool(from);
+      const double roll = std::atan2(tool.linear()(1, 1), tool.linear()(0, 1)) / DEG;
+      const auto up = pick_place_.line(tool.translation().x(), tool.translation().y(), tool.translation().z(),
+                                       std::max(tool.translation().z(), params_.pick_place.approach_height), roll,
+                                       finger);
+      if (up.empty())
+      {
+        fail(fb, TaskReport::COLLISION, "", cmd_.object + ": the arm is in contact and cannot rise out of it", out,
+             false);
+        return false;
+      }
+      std::vector<ArmState> wp{ from };
+      wp.insert(wp.end(), up.begin(), up.end());
+      return startMotion(fb, wp, planner_.timeParameterise(wp), now, out);
     }
   }
   return false;

@@ -385,6 +385,36 @@ TEST(Executor, AnObjectPutIntoThePathIsCaughtAheadAndTheArmReturnsWhatItHeldAndG
   EXPECT_GT(c.exec->rechecks(), 0);
 }
 
+TEST(Executor, WhenItsPlaceIsTakenTheHeldObjectIsPutDownNearby)
+{
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  c.run(1.0);
+  const auto* cpt = c.d.wc.compartment("compartment-1-1");
+  std::vector<std::string> intruders;
+  // once the cylinder is lifted, boxes take both the compartment it goes to and the spot it came from
+  const TaskReport r = c.command(TaskCommand::PUT_IN, c.modelId(p), cpt->id, 0, 0, 90.0, [&] {
+    if (intruders.empty() && !c.exec->held().empty() && c.toolZ() > 0.08)
+    {
+      intruders.push_back(c.plant.addObject("box", cpt->x, cpt->y, 0.0));
+      intruders.push_back(c.plant.addObject("box", 0.10, 0.20, 0.0));
+      for (int k = 0; k < 3; ++k)
+        c.frame();
+    }
+  });
+  ASSERT_EQ(intruders.size(), 2u);
+  EXPECT_EQ(r.outcome, TaskReport::COLLISION) << r.detail;
+  EXPECT_EQ(r.object_in_path, c.modelId(intruders[0])) << r.detail;
+  EXPECT_NE(r.detail.find("put down at"), std::string::npos) << r.detail;
+  EXPECT_EQ(c.exec->held(), "");
+  const PlantObject& o = c.plant.objects().at(p);
+  EXPECT_FALSE(o.held);
+  EXPECT_LT(o.position.z(), 0.025) << "on the table";
+  EXPECT_GT(std::hypot(o.position.x() - 0.10, o.position.y() - 0.20), 0.04);
+  EXPECT_LT(c.fromHome(), 0.01) << r.detail;
+  EXPECT_EQ(c.plant.objects().size(), 3u) << "nothing lost";
+}
+
 TEST(Executor, AContactTheWorldModelDidNotKnowIsACollisionToo)
 {
   Cell c;

@@ -141,6 +141,8 @@ private:
       GRASPED,   // the object is in the hand (if the force switch says so)
       RELEASED,  // the held object was put down
       PLACE,     // choose the release again with what the hand really holds, then carry it there
+      RETURN,    // recovery: put the held object back where it was picked up, else on the table nearby
+      ESCAPE,    // straight up to the approach height, out of a contact the arm started in
     };
     Kind kind;
     ArmState target;
@@ -164,6 +166,10 @@ private:
   void fail(const ArmFeedback& fb, TaskReport::Outcome outcome, const std::string& blocker, const std::string& detail,
             std::vector<ArmCommand>* out, bool stop);
   std::vector<ArmState> withFinger(std::vector<ArmState> path, double finger) const;
+  /** @brief Queue the motions that release the object at `place_`, and the retreat. */
+  void queueRelease();
+  /** @brief Table spots near (x y) where a held object could be put down, nearest first. */
+  std::vector<std::pair<double, double>> spotsNear(double x, double y) const;
 
   ArmModel arm_;
   workcell_description::ComponentTypes types_;
@@ -188,6 +194,7 @@ private:
   bool recovering_ = false;
   TaskReport pending_;         // the outcome to report once the recovery is over
   bool have_pending_ = false;
+  bool escaped_ = false;       // an escape was tried for the motion at hand
 
   // the motion under way, piece by piece
   std::vector<ArmState> path_;
