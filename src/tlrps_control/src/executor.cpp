@@ -267,6 +267,8 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
   if (!carry)
     queuePick();
   queuePlace();
+  if (params_.home_after)
+    steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
   busy_ = true;
   recovering_ = false;
   have_pending_ = false;
@@ -360,10 +362,20 @@ void Executor::fail(const ArmFeedback& fb, TaskReport::Outcome outcome, const st
     out->push_back(ArmCommand{ ArmCommand::STOP, {}, 0.0 });
   if (recovering_)
   {
-    pending_.detail += "; the recovery stopped: " + detail;
     steps_.clear();
     step_active_ = false;
     pieces_.clear();
+    if (!held_.empty() && return_tries_ < 3)
+    {
+      // the world moved again while the arm carried the object back: choose again from where it is
+      ++return_tries_;
+      release_note_.clear();
+      steps_.push_back(Step{ Step::ESCAPE, {}, {}, 0.0 });
+      steps_.push_back(Step{ Step::RETURN, {}, {}, 0.0 });
+      steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
+      return;
+    }
+    pending_.detail += "; the recovery stopped: " + detail;
     return;
   }
   TaskReport r = result(outcome, detail);
@@ -376,6 +388,7 @@ void Executor::startRecovery(const TaskReport& report, bool back_out)
   const ArmState back_to = piece_start_;
   const bool had_motion = !pieces_.empty();
   recovering_ = true;
+  return_tries_ = 0;
   pending_ = report;
   have_pending_ = true;
   steps_.clear();
@@ -383,8 +396,10 @@ void Executor::startRecovery(const TaskReport& report, bool back_out)
   pieces_.clear();
   waiting_gripper_ = false;
   grasped_.clear();
+  release_note_.clear();
   if (back_out && had_motion)
     steps_.push_back(Step{ Step::BACK_OUT, back_to, {}, 0.0 });
+  steps_.push_back(Step{ Step::ESCAPE, {}, {}, 0.0 });  // up, out of whatever the hand is near
   if (!held_.empty())
     steps_.push_back(Step{ Step::RETURN, {}, {}, 0.0 });
   steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
@@ -555,18 +570,23 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
       recovering_ = true;
       pending_ = result(TaskReport::FAILED_GRASP, cmd_.object + ": the force switch did not close at " +
                                                       at(pick_.object.translation().x(), pick_.object.translation().y()) +
-                                                      "; the hand opened and rose again");
+                                                      "; the hand opened and went home");
       have_pending_ = true;
       steps_.clear();
       steps_.push_back(Step{ Step::OPEN, {}, {}, pick_.width });
       std::vector<ArmState> up(pick_.down.rbegin(), pick_.down.rend());
       steps_.push_back(Step{ Step::LINE, {}, up, 0.0 });
+      // out of the camera's view, so that it can see where the object went
+      steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
       return false;
     }
     case Step::RELEASED:
     {
       const Eigen::Isometry3d& where = place_.object;
       changes->push_back(model_.placed(held_, where.translation().x(), where.translation().y(), yawOf(where)));
+      if (!release_note_.empty())
+        pending_.detail += "; " + release_note_;
+      release_note_.clear();
       world_.attach("");
       held_.clear();
       syncWorld();
@@ -600,7 +620,7 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
         place_ = pick_place_.place(held_, type_, in_hand_, held_width_, c ? c->x : px, c ? c->y : py, cpt, prefer);
         if (place_.ok)
         {
-          pending_.detail += "; " + held_ + " was put back " + (cpt.empty() ? "at " + at(px, py) : "in " + cpt);
+          release_note_ = held_ + " was put back " + (cpt.empty() ? "at " + at(px, py) : "in " + cpt);
           queueRelease();
           return false;
         }
@@ -614,12 +634,13 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
         place_ = pick_place_.place(held_, type_, in_hand_, held_width_, sp.first, sp.second, "", prefer);
         if (place_.ok)
         {
-          pending_.detail += "; " + held_ + " was put down at " + at(sp.first, sp.second);
+          release_note_ = held_ + " was put down at " + at(sp.first, sp.second);
           queueRelease();
           return false;
         }
       }
-      pending_.detail += "; no free place to put " + held_ + " down was found";
+      if (return_tries_ >= 3)
+        pending_.detail += "; no free place to put " + held_ + " down was found";
       return false;
     }
     case Step::ESCAPE:

@@ -95,6 +95,7 @@ std::string Plant::addObject(const std::string& type, double x, double y, double
                      ") is not finite");
   if (!workcell_.onTable(x, y))
     throw PlantError("(" + std::to_string(x) + ", " + std::to_string(y) + ") is off the table");
+  keepClearOfHand(type, x, y);
   const std::string id = type + "-" + std::to_string(++counters_[type]);
   PlantObject o;
   o.id = id;
@@ -103,9 +104,25 @@ std::string Plant::addObject(const std::string& type, double x, double y, double
   o.theta = theta;
   scene_.setObject(id, type, objectPose(o));
   placeAtRest(o);
+  Contact c;
+  if (inCollision(state_, &c) && c.object == id)
+  {
+    scene_.removeObject(id);
+    throw PlantError("an object at (" + std::to_string(x) + ", " + std::to_string(y) + ") would be inside the arm's " +
+                     c.link);
+  }
   updateInstallation(o);
   objects_[id] = o;
   return id;
+}
+
+void Plant::keepClearOfHand(const std::string& type, double x, double y) const
+{
+  const Eigen::Vector3d tool = linkPoses(state_).at("tool_link").translation();
+  const double reach = types_.at(type).footprint() / 2.0 + params_.hand_clearance;
+  if (tool.z() < params_.hand_clear_height && std::hypot(tool.x() - x, tool.y() - y) < reach)
+    throw PlantError("(" + std::to_string(x) + ", " + std::to_string(y) +
+                     ") is at the gripper, which is working there: nobody puts a part into a working hand");
 }
 
 void Plant::removeObject(const std::string& id)
@@ -128,11 +145,21 @@ void Plant::moveObject(const std::string& id, double x, double y, double theta)
     throw PlantError("the pose is not finite");
   if (!workcell_.onTable(x, y))
     throw PlantError("(" + std::to_string(x) + ", " + std::to_string(y) + ") is off the table");
+  keepClearOfHand(o.type, x, y);
+  const PlantObject before = o;
   o.position = Eigen::Vector3d(x, y, 0.5);
   o.theta = theta;
   o.compartment.clear();
   syncObject(o);
   placeAtRest(o);
+  Contact c;
+  if (inCollision(state_, &c) && c.object == id)
+  {
+    o = before;
+    syncObject(o);
+    throw PlantError("(" + std::to_string(x) + ", " + std::to_string(y) + ") would put " + id + " inside the arm's " +
+                     c.link);
+  }
   updateInstallation(o);
 }
 

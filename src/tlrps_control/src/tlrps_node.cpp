@@ -64,6 +64,7 @@ TlrpsParams loadParams(const ros::NodeHandle& pnh)
   ExecutorParams& e = p.executor;
   pnh.param("control", e.mode, e.mode);
   pnh.param("home", e.home, e.home);
+  pnh.param("home_after", e.home_after, e.home_after);
   pnh.param("piece_duration", e.piece_duration, e.piece_duration);
   pnh.param("timeout_margin", e.timeout_margin, e.timeout_margin);
   pnh.param("approach_height", e.pick_place.approach_height, e.pick_place.approach_height);
@@ -190,6 +191,11 @@ private:
     }
     std::lock_guard<std::mutex> lock(mutex_);
     const auto changes = model_.update(dets, exec_.occluders(feedback_.state));
+    for (const auto& c : changes)
+      if (c.kind == Change::ADD)
+        ROS_INFO("tlrps: world model: %s added at (%.3f, %.3f)", c.object.c_str(), c.x, c.y);
+      else if (c.kind == Change::DELETE)
+        ROS_INFO("tlrps: world model: %s deleted (not seen for %d frames)", c.object.c_str(), p_.world_model.delete_frames);
     pending_.insert(pending_.end(), changes.begin(), changes.end());
     snapshot_ = msg.header.stamp;
     ++frames_;

@@ -110,6 +110,13 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     if (used[i])
       continue;
     const Detection& d = dets[i];
+    // the object the hand has just taken, still seen where it was (the camera lags the gripper): not new
+    bool in_hand = false;
+    for (const auto& kv : objects_)
+      in_hand = in_hand || (kv.second.held && kv.second.type == d.type &&
+                            std::hypot(kv.second.x - d.x, kv.second.y - d.y) <= params_.gate);
+    if (in_hand)
+      continue;
     int frames = 1;
     for (auto& c : candidates_)
       if (c.type == d.type && c.frames > 0 && std::hypot(c.x - d.x, c.y - d.y) <= params_.gate)

@@ -15,10 +15,18 @@ using namespace tlrps_control;
 
 namespace
 {
+/** @brief A plant that lets the test put objects anywhere, even into the working hand. */
+PlantParams anywhere()
+{
+  PlantParams p;
+  p.hand_clearance = -1.0;
+  return p;
+}
+
 struct Cell
 {
   test::Description d;
-  Plant plant{ d.arm, d.types, d.wc };
+  Plant plant{ d.arm, d.types, d.wc, anywhere() };
   WorldModel model;
   std::unique_ptr<Executor> exec;
   double t = 0.0;
@@ -249,7 +257,7 @@ TEST(Executor, BadCommandsAreRejectedAndNothingMoves)
 {
   Cell c;
   const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
-  const std::string q = c.plant.addObject("box", 0.0, 0.0, 0.0);
+  const std::string q = c.plant.addObject("box", 0.30, -0.30, 0.0);
   c.plant.removeObject(q);
   const std::string in = c.plant.addObject("cylinder", c.d.wc.compartment("compartment-1-2")->x,
                                            c.d.wc.compartment("compartment-1-2")->y, 0.0);
@@ -451,7 +459,7 @@ TEST(Executor, AGraspOnAnObjectThatWasMovedIsAFailedGrasp)
   EXPECT_EQ(r.object, id);
   EXPECT_EQ(c.exec->held(), "");
   EXPECT_FALSE(c.plant.forceSwitch());
-  EXPECT_GT(c.toolZ(), 0.07) << "the hand rose again";
+  EXPECT_LT(c.fromHome(), 0.01) << "out of the camera's view: " << r.detail;
 }
 
 TEST(Executor, AGraspBlockedByNeighboursNamesOne)

@@ -195,6 +195,22 @@ TEST(Plant, TrajectoryIntoAnObstacleStopsAtContact)
   EXPECT_FALSE(p.inCollision(p.arm()));
 }
 
+TEST(Plant, NothingIsPutIntoTheWorkingHand)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  const std::string c = p.addObject("cylinder", 0.10, 0.20, 0.0);
+  p.setArm(topDown(0.10, 0.20, 0.025, 0.0, 0.038));  // the open hand around the cylinder
+  EXPECT_THROW(p.addObject("box", 0.11, 0.20, 0.0), PlantError);
+  EXPECT_THROW(p.moveObject(c, 0.105, 0.20, 0.0), PlantError);
+  EXPECT_EQ(p.objects().size(), 1u);
+  EXPECT_NEAR(p.objects().at(c).position.x(), 0.10, 1e-9) << "a refused move changes nothing";
+  EXPECT_NO_THROW(p.addObject("box", 0.10, -0.20, 0.0)) << "elsewhere is fine";
+  // the hand up high: under it is fine too
+  p.setArm(topDown(0.10, 0.20, 0.12, 0.0, 0.038));
+  EXPECT_NO_THROW(p.addObject("box", 0.15, 0.20, 0.0));
+}
+
 TEST(Plant, MotionRespectsVelocityLimits)
 {
   World w;

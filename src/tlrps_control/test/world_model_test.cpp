@@ -102,6 +102,19 @@ TEST(WorldModel, UnseenObjectsAreDeletedButNotWhenHiddenUnderTheArmOrHeld)
   EXPECT_TRUE(wm.update({ { "triangle", 0.05, 0.20, 0.0, 1 } }, {}).empty());
 }
 
+TEST(WorldModel, AnObjectJustTakenIntoTheHandIsNoNewObjectWhereItWas)
+{
+  WorldModel m;
+  frames(m, { Detection{ "cylinder", 0.1, 0.2, 0.0 } }, 3);
+  ASSERT_EQ(m.objects().size(), 1u);
+  m.setHeld("cylinder-1");
+  // the camera still shows it on the table for a few frames after the gripper closed
+  EXPECT_TRUE(frames(m, { Detection{ "cylinder", 0.1005, 0.2, 0.0 } }, 6).empty());
+  EXPECT_EQ(m.objects().size(), 1u);
+  // another cylinder elsewhere is still new
+  EXPECT_EQ(frames(m, { Detection{ "cylinder", 0.2, -0.2, 0.0 } }, 3).size(), 1u);
+}
+
 TEST(WorldModel, UnknownAndBadDetectionsAreIgnored)
 {
   WorldModel wm;

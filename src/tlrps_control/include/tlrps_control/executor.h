@@ -45,6 +45,7 @@ struct ExecutorParams
   double safety_margin = 0.001;   // m: TLRPS keeps the arm this far from everything it has not to touch
                                   // (the world model is a few tenths of a millimetre off the world)
   std::string mode = "csr";       // who is in control at start: csr | user
+  bool home_after = true;         // go home after each command: the camera sees the whole table again
 };
 
 /** @brief What the arm last said: /joint_states and the status of arm_sim (or a real controller). */
@@ -194,7 +195,9 @@ private:
   bool recovering_ = false;
   TaskReport pending_;         // the outcome to report once the recovery is over
   bool have_pending_ = false;
-  bool escaped_ = false;       // an escape was tried for the motion at hand
+  bool escaped_ = false;
+  int return_tries_ = 0;
+  std::string release_note_;   // where the recovery is putting the held object, said once it is released       // fresh choices of where to put a held object down, in this recovery       // an escape was tried for the motion at hand
 
   // the motion under way, piece by piece
   std::vector<ArmState> path_;

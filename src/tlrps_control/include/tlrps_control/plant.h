@@ -37,6 +37,10 @@ struct PlantParams
   double penetration = 2e-4;         // m: contacts deeper than this are collisions
   double pad_overlap = 0.005;        // m of an object's height that must lie between the finger pads
   double upright_tolerance = 0.95;   // cosine: the hand must point down to grasp from above
+  // objects are not added or moved where the gripper works: within this of the grasp point (m, around
+  // the object's outline) while the grasp point is below hand_clear_height
+  double hand_clearance = 0.05;
+  double hand_clear_height = 0.10;
 };
 
 /** @brief One object of the ground truth. */
@@ -140,6 +144,7 @@ public:
 
 private:
   void placeAtRest(PlantObject& o);
+  void keepClearOfHand(const std::string& type, double x, double y) const;
   void updateInstallation(PlantObject& o);
   void syncObject(const PlantObject& o);
   std::string graspCandidate(const LinkPoses& poses, double finger, double* width, double* centre) const;
