@@ -18,4 +18,5 @@
   <test_depend>csr_reasoner</test_depend>
   <test_depend>tlrps_control</test_depend>
   <test_depend>disturbance_agent</test_depend>
+  <test_depend>vision_classifier</test_depend>
 </package>
