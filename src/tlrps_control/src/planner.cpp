@@ -26,7 +26,7 @@ Planner::Planner(CollisionWorld& world, const ArmModel& arm, const PlannerParams
   : world_(world), arm_(arm), params_(params)
 {
   std::call_once(seeded, [&] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // its "may slightly touch" warning: we re-check every path
     ompl::RNG::setSeed(params.seed);  // OMPL takes one seed per process, before its first generator
   });
 }
@@ -106,28 +106,40 @@ Plan Planner::plan(const ArmState& start, const ArmState& goal, const std::strin
     s1[j] = g.q[j];
   }
   ss.setStartAndGoalStates(s0, s1);
-  const ob::PlannerStatus status = ss.solve(params_.timeout);
-  if (status != ob::PlannerStatus::EXACT_SOLUTION)
+  // OMPL checks motions at its own resolution and its simplifier may cut a corner: every segment is
+  // checked again at ours, and a path that fails is planned again while time is left
+  const auto deadline = t0 + std::chrono::duration<double>(params_.timeout);
+  for (int attempt = 0;; ++attempt)
   {
-    p.why = "no collision-free path found in " + std::to_string(params_.timeout) + " s";
-    return done(p);
-  }
-  if (params_.simplify)
-    ss.simplifySolution();
-  for (const auto* s : ss.getSolutionPath().getStates())
-    p.waypoints.push_back(toArm(s));
-  p.waypoints.front() = start;
-  p.waypoints.back() = g;
-  // OMPL checks motions at its own resolution: check every segment again at ours before trusting it
-  for (std::size_t i = 1; i < p.waypoints.size(); ++i)
-    if (!world_.motionValid(p.waypoints[i - 1], p.waypoints[i], params_.resolution, &p.contact, nullptr, grasped))
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (attempt > 0 && left <= 0.0)
+      return done(p);
+    if (attempt > 0)
+      ss.clear();
+    const ob::PlannerStatus status = ss.solve(std::max(left, 0.0));
+    if (status != ob::PlannerStatus::EXACT_SOLUTION)
     {
-      p.waypoints.clear();
-      p.why = "the planned path touches " + p.contact.object + " at the check resolution";
+      p.why = "no collision-free path found in " + std::to_string(params_.timeout) + " s";
       return done(p);
     }
-  p.ok = true;
-  return done(p);
+    if (params_.simplify)
+      ss.simplifySolution();
+    p.waypoints.clear();
+    for (const auto* s : ss.getSolutionPath().getStates())
+      p.waypoints.push_back(toArm(s));
+    p.waypoints.front() = start;
+    p.waypoints.back() = g;
+    bool valid = true;
+    for (std::size_t i = 1; i < p.waypoints.size() && valid; ++i)
+      valid = world_.motionValid(p.waypoints[i - 1], p.waypoints[i], params_.resolution, &p.contact, nullptr, grasped);
+    if (valid)
+    {
+      p.ok = true;
+      return done(p);
+    }
+    p.waypoints.clear();
+    p.why = "the planned path touches " + p.contact.object + " at the check resolution";
+  }
 }
 
 }  // namespace tlrps_control

@@ -2,6 +2,7 @@
 // the default workcell, arm-versus-world collision checks per second, IK solves per second, and
 // world-model association time per frame with 100 objects. Prints a table and writes JSON.
 #include "tlrps_control/kinematics.h"
+#include "tlrps_control/pick_place.h"
 #include "tlrps_control/planner.h"
 #include "tlrps_control/world_model.h"
 
@@ -102,6 +103,92 @@ int main(int argc, char** argv)
     direct += p.direct ? 1 : 0;
   }
   std::sort(plan_ms.begin(), plan_ms.end());
+
+  // hard queries: from the hand down inside one compartment (fingers 32 mm apart, at 25 mm) to inside
+  // another, in an empty bin: the straight joint-space path goes through the walls, so OMPL plans
+  CollisionWorld empty_world(arm, sc.component_types, sc.workcell);
+  empty_world.sync(WorldModel());
+  Planner hard_planner(empty_world, arm);
+  std::uniform_int_distribution<std::size_t> cpt(0, sc.workcell.compartments.size() - 1);
+  std::vector<double> hard_ms;
+  int hard_ok = 0, hard_direct = 0, hard_queries = 0;
+  while (hard_queries < 200)
+  {
+    const auto& a = sc.workcell.compartments[cpt(rng)];
+    const auto& b = sc.workcell.compartments[cpt(rng)];
+    if (a.id == b.id)
+      continue;
+    const IkResult s0 = ik.topDown(a.x, a.y, 0.025, 90.0 * (rng() % 2), 0.016);
+    const IkResult s1 = ik.topDown(b.x, b.y, 0.025, 90.0 * (rng() % 2), 0.016);
+    if (!s0.ok || !s1.ok || !empty_world.valid(s0.state) || !empty_world.valid(s1.state))
+      continue;
+    ++hard_queries;
+    const Plan p = hard_planner.plan(s0.state, s1.state);
+    hard_ms.push_back(1e3 * p.planning_time);
+    hard_ok += p.ok ? 1 : 0;
+    hard_direct += p.direct ? 1 : 0;
+  }
+  std::sort(hard_ms.begin(), hard_ms.end());
+
+  // pick and place choice (what TLRPS does before any motion): the grasp of one of the scenario's
+  // objects and the release at an empty compartment that accepts it, or a spot in the staging or
+  // scrap area, 200 random queries
+  PickPlace pp(arm, ik, sc.component_types, sc.workcell, world);
+  std::vector<std::pair<std::string, std::string>> objects;  // id, type
+  for (const auto& kv : seen.objects())
+    objects.emplace_back(kv.first, kv.second.type);
+  std::uniform_int_distribution<std::size_t> which(0, objects.size() - 1);
+  std::uniform_real_distribution<double> u(-0.4, 0.4);
+  std::vector<double> pp_ms;
+  int pp_ok = 0;
+  for (int q = 0; q < 200; ++q)
+  {
+    const auto& obj = objects[which(rng)];
+    double x, y;
+    std::string target;
+    const wd::Compartment* empty = nullptr;
+    for (const auto& c : sc.workcell.compartments)
+    {
+      bool occupied = false;
+      for (const auto& kv : seen.objects())
+        occupied = occupied || sc.workcell.compartmentAt(kv.second.x, kv.second.y) == &c;
+      if (!occupied && c.acceptsType(obj.second))
+        empty = &c;
+    }
+    const bool in = empty && q % 2 == 0 && !sc.workcell.compartmentAt(seen.find(obj.first)->x, seen.find(obj.first)->y);
+    if (in)
+    {
+      x = empty->x;
+      y = empty->y;
+      target = empty->id;
+    }
+    else
+    {
+      // a free spot: no object within 4 cm
+      const auto& area = sc.workcell.areas.at(q % 4 < 2 ? "staging" : "scrap");
+      bool free_spot = false;
+      while (!free_spot)
+      {
+        x = area.x + u(rng) * area.size_x;
+        y = area.y + u(rng) * area.size_y;
+        free_spot = true;
+        for (const auto& kv : seen.objects())
+          free_spot = free_spot && std::hypot(kv.second.x - x, kv.second.y - y) > 0.04;
+      }
+    }
+    const auto s = std::chrono::steady_clock::now();
+    const HandPose g = pp.pick(obj.first, obj.second);
+    bool ok_q = g.ok;
+    if (g.ok)
+    {
+      const Eigen::Isometry3d in_hand = world.scene().linkPoses(g.at).at(pp.handLink()).inverse() * g.object;
+      ok_q = pp.place(obj.first, obj.second, in_hand, g.held_width, x, y, target, g.opening_deg).ok;
+    }
+    pp_ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - s).count());
+    pp_ok += ok_q ? 1 : 0;
+  }
+  std::sort(pp_ms.begin(), pp_ms.end());
+
   // collision checks: random configurations within the limits
   std::vector<ArmState> configs(20000);
   for (auto& c : configs)
@@ -120,6 +207,13 @@ int main(int argc, char** argv)
   std::printf("%-34s %14.2f\n", "planning p95 ms", plan_ms[plan_ms.size() * 95 / 100]);
   std::printf("%-34s %13.1f%%\n", "planning success", 100.0 * planned / queries);
   std::printf("%-34s %13.1f%%\n", "  of which the direct path", 100.0 * direct / queries);
+  std::printf("%-34s %14.2f\n", "hard (OMPL) planning p50 ms", hard_ms[hard_ms.size() / 2]);
+  std::printf("%-34s %14.2f\n", "hard (OMPL) planning p95 ms", hard_ms[hard_ms.size() * 95 / 100]);
+  std::printf("%-34s %13.1f%%\n", "hard (OMPL) planning success", 100.0 * hard_ok / hard_queries);
+  std::printf("%-34s %13.1f%%\n", "  of which the direct path", 100.0 * hard_direct / hard_queries);
+  std::printf("%-34s %14.2f\n", "grasp+release choice p50 ms", pp_ms[pp_ms.size() / 2]);
+  std::printf("%-34s %14.2f\n", "grasp+release choice p95 ms", pp_ms[pp_ms.size() * 95 / 100]);
+  std::printf("%-34s %13.1f%%\n", "grasp+release found", 100.0 * pp_ok / pp_ms.size());
   std::printf("%-34s %14.0f\n", "collision checks per second", checks_rate);
   std::printf("%-34s %14.0f\n", "IK solves per second", ik_rate);
   std::printf("%-34s %13.1f%%\n", "IK targets solved (reach band)", 100.0 * ok / targets.size());
@@ -131,7 +225,13 @@ int main(int argc, char** argv)
     std::ofstream out(argv[2]);
     out << "{\"planning_p50_ms\": " << plan_ms[plan_ms.size() / 2] << ", \"planning_p95_ms\": "
         << plan_ms[plan_ms.size() * 95 / 100] << ", \"planning_success\": " << double(planned) / queries
-        << ", \"direct_fraction\": " << double(direct) / queries << ", \"collision_checks_per_s\": " << checks_rate
+        << ", \"direct_fraction\": " << double(direct) / queries << ", \"hard_planning_p50_ms\": "
+        << hard_ms[hard_ms.size() / 2] << ", \"hard_planning_p95_ms\": " << hard_ms[hard_ms.size() * 95 / 100]
+        << ", \"hard_planning_success\": " << double(hard_ok) / hard_queries
+        << ", \"hard_direct_fraction\": " << double(hard_direct) / hard_queries
+        << ", \"pick_place_choice_p50_ms\": " << pp_ms[pp_ms.size() / 2]
+        << ", \"pick_place_choice_p95_ms\": " << pp_ms[pp_ms.size() * 95 / 100]
+        << ", \"pick_place_found\": " << double(pp_ok) / pp_ms.size() << ", \"collision_checks_per_s\": " << checks_rate
         << ", \"ik_solves_per_s\": " << ik_rate << ", \"ik_solved_fraction\": " << double(ok) / targets.size()
         << ", \"world_model_100_objects_p50_us\": " << us[us.size() / 2]
         << ", \"world_model_100_objects_p99_us\": " << us[us.size() * 99 / 100] << "}\n";
