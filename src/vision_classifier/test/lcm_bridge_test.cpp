@@ -103,13 +103,15 @@ TEST(LcmBridge, OtherTypesAndGarbageAreRefused)
   // random bytes after a valid header: the decoder may refuse them but must not crash
   std::mt19937 rng(3);
   auto good = encode(vision_classifier::toLcm(sample(4), 0));
+  int refused = 0;
   for (int k = 0; k < 2000; ++k)
   {
     auto bad = good;
     for (int j = 0; j < 6; ++j)
       bad[32 + rng() % (bad.size() - 32)] = static_cast<unsigned char>(rng());
-    decodeWorkspace(bad.data(), bad.size(), &w, &why);
+    refused += decodeWorkspace(bad.data(), bad.size(), &w, &why) ? 0 : 1;
   }
+  EXPECT_GT(refused, 100) << "corrupt length fields are caught";
 }
 
 TEST(LcmBridge, TravelsOverRealMulticastOnLoopback)
