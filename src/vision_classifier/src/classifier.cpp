@@ -266,7 +266,7 @@ std::vector<std::pair<std::vector<cv::Point>, Features>> Classifier::blobs(const
     std::vector<cv::Point> hull;
     cv::convexHull(c, hull);
     const double solidity = area / std::max(cv::contourArea(hull), 1.0);
-    if (!params_.split_touching || solidity > 0.92)
+    if (!params_.split_touching || solidity > 0.955)
     {
       parts.push_back(c);
       continue;

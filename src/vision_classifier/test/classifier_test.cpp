@@ -1,0 +1,222 @@
+// The classifier on rendered pictures, no master: each class at many poses, touching objects, partial
+// occlusion by the arm, shapes it was not trained on; the calibration; the data set's reproducibility.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "vision_classifier/dataset.h"
+
+using namespace vision_classifier;
+namespace wd = workcell_description;
+
+namespace
+{
+const std::string DESC = DESCRIPTION_DIR;
+
+struct World
+{
+  CameraModel cam = CameraModel::fromFile(DESC + "/config/camera.yaml");
+  wd::ComponentTypes types = wd::loadComponentTypes(DESC + "/config/component_types.yaml");
+  wd::Workcell wc = wd::loadWorkcell(DESC + "/config/workcell.yaml", types);
+  Renderer renderer{ cam, wc };
+  Classifier classifier{ ShapeModel::load(DATA_DIR "/model.yaml") };
+};
+
+double angleError(double a, double b, double period)
+{
+  if (period <= 0.0)
+    return 0.0;
+  double d = std::fmod(std::abs(a - b), period);
+  return std::min(d, period - d);
+}
+
+const ShapeDetection* nearest(const std::vector<ShapeDetection>& dets, double x, double y, double within = 0.01)
+{
+  const ShapeDetection* best = nullptr;
+  for (const auto& d : dets)
+    if (std::hypot(d.x - x, d.y - y) < within && (!best || std::hypot(d.x - x, d.y - y) < std::hypot(best->x - x, best->y - y)))
+      best = &d;
+  return best;
+}
+}  // namespace
+
+TEST(Calibration, PixelToTableAndBack)
+{
+  World w;
+  for (double u = 0; u <= 640; u += 80)
+    for (double v = 0; v <= 480; v += 60)
+      for (double z : { 0.0, 0.02, 0.04 })
+      {
+        double x, y, u2, v2;
+        ASSERT_TRUE(w.cam.pixelToTable(u, v, z, &x, &y));
+        ASSERT_TRUE(w.cam.project(Eigen::Vector3d(x, y, z), &u2, &v2));
+        EXPECT_NEAR(u2, u, 1e-9);
+        EXPECT_NEAR(v2, v, 1e-9);
+      }
+  // the image centre looks at the camera's foot; its right is table -y, its bottom table -x
+  double x, y, x2, y2;
+  w.cam.pixelToTable(w.cam.cx, w.cam.cy, 0.0, &x, &y);
+  EXPECT_NEAR(x, 0.12, 1e-9);
+  EXPECT_NEAR(y, 0.0, 1e-9);
+  w.cam.pixelToTable(w.cam.cx + 100, w.cam.cy + 100, 0.0, &x2, &y2);
+  EXPECT_NEAR(y2 - y, -0.1, 1e-9);
+  EXPECT_NEAR(x2 - x, -0.1, 1e-9);
+  EXPECT_NEAR(w.cam.metresPerPixel(0.04), 0.96e-3, 1e-12);
+}
+
+TEST(Classifier, EachClassAtManyPosesIsFoundWhereItIs)
+{
+  World w;
+  std::mt19937 rng(77);  // not a training seed
+  std::uniform_real_distribution<double> ux(-0.06, 0.33), uy(-0.27, 0.27), ut(0.0, 360.0);
+  int total = 0, right = 0;
+  std::vector<double> pos_err, ang_err;
+  for (const auto& kv : w.types)
+    for (int k = 0; k < 60; ++k)
+    {
+      const double x = ux(rng), y = uy(rng), t = ut(rng);
+      const auto img = w.renderer.render({ objectOf(kv.second, x, y, t) }, {}, randomLook(rng), rng);
+      const auto dets = w.classifier.detect(img, w.cam, w.types);
+      ++total;
+      const ShapeDetection* d = nearest(dets, x, y);
+      ASSERT_NE(d, nullptr) << kv.first << " at " << x << ", " << y;
+      if (d->type != kv.first)
+        continue;
+      ++right;
+      pos_err.push_back(std::hypot(d->x - x, d->y - y));
+      ang_err.push_back(angleError(d->theta, t, symmetryPeriod(kv.second.shape)));
+      EXPECT_GT(d->confidence, 0.5);
+    }
+  EXPECT_GE(right, total * 99 / 100) << right << " of " << total;
+  std::sort(pos_err.begin(), pos_err.end());
+  std::sort(ang_err.begin(), ang_err.end());
+  EXPECT_LT(pos_err[pos_err.size() * 95 / 100], 0.002);
+  EXPECT_LT(ang_err[ang_err.size() * 95 / 100], 3.0);
+}
+
+TEST(Classifier, TouchingObjectsAreSeparated)
+{
+  World w;
+  std::mt19937 rng(5);
+  const auto& cyl = w.types.at("cylinder");
+  const auto& box = w.types.at("box");
+  // two cylinders touching, and a box against a cylinder
+  const std::vector<RenderObject> objs{ objectOf(cyl, 0.0, 0.10, 0.0), objectOf(cyl, 0.0, 0.1305, 0.0),
+                                        objectOf(box, 0.0, -0.10, 0.0), objectOf(cyl, 0.0, -0.0725, 0.0) };
+  const auto dets = w.classifier.detect(w.renderer.render(objs, {}, RenderParams(), rng), w.cam, w.types);
+  ASSERT_EQ(dets.size(), 4u);
+  for (const auto& o : objs)
+  {
+    const ShapeDetection* d = nearest(dets, o.x, o.y, 0.004);
+    ASSERT_NE(d, nullptr) << o.x << ", " << o.y;
+  }
+  EXPECT_EQ(nearest(dets, 0.0, 0.10, 0.004)->type, "cylinder");
+  EXPECT_EQ(nearest(dets, 0.0, 0.1305, 0.004)->type, "cylinder");
+  EXPECT_EQ(nearest(dets, 0.0, -0.10, 0.004)->type, "box");
+}
+
+TEST(Classifier, PartlyHiddenByTheArmIsNeverTakenForAnotherType)
+{
+  World w;
+  std::mt19937 rng(9);
+  int wrong = 0, seen = 0;
+  for (const auto& kv : w.types)
+    for (double cover : { 0.2, 0.4, 0.6 })
+    {
+      const double x = 0.2, y = 0.15;
+      RenderSolid link;  // a forearm crossing the object, above it
+      link.pose.translation() = Eigen::Vector3d(x - 0.1 + cover * 0.03 - 0.015, y, 0.12);
+      link.size = Eigen::Vector3d(0.2, 0.2, 0.03);
+      const auto img = w.renderer.render({ objectOf(kv.second, x, y, 30.0) }, { link }, RenderParams(), rng);
+      for (const auto& d : w.classifier.detect(img, w.cam, w.types))
+      {
+        ++seen;
+        if (d.type != "unknown" && d.type != kv.first)
+          ++wrong;
+      }
+    }
+  EXPECT_EQ(wrong, 0) << "of " << seen << " detections";
+}
+
+TEST(Classifier, ShapesItWasNotTrainedOnAreUnknown)
+{
+  World w;
+  std::mt19937 rng(11);
+  RenderObject star, ell, big;
+  for (int k = 0; k < 10; ++k)
+  {
+    const double r = k % 2 ? 0.009 : 0.022;
+    star.outline.emplace_back(r * std::cos(k * M_PI / 5), r * std::sin(k * M_PI / 5));
+  }
+  star.x = 0.0;
+  star.y = 0.1;
+  ell.outline = { { -0.02, -0.02 }, { 0.02, -0.02 }, { 0.02, -0.008 }, { -0.008, -0.008 }, { -0.008, 0.02 }, { -0.02, 0.02 } };
+  ell.x = 0.0;
+  ell.y = -0.1;
+  big = objectOf(w.types.at("cylinder"), 0.25, 0.2, 0.0);  // the right shape, twice the size
+  for (auto& p : big.outline)
+    p *= 2.0;
+  const auto dets =
+      w.classifier.detect(w.renderer.render({ star, ell, big }, {}, RenderParams(), rng), w.cam, w.types);
+  ASSERT_EQ(dets.size(), 3u);
+  for (const auto& d : dets)
+    EXPECT_EQ(d.type, "unknown") << "at " << d.x << ", " << d.y;
+}
+
+TEST(Classifier, APictureOfEitherPolarityWithoutCalibration)
+{
+  World w;
+  std::mt19937 rng(13);
+  const std::vector<RenderObject> objs{ objectOf(w.types.at("cylinder"), 0.0, 0.1, 0.0),
+                                        objectOf(w.types.at("box"), 0.0, -0.1, 30.0),
+                                        objectOf(w.types.at("triangle"), -0.05, 0.0, 10.0) };
+  RenderParams p;
+  cv::Mat img = w.renderer.render(objs, {}, p, rng);
+  DetectorParams otsu;
+  otsu.threshold = 0;  // as classify_image: Otsu, polarity from the border
+  const Classifier any(w.classifier.model(), otsu);
+  for (bool invert : { false, true })
+  {
+    cv::Mat pic = invert ? 255 - img : img.clone();
+    const auto dets = any.detect(pic);
+    std::map<std::string, int> n;
+    for (const auto& d : dets)
+      ++n[d.type];
+    EXPECT_EQ(n["cylinder"], 1) << (invert ? "dark on light" : "light on dark");
+    EXPECT_EQ(n["box"], 1);
+    EXPECT_EQ(n["triangle"], 1);
+  }
+}
+
+TEST(DataSet, TheSameSeedGivesTheSameSamplesAndModel)
+{
+  World w;
+  const auto a = generate(w.renderer, w.types, 5, 6, 5);
+  const auto b = generate(w.renderer, w.types, 5, 6, 5);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 20u);
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    EXPECT_EQ(a[i].label, b[i].label);
+    EXPECT_EQ(a[i].features.values, b[i].features.values);
+  }
+  const auto c = generate(w.renderer, w.types, 6, 6, 5);
+  EXPECT_FALSE(c.size() == a.size() && c[0].features.values == a[0].features.values) << "another seed differs";
+  // the committed data set and model are what train_classifier writes
+  const auto train = readCsv(DATA_DIR "/train.csv");
+  std::map<std::string, std::vector<Features>> by;
+  for (const auto& s : train)
+    by[s.label].push_back(s.features);
+  const ShapeModel fitted = ShapeModel::fit(by);
+  const ShapeModel& shipped = w.classifier.model();
+  ASSERT_EQ(fitted.classes, shipped.classes);
+  for (std::size_t c2 = 0; c2 < fitted.classes.size(); ++c2)
+    for (std::size_t j = 0; j < fitted.mean[c2].size(); ++j)
+      EXPECT_NEAR(fitted.mean[c2][j], shipped.mean[c2][j], 1e-6);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
