@@ -65,8 +65,8 @@ def main():
         rospy.Subscriber('/tlrps/command', TaskCommand, command)
         rospy.Subscriber('/tlrps/report', TaskReport, report)
         rospy.Subscriber('/clock', Clock, lambda m: state.__setitem__('now', m.clock.to_sec()))
-        print('==> demo: running %.0f s of plant time at %gx real time: arm_sim, truth_vision, tlrps_node, '
-              'csr_node, external_agent, component_failures, workcell_metrics' % (args.seconds, args.speed))
+        print('==> demo: running %.0f s of plant time at %gx real time: arm_sim, camera_sim, classifier_node, '
+              'tlrps_node, csr_node, external_agent, component_failures, workcell_metrics' % (args.seconds, args.speed))
         deadline = time.time() + args.seconds / args.speed + 60
         while state['now'] < args.seconds and time.time() < deadline:
             time.sleep(0.2)

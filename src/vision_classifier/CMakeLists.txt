@@ -4,9 +4,10 @@ project(vision_classifier)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS roscpp roslib workcell_msgs workcell_description)
+find_package(catkin REQUIRED COMPONENTS roscpp roslib sensor_msgs tf2_ros workcell_msgs workcell_description)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED lcm)
+pkg_check_modules(URDFDOM REQUIRED urdfdom)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -51,7 +52,22 @@ add_executable(truth_vision src/truth_vision_node.cpp)
 target_link_libraries(truth_vision ${catkin_LIBRARIES} ${LCM_LIBRARIES})
 add_dependencies(truth_vision ${PROJECT_NAME}_lcm_gen ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS vision_core truth_vision train_classifier
+# classify_image: a picture file's shapes, no master needed.
+add_executable(classify_image src/classify_image.cpp)
+target_link_libraries(classify_image vision_core)
+target_compile_definitions(classify_image PRIVATE VISION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DESCRIPTION_DIR="${DESCRIPTION_DIR}")
+
+# camera_sim and classifier_node: the camera and the vision software as nodes.
+add_executable(camera_sim src/camera_sim_node.cpp)
+target_include_directories(camera_sim PRIVATE ${URDFDOM_INCLUDE_DIRS})
+target_link_libraries(camera_sim vision_core ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES})
+add_dependencies(camera_sim ${catkin_EXPORTED_TARGETS})
+add_executable(classifier_node src/classifier_node.cpp)
+target_link_libraries(classifier_node vision_core ${catkin_LIBRARIES} ${LCM_LIBRARIES})
+add_dependencies(classifier_node ${PROJECT_NAME}_lcm_gen ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS vision_core truth_vision train_classifier classify_image camera_sim classifier_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -105,13 +105,29 @@ bool Executor::setMode(const std::string& mode, std::string* detail)
 
 std::vector<Occluder> Executor::occluders(const ArmState& s) const
 {
+  // each link's collision shape as a row of discs along its longest side: a long forearm hides a strip
+  // of the table, not a disc as wide as it is long
   std::vector<Occluder> occ;
   const LinkPoses poses = world_.scene().linkPoses(s);
   for (const auto& ls : arm_.shapes())
   {
     const Eigen::Isometry3d t = poses.at(ls.link) * ls.origin;
-    double r = ls.type == LinkShape::BOX ? 0.5 * ls.size.norm() : std::max(ls.size.x(), 0.5 * ls.size.y());
-    occ.push_back(Occluder{ t.translation().x(), t.translation().y(), r + 0.01 });
+    Eigen::Vector3d size = ls.type == LinkShape::BOX ? ls.size : Eigen::Vector3d(2 * ls.size.x(), 2 * ls.size.x(), ls.size.y());
+    int axis = 0;
+    size.maxCoeff(&axis);
+    const double length = size[axis];
+    double cross = 0.0;
+    for (int k = 0; k < 3; ++k)
+      if (k != axis)
+        cross = std::max(cross, size[k]);
+    const double r = 0.5 * cross + 0.008;
+    const int n = std::max(1, static_cast<int>(std::ceil(length / r)));
+    const Eigen::Vector3d dir = t.linear().col(axis);
+    for (int k = 0; k < n; ++k)
+    {
+      const Eigen::Vector3d p = t.translation() + dir * (-0.5 * length + (k + 0.5) * length / n);
+      occ.push_back(Occluder{ p.x(), p.y(), std::max(r, 0.5 * length / n + 0.004) });
+    }
   }
   return occ;
 }
@@ -146,6 +162,8 @@ bool Executor::validate(const TaskCommand& cmd, TaskReport* report) const
     *report = reject(cmd, d);
     return false;
   };
+  if (busy_ && internal_)
+    return no("busy: the arm is on its way to the home pose; send the command once it is there");
   if (busy_)
     return no("busy with command " + std::to_string(cmd_.id) + " (" + verbName(cmd_.verb) + " " + cmd_.object +
               "): send the next command after its report");
@@ -202,6 +220,26 @@ bool Executor::validate(const TaskCommand& cmd, TaskReport* report) const
     if (o && workcell_.inBin(cmd.x, cmd.y, types_.at(o->type).footprint() / 2.0))
       return no(verbName(cmd.verb) + ": " + at(cmd.x, cmd.y) + " is over the bin: use put-in with a compartment");
   }
+  return true;
+}
+
+bool Executor::goHome(const ArmFeedback& fb, double now)
+{
+  (void)now;
+  if (busy_ || !fb.valid)
+    return false;
+  cmd_ = TaskCommand();
+  cmd_.object = "the arm";
+  pick_ = place_ = HandPose();
+  steps_.clear();
+  steps_.push_back(Step{ Step::ESCAPE, {}, {}, 0.0 });
+  steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
+  busy_ = true;
+  internal_ = true;
+  recovering_ = false;
+  have_pending_ = false;
+  step_active_ = false;
+  path_.clear();
   return true;
 }
 
@@ -645,8 +683,12 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
     }
     case Step::ESCAPE:
     {
-      // straight up from where the hand is, unchecked: it leaves what it touches below it
+      // straight up from where the hand is, unchecked: it leaves what it touches below it. Nothing to
+      // do if it touches nothing, or if the hand does not point down (it is not among things then)
+      syncWorld();
       const Eigen::Isometry3d tool = ik_.tool(from);
+      if (world_.valid(from, nullptr, grasped_) || tool.linear().col(0).z() > -0.9)
+        return false;
       const double roll = std::atan2(tool.linear()(1, 1), tool.linear()(0, 1)) / DEG;
       const auto up = pick_place_.line(tool.translation().x(), tool.translation().y(), tool.translation().z(),
                                        std::max(tool.translation().z(), params_.pick_place.approach_height), roll,
@@ -785,6 +827,11 @@ bool Executor::tick(const ArmFeedback& fb, double now, std::vector<ArmCommand>* 
       have_pending_ = false;
       pieces_.clear();
       path_.clear();
+      if (internal_)
+      {
+        internal_ = false;
+        return false;  // homing: nobody asked, nobody is told
+      }
       return true;
     }
     step_active_ = startStep(fb, now, out, changes);

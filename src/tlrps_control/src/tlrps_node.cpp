@@ -285,7 +285,7 @@ private:
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ArmFeedback fb = feedback_;
-    fb.valid = have_joints_ && have_status_;
+    fb.valid = have_joints_ && have_status_ && homed_;
     TaskReport r;
     ROS_INFO("tlrps: command %u from %s: %s %s %s", msg.id, msg.source.c_str(), verbName(msg.verb).c_str(),
              msg.object.c_str(), msg.verb == TaskCommand::PUT_IN ? msg.compartment.c_str() : "");
@@ -330,6 +330,19 @@ private:
     std::lock_guard<std::mutex> lock(mutex_);
     ArmFeedback fb = feedback_;
     fb.valid = have_joints_ && have_status_;
+    // at start the arm goes home first, out of the camera's view: the first full update is of the
+    // scene as the camera sees it then
+    if (!homing_started_ && fb.valid && exec_.goHome(fb, ros::Time::now().toSec()))
+    {
+      homing_started_ = true;
+      ROS_INFO("tlrps: the arm goes to its home pose");
+    }
+    if (homing_started_ && !homed_ && !exec_.busy())
+    {
+      homed_ = true;
+      frames_at_home_ = frames_;
+      ROS_INFO("tlrps: the arm is home");
+    }
     std::vector<ArmCommand> out;
     TaskReport r;
     std::vector<Change> own;
@@ -372,8 +385,8 @@ private:
 
   void publishUpdate()
   {
-    if (frames_ < static_cast<unsigned long>(p_.initial_frames))
-      return;  // the first update waits until the world model has seen the scene
+    if (!homed_ || frames_ < frames_at_home_ + static_cast<unsigned long>(p_.initial_frames))
+      return;  // the first update waits until the world model has seen the scene with the arm home
     workcell_msgs::WorldUpdate u;
     const bool full = !sent_full_ || resync_;
     if (!full && pending_.empty())
@@ -495,6 +508,8 @@ private:
   unsigned long frames_ = 0;
   std::uint32_t seq_ = 0;
   bool sent_full_ = false;
+  bool homing_started_ = false, homed_ = false;
+  unsigned long frames_at_home_ = 0;
   std::atomic<bool> resync_{ false };
   unsigned long malformed_ = 0;
   std::vector<std::string> names_;

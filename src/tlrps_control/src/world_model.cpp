@@ -93,7 +93,14 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
   for (auto it = objects_.begin(); it != objects_.end();)
   {
     WorldObject& o = it->second;
-    if (!matched_objects.count(it->first) && !o.held && !hidden(o.x, o.y, occluders) &&
+    // a blob the classifier could not name (partly hidden, say) where an object is: something is there
+    bool glimpsed = false;
+    for (const auto& d : all)
+      glimpsed = glimpsed || ((d.type == "unknown" || d.confidence < params_.min_confidence) && std::isfinite(d.x) &&
+                              std::isfinite(d.y) && std::hypot(d.x - o.x, d.y - o.y) <= params_.gate);
+    if (glimpsed)
+      o.missed = 0;
+    if (!glimpsed && !matched_objects.count(it->first) && !o.held && !hidden(o.x, o.y, occluders) &&
         ++o.missed >= params_.delete_frames)
     {
       changes.push_back(Change{ Change::DELETE, it->first, "", 0.0, 0.0, 0.0 });
@@ -115,7 +122,8 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     for (const auto& kv : objects_)
       in_hand = in_hand || (kv.second.held && kv.second.type == d.type &&
                             std::hypot(kv.second.x - d.x, kv.second.y - d.y) <= params_.gate);
-    if (in_hand)
+    // nor is anything seen where the arm is: partly hidden, or held in the hand and carried along
+    if (in_hand || hidden(d.x, d.y, occluders))
       continue;
     int frames = 1;
     for (auto& c : candidates_)

@@ -400,9 +400,12 @@ TEST(Executor, WhenItsPlaceIsTakenTheHeldObjectIsPutDownNearby)
   c.run(1.0);
   const auto* cpt = c.d.wc.compartment("compartment-1-1");
   std::vector<std::string> intruders;
-  // once the cylinder is lifted, boxes take both the compartment it goes to and the spot it came from
+  // on the way across, boxes take both the compartment it goes to and the spot it came from (where the
+  // camera sees them: not under the arm)
   const TaskReport r = c.command(TaskCommand::PUT_IN, c.modelId(p), cpt->id, 0, 0, 90.0, [&] {
-    if (intruders.empty() && !c.exec->held().empty() && c.toolZ() > 0.08)
+    const Eigen::Vector3d tool = c.plant.linkPoses(c.plant.arm()).at("tool_link").translation();
+    if (intruders.empty() && !c.exec->held().empty() && c.toolZ() > 0.08 &&
+        std::hypot(tool.x() - 0.10, tool.y() - 0.20) > 0.06 && std::hypot(tool.x() - cpt->x, tool.y() - cpt->y) > 0.06)
     {
       intruders.push_back(c.plant.addObject("box", cpt->x, cpt->y, 0.0));
       intruders.push_back(c.plant.addObject("box", 0.10, 0.20, 0.0));

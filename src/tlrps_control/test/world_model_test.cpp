@@ -47,7 +47,7 @@ TEST(WorldModel, AMovedObjectIsAMoveNotADeleteAndAnAdd)
   EXPECT_EQ(c[0].object, "box-1");
   EXPECT_DOUBLE_EQ(c[0].x, 0.12);
   // a jump beyond the gate is a different object: the old one goes, a new one comes, with a new id
-  const auto jump = frames(wm, { { "box", 0.30, -0.20, 0.0, 0.9 } }, 5);
+  const auto jump = frames(wm, { { "box", 0.30, -0.20, 0.0, 0.9 } }, WorldModelParams().delete_frames);
   ASSERT_EQ(jump.size(), 2u);
   EXPECT_EQ(jump[0].kind, Change::ADD);
   EXPECT_EQ(jump[0].object, "box-2");
@@ -91,7 +91,7 @@ TEST(WorldModel, UnseenObjectsAreDeletedButNotWhenHiddenUnderTheArmOrHeld)
   frames(wm, { { "triangle", 0.20, 0.10, 0, 1 }, { "box", 0.25, -0.1, 0, 1 } }, 3);
   // the triangle is under the arm for many frames, the box is simply gone
   const Occluder arm{ 0.20, 0.10, 0.05 };
-  const auto c = frames(wm, { { "triangle", 0.5, 0.5, 0, 0.2 } }, 6, { arm });   // a low-confidence blob
+  const auto c = frames(wm, { { "triangle", 0.5, 0.5, 0, 0.2 } }, WorldModelParams().delete_frames, { arm });  // a low-confidence blob elsewhere
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].kind, Change::DELETE);
   EXPECT_EQ(c[0].object, "box-1");
@@ -113,6 +113,27 @@ TEST(WorldModel, AnObjectJustTakenIntoTheHandIsNoNewObjectWhereItWas)
   EXPECT_EQ(m.objects().size(), 1u);
   // another cylinder elsewhere is still new
   EXPECT_EQ(frames(m, { Detection{ "cylinder", 0.2, -0.2, 0.0 } }, 3).size(), 1u);
+}
+
+TEST(WorldModel, NothingIsAddedWhereTheArmIsUntilItMovesAway)
+{
+  WorldModel m;
+  const std::vector<Occluder> arm{ Occluder{ 0.2, 0.1, 0.03 } };
+  EXPECT_TRUE(frames(m, { Detection{ "box", 0.21, 0.1, 0.0 } }, 6, arm).empty()) << "under the arm";
+  EXPECT_EQ(frames(m, { Detection{ "box", 0.21, 0.1, 0.0 } }, 3).size(), 1u) << "the arm has gone";
+}
+
+TEST(WorldModel, AnUnknownBlobWhereAnObjectIsKeepsItAlive)
+{
+  WorldModel m;
+  frames(m, { Detection{ "triangle", 0.1, 0.1, 0.0 } }, 3);
+  // partly hidden, the classifier cannot name it: no Delete, however long
+  EXPECT_TRUE(frames(m, { Detection{ "unknown", 0.102, 0.1, 0.0, 0.0 } }, 20).empty());
+  ASSERT_NE(m.find("triangle-1"), nullptr);
+  // nothing there at all: deleted
+  const auto gone = frames(m, {}, 8);
+  ASSERT_EQ(gone.size(), 1u);
+  EXPECT_EQ(gone[0].kind, Change::DELETE);
 }
 
 TEST(WorldModel, UnknownAndBadDetectionsAreIgnored)

@@ -1,13 +1,14 @@
 <launch>
   <!-- The whole workcell, headless: the plant (arm_sim), vision, TLRPS, the Component Space Reasoner,
        the external agents, component failures and the ground-truth metrics, on the plant's /clock.
-       vision: truth (truth_vision: the ground truth as the workspace description)
+       vision: camera (camera_sim + classifier_node, the default) or truth (truth_vision: the ground
+               truth as the workspace description, perception without errors)
        policy: csr | fifo | none (CSR's agenda policy, see csr_reasoner/README.md) -->
   <arg name="scenario" default="$(find workcell_description)/config/scenarios/default.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="hold" default="3.0"/>
   <arg name="policy" default="csr"/>
-  <arg name="vision" default="truth"/>
+  <arg name="vision" default="camera"/>
   <!-- LCM multicast reaches every process on the machine, whatever its ROS master: give each
        simultaneous run its own group or port (e.g. udpm://239.255.76.67:7701?ttl=0) -->
   <arg name="lcm_url" default=""/>
@@ -15,6 +16,11 @@
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="hold" value="$(arg hold)"/>
+  </include>
+  <!-- the arm's tf and the static frames (the camera's pose among them) -->
+  <include file="$(find workcell_description)/launch/description.launch"/>
+  <include if="$(eval vision == 'camera')" file="$(find vision_classifier)/launch/vision.launch">
+    <arg name="lcm_url" value="$(arg lcm_url)"/>
   </include>
   <include if="$(eval vision == 'truth')" file="$(find vision_classifier)/launch/truth_vision.launch">
     <arg name="lcm_url" value="$(arg lcm_url)"/>

@@ -39,7 +39,7 @@ struct ExecutorParams
   double home_opening_deg = 90.0;
   double piece_duration = 0.25;   // s of motion per piece sent to the arm
   double goal_tolerance = 0.003;  // rad: a piece has ended when every axis is this close to its end
-  double timeout_margin = 3.0;    // s beyond a piece's (or the gripper's) expected duration
+  double timeout_margin = 10.0;   // s beyond a piece's (or the gripper's) expected duration
   double gripper_speed = 0.02;    // m/s of each finger, for the gripper's timeout
   double check_resolution = 0.01; // rad between the states checked along a piece
   double safety_margin = 0.001;   // m: TLRPS keeps the arm this far from everything it has not to touch
@@ -92,6 +92,10 @@ public:
   {
     return busy_;
   }
+
+  /** @brief Move to the home pose by a checked path (as a robot homes at start), with no command and
+   *  no report; busy() until it is there. False if busy. */
+  bool goHome(const ArmFeedback& fb, double now);
 
   /** @brief Take a command. True when it ended at once (the report is filled: REJECTED, an UNREACHABLE_*
    *  or COLLISION found before any motion, or DONE with nothing to do); false when it is under way. */
@@ -196,8 +200,9 @@ private:
   TaskReport pending_;         // the outcome to report once the recovery is over
   bool have_pending_ = false;
   bool escaped_ = false;
-  int return_tries_ = 0;
-  std::string release_note_;   // where the recovery is putting the held object, said once it is released       // fresh choices of where to put a held object down, in this recovery       // an escape was tried for the motion at hand
+  bool internal_ = false;      // the motion under way is the executor's own (homing): no report
+  int return_tries_ = 0;       // fresh choices of where to put a held object down, in this recovery
+  std::string release_note_;   // where the recovery is putting the held object, said once it is released
 
   // the motion under way, piece by piece
   std::vector<ArmState> path_;

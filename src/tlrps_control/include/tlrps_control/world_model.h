@@ -6,7 +6,7 @@
 // associated object that moved more than the Move threshold yields a Move. A detection nobody
 // explains becomes an object (a new id, <type>-<k>, never reused) after add_frames consecutive frames;
 // an object nobody sees is deleted after delete_frames frames, unless it is hidden (under the arm, or
-// held). A compartment whose health goes from operating to not yields a Fail.
+// held); nothing is added where the arm is (partly hidden, or carried in the hand). A compartment whose health goes from operating to not yields a Fail.
 #pragma once
 
 #include <map>
@@ -63,7 +63,8 @@ struct WorldModelParams
   double move_threshold = 0.004; // m: smaller displacements are measurement noise, not a Move
   double move_threshold_deg = 5.0;
   int add_frames = 3;            // consecutive frames before a new object is added
-  int delete_frames = 5;         // consecutive frames unseen before an object is deleted
+  int delete_frames = 8;         // consecutive frames unseen before an object is deleted (an "unknown" blob
+                                 // where it is counts as seen)
   double min_confidence = 0.5;   // detections below are ignored ("unknown" always is)
   // per type: degrees after which its outline repeats (box 180, triangle 120, cylinder 0 = any);
   // a type not listed repeats only after a full turn
