@@ -78,7 +78,7 @@ TEST(CollisionWorld, SyncFollowsTheWorldModelAndTheHeldObjectCounts)
   // gone from the model: gone from the world
   f.model.setHeld("");
   f.world.attach("");
-  for (int i = 0; i < 6; ++i)
+  for (int i = 0; i < WorldModelParams().delete_frames; ++i)
     f.model.update({}, {});
   f.world.sync(f.model);
   Contact free;

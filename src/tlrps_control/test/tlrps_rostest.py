@@ -120,6 +120,11 @@ class TestTlrps(unittest.TestCase):
         with self.lock:
             return min((math.hypot(ox - x, oy - y), i) for i, (t, ox, oy) in self.model.items() if t == kind)[1]
 
+    def tid(self, plant_id):
+        """TLRPS's id of the plant's object: its own ids follow the order it first saw things in."""
+        o = self.truth()[plant_id]
+        return self.model_id_at(o.x, o.y, o.type)
+
     def at_home(self):
         home = rospy.get_param('/tlrps/home_joints')
         js = self.joints.wait(lambda m: True, what='joint states')
@@ -127,36 +132,37 @@ class TestTlrps(unittest.TestCase):
         return max(abs(a - b) for a, b in zip(q, home)) < 0.01
 
     def test_1_put_at_then_put_in(self):
-        r = self.send(TaskCommand.PUT_AT, 'box-2', x=0.10, y=-0.22)
+        box = self.tid('box-2')
+        r = self.send(TaskCommand.PUT_AT, box, x=0.10, y=-0.22)
         self.assertEqual(r.outcome, TaskReport.DONE, r.detail)
         self.objects.wait(lambda m: any(o.id == 'box-2' and not o.compartment and math.hypot(o.x - 0.10, o.y + 0.22) < 0.005
                                         for o in m.objects), what='box-2 on the table at (0.10, -0.22)')
-        r = self.send(TaskCommand.PUT_IN, 'box-2', compartment='compartment-1-3')
+        r = self.send(TaskCommand.PUT_IN, box, compartment='compartment-1-3')
         self.assertEqual(r.outcome, TaskReport.DONE, r.detail)
         self.objects.wait(lambda m: any(o.id == 'box-2' and o.compartment == 'compartment-1-3' for o in m.objects),
                           what='box-2 installed again')
 
     def test_2_bad_commands_are_rejected_and_nothing_moves(self):
         before = sorted((o.id, round(o.x, 4), round(o.y, 4), o.compartment) for o in self.truth().values())
-        js = self.joints.wait(lambda m: True, what='joints').position
+        cyl, tri = self.tid('cylinder-3'), self.tid('triangle-3')
         cases = [
             (dict(verb=TaskCommand.PUT_IN, obj='cylinder-99', compartment='compartment-2-2'), 'unknown object'),
-            (dict(verb=TaskCommand.PUT_IN, obj='cylinder-3', compartment='compartment-7-1'), 'unknown compartment'),
-            (dict(verb=TaskCommand.PUT_IN, obj='cylinder-3', compartment='compartment-1-1'), 'occupied'),
-            (dict(verb=TaskCommand.PUT_IN, obj='cylinder-3', compartment='compartment-1-3'), 'does not accept'),
-            (dict(verb=TaskCommand.PUT_AT, obj='cylinder-3', x=float('nan'), y=0.1), 'not finite'),
-            (dict(verb=TaskCommand.PUT_AT, obj='cylinder-3', x=2.0, y=0.1), 'off the table'),
+            (dict(verb=TaskCommand.PUT_IN, obj=cyl, compartment='compartment-7-1'), 'unknown compartment'),
+            (dict(verb=TaskCommand.PUT_IN, obj=cyl, compartment='compartment-1-1'), 'occupied'),
+            (dict(verb=TaskCommand.PUT_IN, obj=cyl, compartment='compartment-1-3'), 'does not accept'),
+            (dict(verb=TaskCommand.PUT_AT, obj=cyl, x=float('nan'), y=0.1), 'not finite'),
+            (dict(verb=TaskCommand.PUT_AT, obj=cyl, x=2.0, y=0.1), 'off the table'),
             (dict(verb=TaskCommand.PUT_DOWN, x=0.1, y=0.2), 'nothing held'),
-            (dict(verb=9, obj='cylinder-3'), 'unknown verb'),
-            (dict(verb=TaskCommand.PUT_AT, obj='cylinder-3', x=0.1, y=-0.2, source='csr'), 'under user control'),
+            (dict(verb=9, obj=cyl), 'unknown verb'),
+            (dict(verb=TaskCommand.PUT_AT, obj=cyl, x=0.1, y=-0.2, source='csr'), 'under user control'),
         ]
         for kw, says in cases:
             r = self.send(**kw)
             self.assertEqual(r.outcome, TaskReport.REJECTED, says)
             self.assertIn(says, r.detail)
         # busy: the second of two commands sent at once
-        first = self.send(TaskCommand.PUT_AT, 'triangle-3', x=0.05, y=-0.25, wait=False)
-        second = self.send(TaskCommand.PUT_AT, 'cylinder-3', x=0.0, y=-0.25)
+        first = self.send(TaskCommand.PUT_AT, tri, x=0.05, y=-0.25, wait=False)
+        second = self.send(TaskCommand.PUT_AT, cyl, x=0.0, y=-0.25)
         self.assertEqual(second.outcome, TaskReport.REJECTED)
         self.assertIn('busy with command %d' % first, second.detail)
         after = sorted((o.id, round(o.x, 4), round(o.y, 4), o.compartment) for o in self.truth().values()
@@ -172,7 +178,7 @@ class TestTlrps(unittest.TestCase):
         moves = self.status.wait(lambda m: True, what='arm status').trajectories
         r = self.send(TaskCommand.PUT_IN, far, compartment='compartment-2-2')
         self.assertEqual(r.outcome, TaskReport.UNREACHABLE_OBJECT, r.detail)
-        r = self.send(TaskCommand.PUT_AT, 'cylinder-3', x=0.45, y=0.30)
+        r = self.send(TaskCommand.PUT_AT, self.tid('cylinder-3'), x=0.45, y=0.30)
         self.assertEqual(r.outcome, TaskReport.UNREACHABLE_LOCATION, r.detail)
         self.assertAlmostEqual(r.x, 0.45)
         self.assertAlmostEqual(r.y, 0.30)
@@ -180,21 +186,20 @@ class TestTlrps(unittest.TestCase):
         self.assertEqual(self.status.msg.trajectories, moves, 'no motion')
 
     def test_4_a_grasp_of_an_object_that_was_moved_fails(self):
-        obj = self.truth()['cylinder-3']
-        grips = self.status.wait(lambda m: True, what='arm status').gripper_commands
+        cyl = self.tid('cylinder-3')
         moved = []
 
         def during():
-            # the hand opened above the cylinder and goes down: the cylinder is taken away
-            if not moved and self.status.msg.gripper_commands > grips:
+            # once TLRPS has chosen its grasp, the cylinder is taken away (while the hand is far: nobody
+            # reaches into a working gripper, and arm_sim refuses that)
+            if not moved:
                 res = self.move(id='cylinder-3', x=0.02, y=0.26, theta=0.0)
                 moved.append(res.ok)
-        r = self.send(TaskCommand.PUT_IN, 'cylinder-3', compartment='compartment-2-2', during=during)
+        r = self.send(TaskCommand.PUT_IN, cyl, compartment='compartment-2-2', during=during)
         self.assertEqual(moved, [True])
         self.assertEqual(r.outcome, TaskReport.FAILED_GRASP, r.detail)
         self.assertFalse(self.truth()['cylinder-3'].held)
         self.assertFalse(self.status.msg.force_switch)
-        del obj
 
     def test_5_an_object_put_into_the_path_is_a_collision_and_the_arm_goes_home(self):
         truth = self.truth()
@@ -217,11 +222,12 @@ class TestTlrps(unittest.TestCase):
             where.append((p.x, p.y))
             for _ in range(2):
                 stack.append(self.spawn(type='box', x=p.x, y=p.y, theta=0.0))
-        r = self.send(TaskCommand.PUT_IN, 'box-4', compartment='compartment-2-2', during=during)
+        box = self.tid('box-4')
+        r = self.send(TaskCommand.PUT_IN, box, compartment='compartment-2-2', during=during)
         self.assertEqual(len(stack), 2)
         self.assertTrue(all(s.ok for s in stack), [s.detail for s in stack])
         self.assertEqual(r.outcome, TaskReport.COLLISION, r.detail)
-        self.assertEqual(r.object, 'box-4')
+        self.assertEqual(r.object, box)
         with self.lock:
             in_path = self.model.get(r.object_in_path)
         self.assertIsNotNone(in_path, 'object_in_path %r is one TLRPS knows' % r.object_in_path)
@@ -234,11 +240,12 @@ class TestTlrps(unittest.TestCase):
     def test_6_control_modes(self):
         res = self.control('csr')
         self.assertTrue(res.ok, res.detail)
-        r = self.send(TaskCommand.PUT_AT, 'triangle-3', x=0.1, y=-0.2, source='user')
+        tri = self.tid('triangle-3')
+        r = self.send(TaskCommand.PUT_AT, tri, x=0.1, y=-0.2, source='user')
         self.assertEqual(r.outcome, TaskReport.REJECTED)
         self.assertIn('under csr control', r.detail)
         self.assertFalse(self.control('robot').ok)
-        r = self.send(TaskCommand.PUT_AT, 'triangle-3', x=0.12, y=-0.26, source='csr')
+        r = self.send(TaskCommand.PUT_AT, tri, x=0.12, y=-0.26, source='csr')
         self.assertEqual(r.outcome, TaskReport.DONE, r.detail)
         self.assertTrue(self.control('user').ok)
 
@@ -253,7 +260,9 @@ class TestTlrps(unittest.TestCase):
         full, _, names = out.strip().partition(' ')
         self.assertEqual(full, '1', 'the first update a new subscriber gets is full: %r' % out)
         self.assertIn('workcell', names.split())
-        self.assertIn('cylinder-1', names.split())
+        with self.lock:
+            known = set(self.model)
+        self.assertEqual(set(names.split()) - {'workcell'}, known, 'every object TLRPS has told of')
         with self.lock:
             seqs = [u.header.seq for u in self.updates]
         self.assertEqual(seqs, list(range(seqs[0], seqs[0] + len(seqs))), 'seq increases by one per update')
