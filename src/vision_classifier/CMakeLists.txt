@@ -67,7 +67,15 @@ add_executable(classifier_node src/classifier_node.cpp)
 target_link_libraries(classifier_node vision_core ${catkin_LIBRARIES} ${LCM_LIBRARIES})
 add_dependencies(classifier_node ${PROJECT_NAME}_lcm_gen ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS vision_core truth_vision train_classifier classify_image camera_sim classifier_node
+# vision_bench and latency_bench (run by scripts/bench).
+add_executable(vision_bench src/vision_bench.cpp)
+target_link_libraries(vision_bench vision_core)
+add_executable(latency_bench src/latency_bench.cpp)
+target_link_libraries(latency_bench ${catkin_LIBRARIES} ${LCM_LIBRARIES})
+add_dependencies(latency_bench ${PROJECT_NAME}_lcm_gen ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS vision_core truth_vision train_classifier classify_image camera_sim classifier_node vision_bench
+  latency_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

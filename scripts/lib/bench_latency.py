@@ -1,0 +1,42 @@
+#!/usr/bin/python3
+"""Part of scripts/bench: the LCM path against the ROS path for the same workspace description, in the
+same run, between two processes, under a master of its own."""
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+
+def main():
+    out = sys.argv[1]
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    exe = os.path.join(root, 'devel', 'lib', 'vision_classifier', 'latency_bench')
+    s = socket.socket()
+    s.bind(('127.0.0.1', 0))
+    port = s.getsockname()[1]
+    s.close()
+    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
+    url = 'udpm://239.255.76.67:%d?ttl=0' % (7800 + port % 100)
+    master = subprocess.Popen(['roscore', '-p', str(port)], env=env, stdout=subprocess.DEVNULL,
+                              stderr=subprocess.DEVNULL)
+    try:
+        import rosgraph
+        os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
+        deadline = time.time() + 30
+        while not rosgraph.is_master_online() and time.time() < deadline:
+            time.sleep(0.1)
+        recv = subprocess.Popen([exe, 'receive', '--count', '2000', '--lcm-url', url, '--json', out], env=env)
+        time.sleep(1.0)
+        send = subprocess.Popen([exe, 'send', '--count', '2000', '--rate', '200', '--lcm-url', url], env=env,
+                                stdout=subprocess.DEVNULL)
+        send.wait(timeout=120)
+        return recv.wait(timeout=60)
+    finally:
+        master.send_signal(signal.SIGINT)
+        master.wait(timeout=15)
+
+
+if __name__ == '__main__':
+    sys.exit(main())

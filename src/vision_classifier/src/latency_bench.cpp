@@ -1,0 +1,160 @@
+// latency_bench: one-way latency of the same workspace description (30 detections) on LCM and on ROS,
+// in the same run. One process sends both at `rate` Hz, the other receives both and measures now
+// minus the send time (wall clock; both processes are on this machine).
+//   latency_bench send [--count N] [--rate HZ] [--lcm-url URL]
+//   latency_bench receive [--count N] [--lcm-url URL] [--json OUT.json]
+#include <ros/ros.h>
+#include <workcell_msgs/WorkspaceDescription.h>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "vision_classifier/lcm_bridge.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+namespace
+{
+double wallUs()
+{
+  return ros::WallTime::now().toNSec() / 1e3;
+}
+
+double pct(std::vector<double> v, double p)
+{
+  if (v.empty())
+    return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * v.size()))];
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "latency_bench", ros::init_options::AnonymousName);
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: latency_bench send|receive [--count N] [--rate HZ] [--lcm-url URL] [--json OUT]\n");
+    return 2;
+  }
+  const std::string mode = argv[1];
+  int count = 2000;
+  double rate = 200.0;
+  std::string url, json;
+  for (int i = 2; i + 1 < argc; i += 2)
+  {
+    const std::string a = argv[i];
+    if (a == "--count")
+      count = std::stoi(argv[i + 1]);
+    else if (a == "--rate")
+      rate = std::stod(argv[i + 1]);
+    else if (a == "--lcm-url")
+      url = argv[i + 1];
+    else if (a == "--json")
+      json = argv[i + 1];
+  }
+  ros::NodeHandle nh;
+  lcm::LCM lc(url);
+  if (!lc.good())
+  {
+    std::fprintf(stderr, "latency_bench: LCM could not start\n");
+    return 1;
+  }
+  if (mode == "send")
+  {
+    auto pub = nh.advertise<workcell_msgs::WorkspaceDescription>("/bench/workspace", 100);
+    const ros::WallTime wait_until = ros::WallTime::now() + ros::WallDuration(10.0);
+    while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < wait_until)
+      ros::WallDuration(0.01).sleep();
+    ros::WallDuration(0.5).sleep();
+    workcell_msgs::WorkspaceDescription ws;
+    workcell_msgs::Detection d;
+    d.type = "cylinder";
+    ws.detections.assign(30, d);
+    for (int k = 0; k < count && ros::ok(); ++k)
+    {
+      ws.frame = k;
+      const double now = wallUs();
+      ws.header.stamp.fromNSec(static_cast<std::uint64_t>(now * 1e3));
+      const auto l = vision_classifier::toLcm(ws, static_cast<std::int64_t>(now));
+      // alternate which goes first, so that neither path is favoured by the order
+      if (k % 2)
+      {
+        lc.publish("BENCH_WORKSPACE", &l);
+        pub.publish(ws);
+      }
+      else
+      {
+        pub.publish(ws);
+        lc.publish("BENCH_WORKSPACE", &l);
+      }
+      ros::WallDuration(1.0 / rate).sleep();
+    }
+    ros::WallDuration(0.5).sleep();
+    return 0;
+  }
+  std::mutex m;
+  std::vector<double> ros_us, lcm_us;
+  auto sub = nh.subscribe<workcell_msgs::WorkspaceDescription>(
+      "/bench/workspace", 100, [&](const workcell_msgs::WorkspaceDescription::ConstPtr& w) {
+        const double lat = wallUs() - w->header.stamp.toNSec() / 1e3;
+        std::lock_guard<std::mutex> g(m);
+        ros_us.push_back(lat);
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  struct H
+  {
+    std::mutex* m;
+    std::vector<double>* v;
+    void on(const lcm::ReceiveBuffer* rb, const std::string&)
+    {
+      const double now = wallUs();
+      workcell_lcm::workspace_description_t w;
+      std::string why;
+      if (!vision_classifier::decodeWorkspace(rb->data, rb->data_size, &w, &why))
+        return;
+      std::lock_guard<std::mutex> g(*m);
+      v->push_back(now - static_cast<double>(w.sent_utime));
+    }
+  } h{ &m, &lcm_us };
+  lc.subscribe("BENCH_WORKSPACE", &H::on, &h);
+  std::atomic<bool> run{ true };
+  std::thread t([&] {
+    while (run)
+      lc.handleTimeout(20);
+  });
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(10.0 + count / 100.0);
+  while (ros::ok() && ros::WallTime::now() < end)
+  {
+    {
+      std::lock_guard<std::mutex> g(m);
+      if (static_cast<int>(ros_us.size()) >= count && static_cast<int>(lcm_us.size()) >= count)
+        break;
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  run = false;
+  t.join();
+  spinner.stop();
+  std::lock_guard<std::mutex> g(m);
+  std::printf("%-36s %10s %10s %8s\n", "one-way latency, 30 detections", "p50 us", "p99 us", "received");
+  std::printf("%-36s %10.1f %10.1f %8zu\n", "LCM (udpm, loopback)", pct(lcm_us, 0.5), pct(lcm_us, 0.99), lcm_us.size());
+  std::printf("%-36s %10.1f %10.1f %8zu\n", "ROS (roscpp TCPROS, nodelay)", pct(ros_us, 0.5), pct(ros_us, 0.99),
+              ros_us.size());
+  std::printf("LCM p50 / ROS p50: %.2f (goal: at most 0.5)\n", pct(lcm_us, 0.5) / std::max(pct(ros_us, 0.5), 1e-9));
+  if (!json.empty())
+  {
+    std::ofstream out(json);
+    out << "{\"lcm_p50_us\": " << pct(lcm_us, 0.5) << ", \"lcm_p99_us\": " << pct(lcm_us, 0.99)
+        << ", \"ros_p50_us\": " << pct(ros_us, 0.5) << ", \"ros_p99_us\": " << pct(ros_us, 0.99)
+        << ", \"lcm_received\": " << lcm_us.size() << ", \"ros_received\": " << ros_us.size() << "}\n";
+    std::printf("written %s\n", json.c_str());
+  }
+  return 0;
+}
