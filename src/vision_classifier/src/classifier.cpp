@@ -14,7 +14,7 @@ const double DEG = M_PI / 180.0;
 
 // the smallest spread a feature may have in the model, so that one that barely varies in training
 // (a box always has four vertices) does not make every small deviation infinitely unlikely
-const std::vector<double> MIN_STD{ 0.02, 0.02, 0.03, 0.01, 0.35, 0.02, 0.05, 0.1 };
+const std::vector<double> MIN_STD{ 0.02, 0.02, 0.03, 0.01, 0.35, 0.02, 0.01 };
 
 double expectedArea(const workcell_description::ComponentType& ty)
 {
@@ -40,7 +40,9 @@ cv::Point2d direction(const std::vector<cv::Point>& contour, const std::string& 
   if (shape == "triangle")
   {
     std::vector<cv::Point2f> tri;
-    std::vector<cv::Point2f> pts(contour.begin(), contour.end());
+    std::vector<cv::Point> hull;
+    cv::convexHull(contour, hull);
+    std::vector<cv::Point2f> pts(hull.begin(), hull.end());
     cv::minEnclosingTriangle(pts, tri);
     const cv::Moments m = cv::moments(contour);
     const cv::Point2d c(m.m10 / m.m00, m.m01 / m.m00);
@@ -63,8 +65,10 @@ double wrap(double a, double period)
 
 const std::vector<std::string>& Features::names()
 {
+  // (the second Hu moment is left out: it is near zero for a circle, a square and an equilateral
+  // triangle, and its logarithm is then noise)
   static const std::vector<std::string> n{ "circularity", "rectangularity", "aspect", "solidity",
-                                           "vertices",    "triangularity",  "hu1",    "hu2" };
+                                           "vertices",    "triangularity",  "hu1" };
   return n;
 }
 
@@ -90,7 +94,8 @@ Features Classifier::features(const std::vector<cv::Point>& c)
   cv::convexHull(c, hull);
   std::vector<cv::Point> poly;
   cv::approxPolyDP(c, poly, 0.04 * perim, true);
-  std::vector<cv::Point2f> pts(c.begin(), c.end()), tri;
+  // the smallest enclosing triangle of the hull is the contour's, and far cheaper to find
+  std::vector<cv::Point2f> pts(hull.begin(), hull.end()), tri;
   const double tri_area = pts.size() >= 3 ? cv::minEnclosingTriangle(pts, tri) : area;
   const cv::Moments m = cv::moments(c);
   double hu[7];
@@ -102,8 +107,7 @@ Features Classifier::features(const std::vector<cv::Point>& c)
                area / std::max(cv::contourArea(hull), 1.0),
                std::min<double>(poly.size(), 8.0),
                area / std::max(tri_area, 1.0),
-               lg(hu[0]),
-               lg(hu[1]) };
+               lg(hu[0]) };
   return f;
 }
 

@@ -30,8 +30,9 @@ Scene randomScene(const Renderer& renderer, const workcell_description::Componen
   const CameraModel& cam = renderer.camera();
   // the table the camera sees, less a margin
   double x0, y0, x1, y1;
-  cam.pixelToTable(40, 40, 0.0, &x0, &y0);
-  cam.pixelToTable(cam.width - 40, cam.height - 40, 0.0, &x1, &y1);
+  const double margin = 40.0 * cam.fx / 1000.0;  // a component's whole outline inside the picture
+  cam.pixelToTable(margin, margin, 0.0, &x0, &y0);
+  cam.pixelToTable(cam.width - margin, cam.height - margin, 0.0, &x1, &y1);
   std::uniform_real_distribution<double> ux(std::min(x0, x1), std::max(x0, x1)), uy(std::min(y0, y1), std::max(y0, y1)),
       ut(0.0, 360.0);
   std::uniform_int_distribution<std::size_t> which(0, names.size() - 1);
@@ -63,19 +64,30 @@ std::vector<Sample> generate(const Renderer& renderer, const workcell_descriptio
   none.stddev = { std::vector<double>(Features::names().size(), 1.0) };
   const Classifier seg(none);
   std::vector<Sample> out;
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
   for (int i = 0; i < images; ++i)
   {
-    const Scene s = randomScene(renderer, types, per_image, rng);
+    // half the pictures zoomed in (1 to 3 times, as if the camera were nearer): the shapes' outlines at
+    // more pixels than our camera gives them, so that the model also reads other people's pictures
+    CameraModel cam = renderer.camera();
+    if (i % 2 == 1)
+    {
+      const double zoom = std::exp(std::log(3.0) * u01(rng));
+      cam.fx *= zoom;
+      cam.fy *= zoom;
+    }
+    const Renderer zoomed(cam, renderer.workcell());
+    const Scene s = randomScene(zoomed, types, per_image, rng);
     const auto blobs = seg.blobs(s.image);
     for (std::size_t k = 0; k < s.objects.size(); ++k)
     {
       const auto& o = s.objects[k];
       double u, v;
-      renderer.camera().project(Eigen::Vector3d(o.x, o.y, o.height), &u, &v);
+      cam.project(Eigen::Vector3d(o.x, o.y, o.height), &u, &v);
       for (const auto& b : blobs)
       {
         const cv::Moments m = cv::moments(b.first);
-        if (std::hypot(m.m10 / m.m00 - u, m.m01 / m.m00 - v) < 6.0)
+        if (std::hypot(m.m10 / m.m00 - u, m.m01 / m.m00 - v) < 6.0 * cam.fx / renderer.camera().fx)
         {
           Sample smp;
           smp.type = s.types[k];

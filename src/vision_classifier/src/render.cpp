@@ -46,7 +46,7 @@ RenderObject objectOf(const workcell_description::ComponentType& ty, double x, d
   return o;
 }
 
-Renderer::Renderer(const CameraModel& camera, const workcell_description::Workcell& wc) : camera_(camera)
+Renderer::Renderer(const CameraModel& camera, const workcell_description::Workcell& wc) : camera_(camera), workcell_(wc)
 {
   // the bin's walls, as scene.cpp builds them: between and around the compartments
   const double lx = wc.cols * wc.pitch_x, ly = wc.rows * wc.pitch_y;

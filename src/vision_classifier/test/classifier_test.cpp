@@ -6,6 +6,8 @@
 
 #include "vision_classifier/dataset.h"
 
+#include <opencv2/imgproc.hpp>
+
 using namespace vision_classifier;
 namespace wd = workcell_description;
 
@@ -186,6 +188,34 @@ TEST(Classifier, APictureOfEitherPolarityWithoutCalibration)
     EXPECT_EQ(n["box"], 1);
     EXPECT_EQ(n["triangle"], 1);
   }
+}
+
+TEST(Classifier, ADrawingThatIsNotOurRenderIsReadToo)
+{
+  // what a user might have: shapes drawn with OpenCV's primitives, dark on a light page, at sizes our
+  // camera never sees, a little blurred
+  World w;
+  DetectorParams otsu;
+  otsu.threshold = 0;
+  const Classifier any(w.classifier.model(), otsu);
+  cv::Mat page(480, 640, CV_8U, cv::Scalar(235));
+  cv::circle(page, cv::Point(100, 120), 45, cv::Scalar(30), cv::FILLED, cv::LINE_AA);
+  cv::RotatedRect r(cv::Point2f(320, 120), cv::Size2f(130, 100), 25);
+  cv::Point2f c[4];
+  r.points(c);
+  std::vector<cv::Point> rect(c, c + 4);
+  cv::fillConvexPoly(page, rect, cv::Scalar(30), cv::LINE_AA);
+  std::vector<cv::Point> tri{ { 480, 380 }, { 600, 380 }, { 540, 276 } };
+  cv::fillConvexPoly(page, tri, cv::Scalar(30), cv::LINE_AA);
+  cv::circle(page, cv::Point(150, 360), 70, cv::Scalar(30), cv::FILLED, cv::LINE_AA);
+  cv::GaussianBlur(page, page, cv::Size(0, 0), 1.2);
+  std::map<std::string, int> n;
+  for (const auto& d : any.detect(page))
+    ++n[d.type];
+  EXPECT_EQ(n["cylinder"], 2);
+  EXPECT_EQ(n["box"], 1);
+  EXPECT_EQ(n["triangle"], 1);
+  EXPECT_EQ(n["unknown"], 0);
 }
 
 TEST(DataSet, TheSameSeedGivesTheSameSamplesAndModel)

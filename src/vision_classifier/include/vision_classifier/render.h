@@ -69,11 +69,16 @@ public:
   {
     return camera_;
   }
+  const workcell_description::Workcell& workcell() const
+  {
+    return workcell_;
+  }
 
 private:
   void prism(cv::Mat& img, const std::vector<Eigen::Vector3d>& bottom, double height, double top_shade,
              double side_shade) const;
   CameraModel camera_;
+  workcell_description::Workcell workcell_;
   std::vector<RenderObject> walls_;
 };
 
