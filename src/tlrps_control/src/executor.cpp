@@ -84,6 +84,8 @@ Executor::Executor(const ArmModel& arm, const workcell_description::ComponentTyp
   std::string why;
   if (!setMode(params_.mode, &why))
     throw std::runtime_error("executor: " + why);
+  if (params_.recovery != "return" && params_.recovery != "hold")
+    throw std::runtime_error("executor: recovery must be return or hold, not '" + params_.recovery + "'");
 }
 
 bool Executor::setMode(const std::string& mode, std::string* detail)
@@ -403,7 +405,7 @@ void Executor::fail(const ArmFeedback& fb, TaskReport::Outcome outcome, const st
     steps_.clear();
     step_active_ = false;
     pieces_.clear();
-    if (!held_.empty() && return_tries_ < 3)
+    if (!held_.empty() && params_.recovery != "hold" && return_tries_ < 3)
     {
       // the world moved again while the arm carried the object back: choose again from where it is
       ++return_tries_;
@@ -438,7 +440,7 @@ void Executor::startRecovery(const TaskReport& report, bool back_out)
   if (back_out && had_motion)
     steps_.push_back(Step{ Step::BACK_OUT, back_to, {}, 0.0 });
   steps_.push_back(Step{ Step::ESCAPE, {}, {}, 0.0 });  // up, out of whatever the hand is near
-  if (!held_.empty())
+  if (!held_.empty() && params_.recovery != "hold")
     steps_.push_back(Step{ Step::RETURN, {}, {}, 0.0 });
   steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
 }

@@ -65,6 +65,7 @@ TlrpsParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("control", e.mode, e.mode);
   pnh.param("home", e.home, e.home);
   pnh.param("home_after", e.home_after, e.home_after);
+  pnh.param("recovery", e.recovery, e.recovery);
   pnh.param("piece_duration", e.piece_duration, e.piece_duration);
   pnh.param("timeout_margin", e.timeout_margin, e.timeout_margin);
   pnh.param("approach_height", e.pick_place.approach_height, e.pick_place.approach_height);

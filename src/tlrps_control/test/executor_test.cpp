@@ -38,9 +38,9 @@ struct Cell
   std::vector<Change> changes;
   int stops = 0;
 
-  Cell()
+  explicit Cell(const ExecutorParams& params = ExecutorParams())
   {
-    exec = std::make_unique<Executor>(d.arm, d.types, d.wc, model);
+    exec = std::make_unique<Executor>(d.arm, d.types, d.wc, model, params);
     plant.setArm(exec->home());
   }
 
@@ -391,6 +391,45 @@ TEST(Executor, AnObjectPutIntoThePathIsCaughtAheadAndTheArmReturnsWhatItHeldAndG
   EXPECT_NEAR(c.plant.objects().at(p).position.x(), 0.10, 0.004) << "put back where it was picked up";
   EXPECT_NEAR(c.plant.objects().at(p).position.y(), 0.20, 0.004);
   EXPECT_GT(c.exec->rechecks(), 0);
+}
+
+TEST(Executor, HoldingAfterACollisionAsThePaperDoesThenPutDown)
+{
+  ExecutorParams params;
+  params.recovery = "hold";
+  Cell c(params);
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  const std::string other = c.plant.addObject("box", 0.05, -0.22, 0.0);
+  c.run(1.0);
+  const std::string id = c.modelId(p);
+  const auto* cpt = c.d.wc.compartment("compartment-1-1");
+  std::string intruder;
+  TaskReport r = c.command(TaskCommand::PUT_IN, id, cpt->id, 0, 0, 60.0, [&] {
+    const Eigen::Vector3d tool = c.plant.linkPoses(c.plant.arm()).at("tool_link").translation();
+    if (intruder.empty() && !c.exec->held().empty() && c.toolZ() > 0.08 && std::hypot(tool.x() - cpt->x, tool.y() - cpt->y) > 0.06)
+    {
+      intruder = c.plant.addObject("box", cpt->x, cpt->y, 0.0);
+      for (int k = 0; k < 3; ++k)
+        c.frame();
+    }
+  });
+  ASSERT_FALSE(intruder.empty());
+  EXPECT_EQ(r.outcome, TaskReport::COLLISION) << r.detail;
+  EXPECT_EQ(c.exec->held(), id) << "kept in the hand";
+  EXPECT_TRUE(c.plant.objects().at(p).held);
+  EXPECT_LT(c.fromHome(), 0.01);
+  // while it holds one object it moves no other
+  r = c.command(TaskCommand::PUT_AT, c.modelId(other), "", 0.10, -0.25);
+  EXPECT_EQ(r.outcome, TaskReport::REJECTED);
+  EXPECT_NE(r.detail.find("holds"), std::string::npos) << r.detail;
+  // put-down puts it on the table where asked
+  r = c.command(TaskCommand::PUT_DOWN, "", "", 0.05, 0.25);
+  EXPECT_EQ(r.outcome, TaskReport::DONE) << r.detail;
+  EXPECT_EQ(c.exec->held(), "");
+  EXPECT_FALSE(c.plant.objects().at(p).held);
+  EXPECT_NEAR(c.plant.objects().at(p).position.x(), 0.05, 0.004);
+  EXPECT_NEAR(c.plant.objects().at(p).position.y(), 0.25, 0.004);
+  EXPECT_LT(c.plant.objects().at(p).position.z(), 0.025);
 }
 
 TEST(Executor, WhenItsPlaceIsTakenTheHeldObjectIsPutDownNearby)

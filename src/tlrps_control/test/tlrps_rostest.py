@@ -35,7 +35,8 @@ class Latest(object):
         raise AssertionError('timed out waiting for %s' % what)
 
 
-class TestTlrps(unittest.TestCase):
+class TlrpsHarness(unittest.TestCase):
+    """The real nodes' topics and services, and TLRPS's world model as its updates tell it."""
 
     @classmethod
     def setUpClass(cls):
@@ -91,8 +92,8 @@ class TestTlrps(unittest.TestCase):
 
     def send(self, verb, obj='', compartment='', x=0.0, y=0.0, source='user', wait=True, timeout=150.0,
              during=None):
-        TestTlrps.next_id += 1
-        m = TaskCommand(id=TestTlrps.next_id, source=source, verb=verb, object=obj, compartment=compartment, x=x, y=y)
+        type(self).next_id += 1
+        m = TaskCommand(id=type(self).next_id, source=source, verb=verb, object=obj, compartment=compartment, x=x, y=y)
         m.header.stamp = rospy.Time.now()
         self.cmd.publish(m)
         if not wait:
@@ -130,6 +131,27 @@ class TestTlrps(unittest.TestCase):
         js = self.joints.wait(lambda m: True, what='joint states')
         q = [js.position[js.name.index(a)] for a in AXES]
         return max(abs(a - b) for a, b in zip(q, home)) < 0.01
+
+    def stack_in_the_way(self, plant_id, stack, where):
+        """A `during` for send(): once plant_id is in the hand and its way across planned (TLRPS shows it on
+        /tlrps/markers), two boxes stacked under that way, taller than the carried object's bottom."""
+        def during():
+            if stack or not any(o.id == plant_id and o.held for o in self.objects.msg.objects):
+                return
+            path = [m for m in (self.markers.msg.markers if self.markers.msg else []) if m.ns == 'planned_path']
+            if not path or len(path[0].points) < 10:
+                return
+            pts = path[0].points
+            if math.hypot(pts[-1].x - pts[0].x, pts[-1].y - pts[0].y) < 0.05:
+                return  # the lift, not the way across
+            p = pts[int(len(pts) * 0.6)]
+            where.append((p.x, p.y))
+            for _ in range(2):
+                stack.append(self.spawn(type='box', x=p.x, y=p.y, theta=0.0))
+        return during
+
+
+class TestTlrps(TlrpsHarness):
 
     def test_1_put_at_then_put_in(self):
         box = self.tid('box-2')
@@ -204,24 +226,8 @@ class TestTlrps(unittest.TestCase):
     def test_5_an_object_put_into_the_path_is_a_collision_and_the_arm_goes_home(self):
         truth = self.truth()
         src = truth['box-4']
-        stack = []
-        where = []
-
-        def during():
-            # once the box is in the hand and its way across is planned (TLRPS shows it in rviz), two boxes
-            # stacked under that way, taller than the carried box's bottom
-            if stack or not any(o.id == 'box-4' and o.held for o in self.objects.msg.objects):
-                return
-            path = [m for m in (self.markers.msg.markers if self.markers.msg else []) if m.ns == 'planned_path']
-            if not path or len(path[0].points) < 10:
-                return
-            pts = path[0].points
-            if math.hypot(pts[-1].x - pts[0].x, pts[-1].y - pts[0].y) < 0.05:
-                return  # the lift, not the way across
-            p = pts[int(len(pts) * 0.6)]
-            where.append((p.x, p.y))
-            for _ in range(2):
-                stack.append(self.spawn(type='box', x=p.x, y=p.y, theta=0.0))
+        stack, where = [], []
+        during = self.stack_in_the_way('box-4', stack, where)
         box = self.tid('box-4')
         r = self.send(TaskCommand.PUT_IN, box, compartment='compartment-2-2', during=during)
         self.assertEqual(len(stack), 2)

@@ -46,6 +46,9 @@ struct ExecutorParams
                                   // (the world model is a few tenths of a millimetre off the world)
   std::string mode = "csr";       // who is in control at start: csr | user
   bool home_after = true;         // go home after each command: the camera sees the whole table again
+  // after a COLLISION: "return" puts a held object back where it came from (or down nearby); "hold"
+  // keeps it in the hand, as the paper's TLRPS does, for a put-down (or a put-in, put-at of it) to follow
+  std::string recovery = "return";
 };
 
 /** @brief What the arm last said: /joint_states and the status of arm_sim (or a real controller). */
