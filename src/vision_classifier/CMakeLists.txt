@@ -4,7 +4,7 @@ project(vision_classifier)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS roscpp roslib sensor_msgs tf2_ros workcell_msgs workcell_description)
+find_package(catkin REQUIRED COMPONENTS roscpp roslib sensor_msgs tf2_ros tf2_eigen workcell_msgs workcell_description)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED lcm)
 pkg_check_modules(URDFDOM REQUIRED urdfdom)

@@ -13,6 +13,7 @@
   <depend>workcell_description</depend>
   <depend>sensor_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
   <depend>libopencv-dev</depend>
   <depend>liblcm-dev</depend>
   <depend>liburdfdom-dev</depend>

@@ -28,6 +28,22 @@ double yawOf(const Eigen::Isometry3d& t)
   return std::atan2(t.linear()(1, 0), t.linear()(0, 0)) / DEG;
 }
 
+/** @brief A found hand pose: the opening direction and widths, the line down and the object. */
+HandPose found(double opening_deg, double width, double held_width, const std::vector<ArmState>& down,
+               const Eigen::Isometry3d& object)
+{
+  HandPose h;
+  h.ok = true;
+  h.opening_deg = opening_deg;
+  h.width = width;
+  h.held_width = held_width;
+  h.above = down.front();
+  h.at = down.back();
+  h.down = down;
+  h.object = object;
+  return h;
+}
+
 bool movable(const std::string& object)
 {
   return !object.empty() && object != "bin" && object != "table" && object != "joint limits";
@@ -173,16 +189,7 @@ HandPose PickPlace::pick(const std::string& id, const std::string& type)
         note(f, c);
         continue;
       }
-      HandPose h;
-      h.ok = true;
-      h.opening_deg = d;
-      h.width = w;
-      h.held_width = e;
-      h.above = down.front();
-      h.at = down.back();
-      h.down = down;
-      h.object = obj;
-      return h;
+      return found(d, w, e, down, obj);
     }
   }
   return fail(f, TaskReport::UNREACHABLE_OBJECT, "grasp " + id);
@@ -229,7 +236,7 @@ HandPose PickPlace::place(const std::string& id, const std::string& type, const 
   const Eigen::Isometry3d was_in_hand = world_.scene().inHand();
   const double max_width = 2.0 * arm_.finger().upper;
   Failures f;
-  HandPose found;
+  HandPose chosen;
   for (double d : dirs)
   {
     // the object may sit off the tool point (a triangle by 5 mm): on the table aim its centre at (x y)
@@ -272,24 +279,17 @@ HandPose PickPlace::place(const std::string& id, const std::string& type, const 
         note(f, c);
         continue;
       }
-      found.ok = true;
-      found.opening_deg = d;
-      found.width = w;
-      found.held_width = held_width;
-      found.above = down.front();
-      found.at = down.back();
-      found.down = down;
-      found.object = released;
+      chosen = found(d, w, held_width, down, released);
       break;
     }
-    if (found.ok)
+    if (chosen.ok)
       break;
   }
   if (had)
     world_.scene().setObject(id, type, saved);
   world_.attach(was_attached, was_in_hand);  // as it was: the hand may hold this very object
-  if (found.ok)
-    return found;
+  if (chosen.ok)
+    return chosen;
   const std::string where = compartment.empty() ? "(" + std::to_string(x) + ", " + std::to_string(y) + ")" : compartment;
   return fail(f, TaskReport::UNREACHABLE_LOCATION, "release " + id + " at " + where);
 }

@@ -2,11 +2,16 @@
 """The real arm_sim: spawn, move, break and remove through /sim/ services; health and ground truth
 follow; bad calls are refused with a reason and change nothing; the arm follows a trajectory."""
 import math
+import os
+import sys
 import time
 import unittest
 
 import rospy
 import rostest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ros_latest import Latest  # noqa: E402
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
@@ -14,23 +19,6 @@ from workcell_msgs.msg import ArmStatus, SimState, WorkcellHealth
 from workcell_msgs.srv import MoveObject, ObjectCommand, SpawnObject
 
 AXES = ['base_joint', 'shoulder_joint', 'elbow_joint', 'wrist_pitch_joint', 'wrist_roll_joint']
-
-
-class Latest(object):
-    def __init__(self, topic, cls):
-        self.msg = None
-        self.sub = rospy.Subscriber(topic, cls, self.put)
-
-    def put(self, msg):
-        self.msg = msg
-
-    def wait(self, predicate, timeout=20.0, what=''):
-        deadline = time.time() + timeout
-        while time.time() < deadline:
-            if self.msg is not None and predicate(self.msg):
-                return self.msg
-            time.sleep(0.02)
-        raise AssertionError('timed out waiting for %s' % what)
 
 
 class TestArmSim(unittest.TestCase):

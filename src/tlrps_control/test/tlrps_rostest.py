@@ -3,36 +3,24 @@
 end to end, bad commands refused with nothing moved, unreachable targets, a grasp of a moved object, an
 object put into the path during a move, control modes and the full update for a new subscriber."""
 import math
+import os
 import subprocess
 import threading
+import sys
 import time
 import unittest
 
 import rospy
 import rostest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ros_latest import Latest  # noqa: E402
 from sensor_msgs.msg import JointState
 from visualization_msgs.msg import MarkerArray
 from workcell_msgs.msg import ArmStatus, SimState, TaskCommand, TaskReport, WorldUpdate
 from workcell_msgs.srv import MoveObject, SetControl, SpawnObject
 
 AXES = ['base_joint', 'shoulder_joint', 'elbow_joint', 'wrist_pitch_joint', 'wrist_roll_joint']
-
-
-class Latest(object):
-    def __init__(self, topic, cls):
-        self.msg = None
-        self.sub = rospy.Subscriber(topic, cls, self.put)
-
-    def put(self, msg):
-        self.msg = msg
-
-    def wait(self, predicate, timeout=30.0, what=''):
-        deadline = time.time() + timeout
-        while time.time() < deadline:
-            if self.msg is not None and predicate(self.msg):
-                return self.msg
-            time.sleep(0.02)
-        raise AssertionError('timed out waiting for %s' % what)
 
 
 class TlrpsHarness(unittest.TestCase):

@@ -5,6 +5,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
 #include <workcell_msgs/SimState.h>
 
@@ -141,12 +142,7 @@ private:
         arm.clear();
         break;
       }
-      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      pose.translation() = Eigen::Vector3d(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z);
-      pose.linear() = Eigen::Quaterniond(t.transform.rotation.w, t.transform.rotation.x, t.transform.rotation.y,
-                                         t.transform.rotation.z)
-                          .toRotationMatrix();
-      arm.push_back(RenderSolid{ pose * l.origin, l.size });
+      arm.push_back(RenderSolid{ tf2::transformToEigen(t) * l.origin, l.size });
     }
     const cv::Mat img = renderer_.render(objects, arm, p_.look, rng_);
     const ros::Time stamp = ros::Time::now();

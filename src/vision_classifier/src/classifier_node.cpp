@@ -6,6 +6,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
 #include <workcell_msgs/WorkspaceDescription.h>
 
@@ -125,12 +126,8 @@ private:
     cam.cy = info_->K[5];
     try
     {
-      const auto t = buffer_.lookupTransform(p_.table_frame, img.header.frame_id, ros::Time(0));
-      cam.table_T_camera.translation() =
-          Eigen::Vector3d(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z);
-      cam.table_T_camera.linear() = Eigen::Quaterniond(t.transform.rotation.w, t.transform.rotation.x,
-                                                       t.transform.rotation.y, t.transform.rotation.z)
-                                        .toRotationMatrix();
+      cam.table_T_camera =
+          tf2::transformToEigen(buffer_.lookupTransform(p_.table_frame, img.header.frame_id, ros::Time(0)));
     }
     catch (const tf2::TransformException& e)
     {
