@@ -44,6 +44,8 @@ struct TlrpsParams
   double rate = 100.0;                        // Hz of the executor's loop (ROS time)
   int initial_frames = 4;                     // frames interpreted before the first (full) update
   double marker_rate = 5.0;                   // Hz; 0 = no markers
+  bool home_at_start = true;                  // move the arm home before the first full update (false:
+                                              // replaying a bag, where no arm answers)
   ExecutorParams executor;
   WorldModelParams world_model;
 };
@@ -61,6 +63,7 @@ TlrpsParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("rate", p.rate, p.rate);
   pnh.param("initial_frames", p.initial_frames, p.initial_frames);
   pnh.param("marker_rate", p.marker_rate, p.marker_rate);
+  pnh.param("home_at_start", p.home_at_start, p.home_at_start);
   ExecutorParams& e = p.executor;
   pnh.param("control", e.mode, e.mode);
   pnh.param("home", e.home, e.home);
@@ -333,7 +336,9 @@ private:
     fb.valid = have_joints_ && have_status_;
     // at start the arm goes home first, out of the camera's view: the first full update is of the
     // scene as the camera sees it then
-    if (!homing_started_ && fb.valid && exec_.goHome(fb, ros::Time::now().toSec()))
+    if (!p_.home_at_start && !homing_started_)
+      homing_started_ = true;  // nothing to wait for
+    else if (!homing_started_ && fb.valid && exec_.goHome(fb, ros::Time::now().toSec()))
     {
       homing_started_ = true;
       ROS_INFO("tlrps: the arm goes to its home pose");
