@@ -35,8 +35,10 @@ struct ExecutorParams
 {
   PickPlaceParams pick_place;
   PlannerParams planner;
-  std::vector<double> home{ 0.13, 0.0, 0.10 };  // tool point (x y z, table frame) of the safe pose, hand down
-  double home_opening_deg = 90.0;
+  // the safe pose: the tool point (x y z, table frame), hand down, beside the base where the arm hides
+  // neither the bin nor the staging and scrap areas from the camera
+  std::vector<double> home{ 0.02, 0.125, 0.10 };
+  double home_opening_deg = 0.0;
   double piece_duration = 0.25;   // s of motion per piece sent to the arm
   double goal_tolerance = 0.003;  // rad: a piece has ended when every axis is this close to its end
   double timeout_margin = 10.0;   // s beyond a piece's (or the gripper's) expected duration
