@@ -131,6 +131,12 @@ std::vector<Occluder> Executor::occluders(const ArmState& s) const
       occ.push_back(Occluder{ p.x(), p.y(), std::max(r, 0.5 * length / n + 0.004) });
     }
   }
+  // the object in the hand, carried along: seen from above beside the fingers, it is no new object
+  if (!held_.empty() && types_.count(type_))
+  {
+    const Eigen::Vector3d o = (poses.at(pick_place_.handLink()) * in_hand_).translation();
+    occ.push_back(Occluder{ o.x(), o.y(), types_.at(type_).footprint() / 2.0 + 0.01 });
+  }
   return occ;
 }
 

@@ -93,11 +93,14 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
   for (auto it = objects_.begin(); it != objects_.end();)
   {
     WorldObject& o = it->second;
-    // a blob the classifier could not name (partly hidden, say) where an object is: something is there
+    // a blob the classifier could not name (partly hidden, say), or read as another type, where an
+    // object is: something is there
     bool glimpsed = false;
     for (const auto& d : all)
-      glimpsed = glimpsed || ((d.type == "unknown" || d.confidence < params_.min_confidence) && std::isfinite(d.x) &&
-                              std::isfinite(d.y) && std::hypot(d.x - o.x, d.y - o.y) <= params_.gate);
+      glimpsed = glimpsed || (std::isfinite(d.x) && std::isfinite(d.y) &&
+                              (((d.type == "unknown" || d.confidence < params_.min_confidence) &&
+                                std::hypot(d.x - o.x, d.y - o.y) <= params_.gate) ||
+                               (d.type != o.type && std::hypot(d.x - o.x, d.y - o.y) < params_.min_separation)));
     if (glimpsed)
       o.missed = 0;
     if (!glimpsed && !matched_objects.count(it->first) && !o.held && !hidden(o.x, o.y, occluders) &&
@@ -122,8 +125,12 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     for (const auto& kv : objects_)
       in_hand = in_hand || (kv.second.held && kv.second.type == d.type &&
                             std::hypot(kv.second.x - d.x, kv.second.y - d.y) <= params_.gate);
-    // nor is anything seen where the arm is: partly hidden, or held in the hand and carried along
-    if (in_hand || hidden(d.x, d.y, occluders))
+    // nor is anything seen where the arm is: partly hidden, or held in the hand and carried along;
+    // nor a detection on top of a known object (of another type: the same object, misread)
+    bool on_known = false;
+    for (const auto& kv : objects_)
+      on_known = on_known || (!kv.second.held && std::hypot(kv.second.x - d.x, kv.second.y - d.y) < params_.min_separation);
+    if (in_hand || on_known || hidden(d.x, d.y, occluders))
       continue;
     int frames = 1;
     for (auto& c : candidates_)

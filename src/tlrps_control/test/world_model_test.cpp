@@ -136,6 +136,16 @@ TEST(WorldModel, AnUnknownBlobWhereAnObjectIsKeepsItAlive)
   EXPECT_EQ(gone[0].kind, Change::DELETE);
 }
 
+TEST(WorldModel, AnObjectMisreadAsAnotherTypeIsNoNewObject)
+{
+  WorldModel m;
+  frames(m, { Detection{ "cylinder", 0.1, 0.1, 0.0 } }, 3);
+  // for a while the classifier reads the cylinder as a box: nothing new, and the cylinder stays
+  EXPECT_TRUE(frames(m, { Detection{ "box", 0.101, 0.1, 0.0 } }, 12).empty());
+  EXPECT_EQ(m.objects().size(), 1u);
+  EXPECT_NE(m.find("cylinder-1"), nullptr);
+}
+
 TEST(WorldModel, UnknownAndBadDetectionsAreIgnored)
 {
   WorldModel wm;

@@ -590,7 +590,10 @@ class Reasoner(object):
         self._finish(task)
 
     def _move_out(self, comp, priority, supertask=None):
-        return self._new_primitive(ag.MOVE_COMPONENT, priority, supertask, comp.id)
+        task = self._new_primitive(ag.MOVE_COMPONENT, priority, supertask, comp.id)
+        if not comp.task:
+            comp.task = task.id   # so that the move is dropped if the component goes away first
+        return task
 
     def _unblock(self, task):
         task.blocked_until = None
