@@ -126,10 +126,12 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
       in_hand = in_hand || (kv.second.held && kv.second.type == d.type &&
                             std::hypot(kv.second.x - d.x, kv.second.y - d.y) <= params_.gate);
     // nor is anything seen where the arm is: partly hidden, or held in the hand and carried along;
-    // nor a detection on top of a known object (of another type: the same object, misread)
+    // nor a detection of another type right where a known object is (the same object, misread; one of
+    // the same type there is another, stacked on it)
     bool on_known = false;
     for (const auto& kv : objects_)
-      on_known = on_known || (!kv.second.held && std::hypot(kv.second.x - d.x, kv.second.y - d.y) < params_.min_separation);
+      on_known = on_known || (!kv.second.held && kv.second.type != d.type &&
+                              std::hypot(kv.second.x - d.x, kv.second.y - d.y) < params_.min_separation);
     if (in_hand || on_known || hidden(d.x, d.y, occluders))
       continue;
     int frames = 1;

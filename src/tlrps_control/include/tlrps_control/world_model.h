@@ -66,7 +66,7 @@ struct WorldModelParams
   int delete_frames = 8;         // consecutive frames unseen before an object is deleted (an "unknown" blob
                                  // where it is counts as seen)
   double min_confidence = 0.5;   // detections below are ignored ("unknown" always is)
-  double min_separation = 0.015; // m: two objects are never closer; a detection nearer a known object is it
+  double min_separation = 0.015; // m: a detection of another type this near a known object is that object
   // per type: degrees after which its outline repeats (box 180, triangle 120, cylinder 0 = any);
   // a type not listed repeats only after a full turn
   std::map<std::string, double> symmetry;
