@@ -509,6 +509,8 @@ void Executor::sendPiece(const ArmFeedback& fb, double now, std::vector<ArmComma
   piece_start_ = pieces_[piece_][0];
   traj_base_ = fb.trajectories + before + 1;
   piece_sent_ = true;
+  piece_sent_at_ = now;
+  resent_ = 0;
   deadline_ = now + durations_[piece_] + params_.timeout_margin;
   checked_revision_ = model_.revision();
 }
@@ -795,6 +797,19 @@ bool Executor::tick(const ArmFeedback& fb, double now, std::vector<ArmCommand>* 
         else
           sendPiece(fb, now, out);
       }
+    }
+    if (step_active_ && !acknowledged && now > piece_sent_at_ + 1.0 && resent_ < 3)
+    {
+      // the arm has not heard of the piece a second after it went (a message lost as a connection
+      // came up): send it again from where the arm is
+      ++resent_;
+      ArmCommand again;
+      again.kind = ArmCommand::TRAJECTORY;
+      again.points.push_back(TrajectoryPoint{ fb.state.q, 0.0 });
+      again.points.push_back(TrajectoryPoint{ pieces_[piece_][1].q, durations_[piece_] });
+      out->push_back(again);
+      traj_base_ = fb.trajectories + 1;
+      piece_sent_at_ = now;
     }
     if (step_active_ && now > deadline_)
     {

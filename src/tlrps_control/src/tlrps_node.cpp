@@ -289,7 +289,8 @@ private:
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ArmFeedback fb = feedback_;
-    fb.valid = have_joints_ && have_status_ && homed_;
+    fb.valid = have_joints_ && have_status_ && homed_ && traj_pub_.getNumSubscribers() > 0 &&
+               gripper_pub_.getNumSubscribers() > 0;
     TaskReport r;
     ROS_INFO("tlrps: command %u from %s: %s %s %s", msg.id, msg.source.c_str(), verbName(msg.verb).c_str(),
              msg.object.c_str(), msg.verb == TaskCommand::PUT_IN ? msg.compartment.c_str() : "");
@@ -333,7 +334,8 @@ private:
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ArmFeedback fb = feedback_;
-    fb.valid = have_joints_ && have_status_;
+    // the arm must hear us too: a message published before its subscription connects is lost
+    fb.valid = have_joints_ && have_status_ && traj_pub_.getNumSubscribers() > 0 && gripper_pub_.getNumSubscribers() > 0;
     // at start the arm goes home first, out of the camera's view: the first full update is of the
     // scene as the camera sees it then
     if (!p_.home_at_start && !homing_started_)

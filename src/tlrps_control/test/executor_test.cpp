@@ -37,6 +37,7 @@ struct Cell
   std::vector<TaskReport> reports;
   std::vector<Change> changes;
   int stops = 0;
+  int drop_trajectories = 0;  // the next n trajectories are lost on the way (the arm never hears of them)
 
   explicit Cell(const ExecutorParams& params = ExecutorParams())
   {
@@ -65,6 +66,11 @@ struct Cell
       {
         ++gripper_commands;
         plant.setGripper(c.opening);
+        continue;
+      }
+      if (c.kind == ArmCommand::TRAJECTORY && drop_trajectories > 0)
+      {
+        --drop_trajectories;
         continue;
       }
       ++trajectories;
@@ -200,6 +206,18 @@ TEST(Executor, PutInCarriesAComponentFromTheTableIntoItsCompartment)
   EXPECT_EQ(c.changes.back().object, id);
   EXPECT_EQ(c.exec->held(), "");
   EXPECT_FALSE(c.exec->busy());
+}
+
+TEST(Executor, APieceTheArmNeverHeardOfIsSentAgain)
+{
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  c.run(1.0);
+  c.drop_trajectories = 1;  // the first piece is lost, as when a connection is still coming up
+  const TaskReport r = c.command(TaskCommand::PUT_IN, c.modelId(p), "compartment-1-1");
+  EXPECT_EQ(r.outcome, TaskReport::DONE) << r.detail;
+  EXPECT_EQ(c.drop_trajectories, 0);
+  EXPECT_EQ(c.plant.objects().at(p).compartment, "compartment-1-1");
 }
 
 TEST(Executor, EveryShapeGoesInAndComesOutAgain)

@@ -223,6 +223,8 @@ private:
   std::uint32_t grip_base_ = 0;  // the arm's gripper count that acknowledges the gripper command
   bool waiting_gripper_ = false;
   double deadline_ = 0.0;
+  double piece_sent_at_ = 0.0;
+  int resent_ = 0;              // times the piece under way was sent again, unacknowledged
   unsigned long synced_revision_ = ~0ul;
   unsigned long checked_revision_ = ~0ul;
   std::string grasped_;        // object the fingers may touch in this motion (the one being grasped)
