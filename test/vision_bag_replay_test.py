@@ -33,11 +33,10 @@ class TestVisionBagReplay(unittest.TestCase):
         rospy.wait_for_message('/vision/workspace', rospy.AnyMsg, timeout=60)
         work = tempfile.mkdtemp(prefix='vision_bag_')
         bag_path = os.path.join(work, 'vision.bag')
-        rec = subprocess.Popen(['rosbag', 'record', '-O', bag_path] + TOPICS, stdout=subprocess.DEVNULL,
-                               stderr=subprocess.DEVNULL)
-        time.sleep(6.0)   # 30 s of plant time at 5 x
-        rec.send_signal(signal.SIGINT)
-        rec.wait(timeout=30)
+        # 6 s of wall time once recording runs (30 s of plant time at 5 x); rosbag ends the bag itself
+        subprocess.run(['rosbag', 'record', '--duration=6', '-O', bag_path] + TOPICS, check=True, timeout=90,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        self.assertTrue(os.path.exists(bag_path), 'rosbag record wrote no file')
         frames = []
         with rosbag.Bag(bag_path) as bag:
             for _, msg, _ in bag.read_messages(topics=['/vision/workspace']):
@@ -62,10 +61,13 @@ class TestVisionBagReplay(unittest.TestCase):
                                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
             procs.append(subprocess.Popen(['rosbag', 'record', '-O', out_path, '/tlrps/update'], env=env,
                                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
-            time.sleep(3.0)
+            deadline = time.time() + 60   # both subscribed before the bag plays
+            while time.time() < deadline and not os.path.exists(out_path + '.active'):
+                time.sleep(0.2)
+            time.sleep(2.0)
             subprocess.run(['rosbag', 'play', '--clock', '-q', bag_path], env=env, check=True, timeout=120,
                            stdout=subprocess.DEVNULL)
-            time.sleep(1.0)
+            time.sleep(2.0)
         finally:
             for p in reversed(procs):
                 p.send_signal(signal.SIGINT)
@@ -74,6 +76,7 @@ class TestVisionBagReplay(unittest.TestCase):
                     p.wait(timeout=20)
                 except subprocess.TimeoutExpired:
                     p.kill()
+        self.assertTrue(os.path.exists(out_path), 'the replay\'s updates were not recorded')
         model = {}
         with rosbag.Bag(out_path) as bag:
             for _, u, _ in bag.read_messages(topics=['/tlrps/update']):
