@@ -27,9 +27,9 @@ def main():
         deadline = time.time() + 30
         while not rosgraph.is_master_online() and time.time() < deadline:
             time.sleep(0.1)
-        recv = subprocess.Popen([exe, 'receive', '--count', '2000', '--lcm-url', url, '--json', out], env=env)
+        recv = subprocess.Popen([exe, 'receive', '--count', '4000', '--lcm-url', url, '--json', out], env=env)
         time.sleep(1.0)
-        send = subprocess.Popen([exe, 'send', '--count', '2000', '--rate', '200', '--lcm-url', url], env=env,
+        send = subprocess.Popen([exe, 'send', '--count', '4000', '--rate', '200', '--lcm-url', url], env=env,
                                 stdout=subprocess.DEVNULL)
         send.wait(timeout=120)
         return recv.wait(timeout=60)

@@ -1,6 +1,6 @@
 // latency_bench: one-way latency of the same workspace description (30 detections) on LCM and on ROS,
-// in the same run. One process sends both at `rate` Hz, the other receives both and measures now
-// minus the send time (wall clock; both processes are on this machine).
+// in the same run. One process sends at `rate` Hz, every other message on LCM and the others on ROS;
+// the other process receives both and measures now minus the send time (wall clock, one machine).
 //   latency_bench send [--count N] [--rate HZ] [--lcm-url URL]
 //   latency_bench receive [--count N] [--lcm-url URL] [--json OUT.json]
 #include <ros/ros.h>
@@ -81,17 +81,12 @@ int main(int argc, char** argv)
       const double now = wallUs();
       ws.header.stamp.fromNSec(static_cast<std::uint64_t>(now * 1e3));
       const auto l = vision_classifier::toLcm(ws, static_cast<std::int64_t>(now));
-      // alternate which goes first, so that neither path is favoured by the order
+      // one path a message, alternating: neither waits for the other's send, nor the receiver's
+      // threads for each other's wake-up (sent together on 2 cores, each path's figure held the other's)
       if (k % 2)
-      {
         lc.publish("BENCH_WORKSPACE", &l);
-        pub.publish(ws);
-      }
       else
-      {
         pub.publish(ws);
-        lc.publish("BENCH_WORKSPACE", &l);
-      }
       ros::WallDuration(1.0 / rate).sleep();
     }
     ros::WallDuration(0.5).sleep();
@@ -134,7 +129,7 @@ int main(int argc, char** argv)
   {
     {
       std::lock_guard<std::mutex> g(m);
-      if (static_cast<int>(ros_us.size()) >= count && static_cast<int>(lcm_us.size()) >= count)
+      if (static_cast<int>(ros_us.size()) >= count / 2 && static_cast<int>(lcm_us.size()) >= count / 2)
         break;
     }
     ros::WallDuration(0.05).sleep();
