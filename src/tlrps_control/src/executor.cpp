@@ -508,7 +508,6 @@ void Executor::sendPiece(const ArmFeedback& fb, double now, std::vector<ArmComma
   out->push_back(cmd);
   piece_start_ = pieces_[piece_][0];
   traj_base_ = fb.trajectories + before + 1;
-  piece_sent_ = true;
   piece_sent_at_ = now;
   resent_ = 0;
   deadline_ = now + durations_[piece_] + params_.timeout_margin;

@@ -165,10 +165,9 @@ Scene::Scene(const ArmModel& arm, const workcell_description::ComponentTypes& ty
     else
     {
       auto* hull = b.shape<btConvexHullShape>();
-      const double r = ty.size[0] / std::sqrt(3.0);  // circumradius of the equilateral triangle
-      for (int k = 0; k < 3; ++k)
+      for (const auto& p : ty.outline())
         for (double z : { -ty.size[1] / 2.0, ty.size[1] / 2.0 })
-          hull->addPoint(btVector3(r * std::cos(k * 2.0 * M_PI / 3.0), r * std::sin(k * 2.0 * M_PI / 3.0), z));
+          hull->addPoint(btVector3(p.first, p.second, z));
       b.type_shapes[kv.first] = hull;
     }
   }
@@ -262,18 +261,8 @@ void extentRange(const workcell_description::ComponentType& ty, double theta_deg
     return;
   }
   std::vector<Eigen::Vector2d> pts;
-  if (ty.shape == "box")
-  {
-    for (double sx : { -0.5, 0.5 })
-      for (double sy : { -0.5, 0.5 })
-        pts.emplace_back(sx * ty.size[0], sy * ty.size[1]);
-  }
-  else
-  {
-    const double r = ty.size[0] / std::sqrt(3.0);
-    for (int k = 0; k < 3; ++k)
-      pts.emplace_back(r * std::cos(k * 2.0 * M_PI / 3.0), r * std::sin(k * 2.0 * M_PI / 3.0));
-  }
+  for (const auto& p : ty.outline())
+    pts.emplace_back(p.first, p.second);
   const Eigen::Rotation2Dd rot(theta_deg * DEG);
   const Eigen::Vector2d d(std::cos(direction_deg * DEG), std::sin(direction_deg * DEG));
   *lo = 1e9;
@@ -286,16 +275,11 @@ void extentRange(const workcell_description::ComponentType& ty, double theta_deg
   }
 }
 
-double symmetryOf(const workcell_description::ComponentType& ty)
-{
-  return ty.shape == "box" ? 180.0 : ty.shape == "triangle" ? 120.0 : 0.0;
-}
-
 std::map<std::string, double> symmetries(const workcell_description::ComponentTypes& types)
 {
   std::map<std::string, double> s;
   for (const auto& kv : types)
-    s[kv.first] = symmetryOf(kv.second);
+    s[kv.first] = kv.second.symmetry();
   return s;
 }
 

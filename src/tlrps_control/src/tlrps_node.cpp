@@ -142,7 +142,6 @@ public:
     timer_ = nh.createTimer(ros::Duration(1.0 / p.rate), &TlrpsNode::onTimer, this);
     if (p.marker_rate > 0.0)
       marker_timer_ = nh.createTimer(ros::Duration(1.0 / p.marker_rate), &TlrpsNode::onMarkers, this);
-    names_ = arm_.jointNames();
     // the safe pose as resolved by IK, for tools and tests (the five axes, base to wrist roll)
     ros::NodeHandle("~").setParam("home_joints", exec_.home().q);
   }
@@ -268,7 +267,6 @@ private:
     pending_.insert(pending_.end(), changes.begin(), changes.end());
     for (const auto& c : changes)
       ROS_INFO("tlrps: the component in %s stopped operating", c.object.c_str());
-    health_ = operating;
   }
 
   // ---- commands ---------------------------------------------------------------------------------
@@ -403,13 +401,13 @@ private:
     u.header.frame_id = "table";
     u.header.seq = ++seq_;
     u.full = full;
-    std::vector<Change> changes = full ? model_.full(workcell_.x, workcell_.y, workcell_.theta) : pending_;
-    if (full)
-      for (const auto& kv : health_)
-        if (!kv.second)
-          for (const auto& o : model_.objects())
-            if (workcell_.compartmentAt(o.second.x, o.second.y) == workcell_.compartment(kv.first))
-              changes.push_back(Change{ Change::FAIL, kv.first, "", 0.0, 0.0, 0.0 });
+    const std::vector<Change> changes =
+        full ? model_.full(workcell_.x, workcell_.y, workcell_.theta,
+                           [this](double x, double y) {
+                             const auto* c = workcell_.compartmentAt(x, y);
+                             return c ? c->id : std::string();
+                           }) :
+               pending_;
     for (const auto& c : changes)
     {
       workcell_msgs::ObjectChange m;
@@ -511,7 +509,6 @@ private:
   ArmFeedback feedback_;
   bool have_joints_ = false, have_status_ = false;
   std::vector<Change> pending_;
-  std::map<std::string, bool> health_;
   ros::Time snapshot_;
   unsigned long frames_ = 0;
   std::uint32_t seq_ = 0;
@@ -520,7 +517,6 @@ private:
   unsigned long frames_at_home_ = 0;
   std::atomic<bool> resync_{ false };
   unsigned long malformed_ = 0;
-  std::vector<std::string> names_;
   ros::Publisher update_pub_, report_pub_, traj_pub_, gripper_pub_, marker_pub_;
   ros::Subscriber command_sub_, health_sub_, joints_sub_, status_sub_, vision_sub_;
   ros::ServiceServer control_srv_;

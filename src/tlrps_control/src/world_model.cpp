@@ -175,11 +175,19 @@ std::vector<Change> WorldModel::health(const std::map<std::string, bool>& operat
   return changes;
 }
 
-std::vector<Change> WorldModel::full(double wx, double wy, double wtheta) const
+std::vector<Change> WorldModel::full(double wx, double wy, double wtheta, const CompartmentAt& compartment_at) const
 {
   std::vector<Change> changes{ Change{ Change::ADD, "workcell", "workcell", wx, wy, wtheta } };
+  std::set<std::string> holding;
   for (const auto& kv : objects_)
+  {
     changes.push_back(Change{ Change::ADD, kv.first, kv.second.type, kv.second.x, kv.second.y, kv.second.theta });
+    if (compartment_at)
+      holding.insert(compartment_at(kv.second.x, kv.second.y));
+  }
+  for (const auto& kv : health_)
+    if (!kv.second && holding.count(kv.first))
+      changes.push_back(Change{ Change::FAIL, kv.first, "", 0.0, 0.0, 0.0 });
   return changes;
 }
 

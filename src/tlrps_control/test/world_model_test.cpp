@@ -169,6 +169,11 @@ TEST(WorldModel, HealthGoingDownIsAFailAndTheFullUpdateListsEverything)
   EXPECT_EQ(full[0].object, "workcell");
   EXPECT_EQ(full[1].object, "box-1");
   EXPECT_EQ(full[1].kind, Change::ADD);
+  // with the workcell's geometry: the box lies in compartment-1-1, which is not operating
+  const auto with_fail = wm.full(0.24, 0.0, 0.0, [](double x, double) { return x < 0.2 ? "compartment-1-1" : ""; });
+  ASSERT_EQ(with_fail.size(), 3u);
+  EXPECT_EQ(with_fail[2].kind, Change::FAIL);
+  EXPECT_EQ(with_fail[2].object, "compartment-1-1");
 }
 
 int main(int argc, char** argv)

@@ -74,7 +74,7 @@ const std::vector<std::string>& Features::names()
 
 double symmetryPeriod(const std::string& shape)
 {
-  return shape == "box" ? 180.0 : shape == "triangle" ? 120.0 : 0.0;
+  return workcell_description::ComponentType::shapeSymmetry(shape);
 }
 
 double contourAngle(const std::vector<cv::Point>& contour, const std::string& shape)

@@ -15,22 +15,8 @@ const double DEG = M_PI / 180.0;
 std::vector<cv::Point2d> outlineOf(const workcell_description::ComponentType& ty)
 {
   std::vector<cv::Point2d> pts;
-  if (ty.shape == "cylinder")
-  {
-    for (int k = 0; k < 48; ++k)
-      pts.emplace_back(ty.size[0] / 2.0 * std::cos(k * 2.0 * M_PI / 48), ty.size[0] / 2.0 * std::sin(k * 2.0 * M_PI / 48));
-  }
-  else if (ty.shape == "box")
-  {
-    const double a = ty.size[0] / 2.0, b = ty.size[1] / 2.0;
-    pts = { { -a, -b }, { a, -b }, { a, b }, { -a, b } };
-  }
-  else
-  {
-    const double r = ty.size[0] / std::sqrt(3.0);  // as the plant's Bullet shape: a vertex at theta
-    for (int k = 0; k < 3; ++k)
-      pts.emplace_back(r * std::cos(k * 2.0 * M_PI / 3.0), r * std::sin(k * 2.0 * M_PI / 3.0));
-  }
+  for (const auto& p : ty.outline())  // as the plant's Bullet shape: a triangle's vertex at theta
+    pts.emplace_back(p.first, p.second);
   return pts;
 }
 

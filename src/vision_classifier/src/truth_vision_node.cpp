@@ -46,16 +46,6 @@ TruthVisionParams loadParams(const ros::NodeHandle& pnh)
   return p;
 }
 
-/** @brief Degrees after which the shape looks the same from above (0: any turn). */
-double symmetry(const std::string& shape)
-{
-  if (shape == "box")
-    return 180.0;
-  if (shape == "triangle")
-    return 120.0;
-  return 0.0;
-}
-
 class TruthVision
 {
 public:
@@ -96,7 +86,7 @@ private:
       d.type = ty == types_.end() ? "unknown" : o.type;
       d.x = o.x + p_.position_noise * pos(rng_);
       d.y = o.y + p_.position_noise * pos(rng_);
-      const double period = ty == types_.end() ? 0.0 : symmetry(ty->second.shape);
+      const double period = ty == types_.end() ? 0.0 : ty->second.symmetry();
       if (period > 0.0)
       {
         const double t = o.theta + p_.theta_noise * ang(rng_);

@@ -239,6 +239,25 @@ double ComponentType::footprint() const
   return 2.0 * size[0] / std::sqrt(3.0);
 }
 
+std::vector<std::pair<double, double>> ComponentType::outline(int circle_points) const
+{
+  std::vector<std::pair<double, double>> pts;
+  if (shape == "box")
+    return { { -size[0] / 2, -size[1] / 2 }, { size[0] / 2, -size[1] / 2 }, { size[0] / 2, size[1] / 2 },
+             { -size[0] / 2, size[1] / 2 } };
+  const bool circle = shape == "cylinder";
+  const int n = circle ? circle_points : 3;
+  const double r = circle ? size[0] / 2.0 : size[0] / std::sqrt(3.0);  // the triangle's circumradius
+  for (int k = 0; k < n; ++k)
+    pts.emplace_back(r * std::cos(k * 2.0 * M_PI / n), r * std::sin(k * 2.0 * M_PI / n));
+  return pts;
+}
+
+double ComponentType::shapeSymmetry(const std::string& shape)
+{
+  return shape == "box" ? 180.0 : shape == "triangle" ? 120.0 : 0.0;
+}
+
 bool Compartment::acceptsType(const std::string& type) const
 {
   return contains(accepts, type);

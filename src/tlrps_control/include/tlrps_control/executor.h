@@ -214,7 +214,6 @@ private:
   std::vector<std::vector<ArmState>> pieces_;  // each: start, end
   std::vector<double> durations_;
   std::size_t piece_ = 0;
-  bool piece_sent_ = false;
   bool stop_after_piece_ = false;
   std::string ahead_blocker_;
   std::string ahead_detail_;

@@ -36,9 +36,6 @@ double extentAcross(const workcell_description::ComponentType& type, double thet
 void extentRange(const workcell_description::ComponentType& type, double theta_deg, double direction_deg, double* lo,
                  double* hi);
 
-/** @brief Degrees after which the type's outline seen from above repeats: box 180, triangle 120, cylinder 0 (any). */
-double symmetryOf(const workcell_description::ComponentType& type);
-
 /** @brief The symmetry of every type, for WorldModelParams::symmetry. */
 std::map<std::string, double> symmetries(const workcell_description::ComponentTypes& types);
 

@@ -9,6 +9,7 @@
 // held); nothing is added where the arm is (partly hidden, or carried in the hand). A compartment whose health goes from operating to not yields a Fail.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -92,8 +93,14 @@ public:
   /** @brief Compartment health (id -> operating): a Fail for each that went from operating to not. */
   std::vector<Change> health(const std::map<std::string, bool>& operating);
 
-  /** @brief Every object as an Add, the workcell first: the full update. */
-  std::vector<Change> full(double workcell_x, double workcell_y, double workcell_theta) const;
+  /** @brief The compartment holding a table point ("" for none): the workcell's geometry, which the
+   *  world model does not know. */
+  using CompartmentAt = std::function<std::string(double x, double y)>;
+
+  /** @brief The full update: the workcell, every object as an Add, then a Fail for each compartment that
+   *  is not operating and holds an object (so that a subscriber starting afresh knows what is broken). */
+  std::vector<Change> full(double workcell_x, double workcell_y, double workcell_theta,
+                           const CompartmentAt& compartment_at = nullptr) const;
 
   /** @brief The executor tells the world model what the arm holds ("" for nothing). */
   void setHeld(const std::string& id);

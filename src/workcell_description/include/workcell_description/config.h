@@ -58,6 +58,15 @@ struct ComponentType
   }
   /** @brief Diameter of the smallest circle holding the outline seen from above. */
   double footprint() const;
+  /** @brief The outline seen from above, around the centre, counter-clockwise (m): the rectangle x by y,
+   *  the triangle with a vertex along +x, a cylinder as a polygon of circle_points vertices. */
+  std::vector<std::pair<double, double>> outline(int circle_points = 48) const;
+  /** @brief Degrees after which the outline repeats: box 180, triangle 120, cylinder 0 (any turn). */
+  double symmetry() const
+  {
+    return shapeSymmetry(shape);
+  }
+  static double shapeSymmetry(const std::string& shape);
 };
 
 using ComponentTypes = std::map<std::string, ComponentType>;
