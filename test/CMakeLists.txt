@@ -1,6 +1,9 @@
 cmake_minimum_required(VERSION 3.10)
 project(workcell_integration)
 
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
 find_package(catkin REQUIRED)
 catkin_package()
 
@@ -11,4 +14,14 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(plant_disturbances.test)
   add_rostest(workcell_repair.test)
   add_rostest(vision_bag_replay.test)
+  # the vision pipeline: camera_sim (workcell_sim) to classifier_node (vision_classifier) to LCM and ROS
+  find_package(catkin REQUIRED COMPONENTS roscpp workcell_msgs workcell_lcm)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LCM REQUIRED lcm)
+  add_rostest_gtest(vision_rostest vision.test vision_rostest.cpp)
+  if(TARGET vision_rostest)
+    target_include_directories(vision_rostest PRIVATE ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
+    target_link_libraries(vision_rostest ${catkin_LIBRARIES} ${LCM_LIBRARIES} ${GTEST_LIBRARIES})
+    add_dependencies(vision_rostest ${catkin_EXPORTED_TARGETS})
+  endif()
 endif()

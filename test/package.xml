@@ -19,4 +19,9 @@
   <test_depend>tlrps_control</test_depend>
   <test_depend>disturbance_agent</test_depend>
   <test_depend>vision_classifier</test_depend>
+  <test_depend>workcell_sim</test_depend>
+  <test_depend>workcell_lcm</test_depend>
+  <test_depend>roscpp</test_depend>
+  <test_depend>liblcm-dev</test_depend>
+  <test_depend>gtest</test_depend>
 </package>

@@ -23,7 +23,7 @@ def main(out):
         subprocess.run(['rosparam', 'set', '/use_sim_time', 'true'], check=True)
         scenario = os.path.join(os.path.dirname(__file__), '..', '..', 'src', 'workcell_description', 'config',
                                 'scenarios', 'default.yaml')
-        procs.append(subprocess.Popen(['rosrun', 'tlrps_control', 'arm_sim', '_real_time_factor:=0.0',
+        procs.append(subprocess.Popen(['rosrun', 'workcell_sim', 'arm_sim', '_real_time_factor:=0.0',
                                        '_scenario_file:=' + os.path.abspath(scenario)],
                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         import rospy

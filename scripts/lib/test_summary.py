@@ -41,8 +41,11 @@ def count(path):
     return passed, failed, skipped, failed_names
 
 
-def main(root):
+def main(root, runner_failed=False):
     total_passed = total_failed = total_skipped = 0
+    if runner_failed:
+        print('FAIL  runner    the test run stopped before every suite had run (see above)')
+        total_failed += 1
     for path in suites(root):
         passed, failed, skipped, names = count(path)
         rel = os.path.relpath(path, root)
@@ -69,4 +72,5 @@ def main(root):
 
 
 if __name__ == '__main__':
-    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else 'build/test_results'))
+    args = [a for a in sys.argv[1:] if a != '--runner-failed']
+    sys.exit(main(args[0] if args else 'build/test_results', '--runner-failed' in sys.argv[1:]))

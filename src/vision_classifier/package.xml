@@ -11,13 +11,12 @@
   <depend>roslib</depend>
   <depend>workcell_msgs</depend>
   <depend>workcell_description</depend>
+  <depend>workcell_lcm</depend>
   <depend>sensor_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
   <depend>libopencv-dev</depend>
   <depend>liblcm-dev</depend>
-  <depend>liburdfdom-dev</depend>
   <depend>yaml-cpp</depend>
   <depend>eigen</depend>
-  <test_depend>rostest</test_depend>
 </package>

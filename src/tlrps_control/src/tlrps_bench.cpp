@@ -1,7 +1,7 @@
 // TLRPS core benchmark (no ROS): planning time and success over 200 random pick and place queries in
 // the default workcell, arm-versus-world collision checks per second, IK solves per second, and
 // world-model association time per frame with 100 objects. Prints a table and writes JSON.
-#include "tlrps_control/kinematics.h"
+#include "tlrps_control/geometry.h"
 #include "tlrps_control/pick_place.h"
 #include "tlrps_control/planner.h"
 #include "tlrps_control/world_model.h"

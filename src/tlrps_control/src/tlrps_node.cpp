@@ -18,7 +18,7 @@
 #include <workcell_msgs/WorldUpdate.h>
 
 #include <lcm/lcm-cpp.hpp>
-#include <vision_classifier/lcm_bridge.h>
+#include <workcell_lcm/ros.h>
 
 #include "tlrps_control/executor.h"
 
@@ -157,24 +157,24 @@ private:
   // ---- vision ----------------------------------------------------------------------------------
   void onVisionLcm(const lcm::ReceiveBuffer* rb, const std::string& channel)
   {
-    workcell_lcm::workspace_description_t w;
+    workcell_lcm::Workspace w;
     std::string why;
-    if (!vision_classifier::decodeWorkspace(rb->data, rb->data_size, &w, &why))
+    if (!workcell_lcm::decodeWorkspace(rb->data, rb->data_size, &w, &why))
     {
       ++malformed_;
       ROS_ERROR_THROTTLE(5.0, "tlrps: dropped a packet on LCM %s (%lu so far): %s", channel.c_str(),
                          static_cast<unsigned long>(malformed_), why.c_str());
       return;
     }
-    frame(vision_classifier::fromLcm(w));
+    frame(w);
   }
 
   void onVisionRos(const workcell_msgs::WorkspaceDescription& msg)
   {
-    frame(msg);
+    frame(workcell_lcm::fromMsg(msg));
   }
 
-  void frame(const workcell_msgs::WorkspaceDescription& msg)
+  void frame(const workcell_lcm::Workspace& msg)
   {
     std::vector<Detection> dets;
     for (const auto& d : msg.detections)
@@ -190,7 +190,7 @@ private:
         ROS_ERROR_THROTTLE(5.0, "tlrps: frame %u: unknown component type '%s'; ignored", msg.frame, d.type.c_str());
         continue;
       }
-      dets.push_back(Detection{ d.type, d.x, d.y, d.theta, d.confidence });
+      dets.push_back(d);
     }
     std::lock_guard<std::mutex> lock(mutex_);
     const auto changes = model_.update(dets, exec_.occluders(feedback_.state));
@@ -200,7 +200,7 @@ private:
       else if (c.kind == Change::DELETE)
         ROS_INFO("tlrps: world model: %s deleted (not seen for %d frames)", c.object.c_str(), p_.world_model.delete_frames);
     pending_.insert(pending_.end(), changes.begin(), changes.end());
-    snapshot_ = msg.header.stamp;
+    snapshot_.fromNSec(static_cast<std::uint64_t>(msg.utime) * 1000);
     ++frames_;
   }
 

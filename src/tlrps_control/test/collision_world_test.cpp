@@ -2,15 +2,15 @@
 #include <gtest/gtest.h>
 
 #include "tlrps_control/collision_world.h"
-#include "tlrps_control/kinematics.h"
-#include "fixture.h"
+#include "tlrps_control/geometry.h"
+#include <workcell_geometry/testing.h>
 
 using namespace tlrps_control;
 namespace wd = workcell_description;
 
 namespace
 {
-struct Fixture : test::Description
+struct Fixture : workcell_geometry::test::Description
 {
   WorldModel model;
   CollisionWorld world{ arm, types, wc };

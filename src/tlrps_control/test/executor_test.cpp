@@ -9,9 +9,13 @@
 #include <random>
 
 #include "tlrps_control/executor.h"
-#include "fixture.h"
+#include <workcell_geometry/testing.h>
+#include <workcell_sim/plant.h>
 
 using namespace tlrps_control;
+using workcell_sim::Plant;
+using workcell_sim::PlantObject;
+using workcell_sim::PlantParams;
 
 namespace
 {
@@ -25,7 +29,7 @@ PlantParams anywhere()
 
 struct Cell
 {
-  test::Description d;
+  workcell_geometry::test::Description d;
   Plant plant{ d.arm, d.types, d.wc, anywhere() };
   WorldModel model;
   std::unique_ptr<Executor> exec;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "tlrps_control/kinematics.h"
-#include "fixture.h"
+#include "tlrps_control/geometry.h"
+#include <workcell_geometry/testing.h>
 #include "tlrps_control/planner.h"
 
 using namespace tlrps_control;
@@ -13,7 +13,7 @@ namespace wd = workcell_description;
 
 namespace
 {
-struct Fixture : test::Description
+struct Fixture : workcell_geometry::test::Description
 {
   WorldModel model;
   CollisionWorld world{ arm, types, wc };

@@ -3,18 +3,15 @@
 end to end, bad commands refused with nothing moved, unreachable targets, a grasp of a moved object, an
 object put into the path during a move, control modes and the full update for a new subscriber."""
 import math
-import os
 import subprocess
 import threading
-import sys
 import time
 import unittest
 
 import rospy
 import rostest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ros_latest import Latest  # noqa: E402
+from workcell_description.ros_testing import Latest
 from sensor_msgs.msg import JointState
 from visualization_msgs.msg import MarkerArray
 from workcell_msgs.msg import ArmStatus, SimState, TaskCommand, TaskReport, WorldUpdate

@@ -14,7 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision_classifier/classifier.h"
-#include "vision_classifier/lcm_bridge.h"
+#include <workcell_lcm/ros.h>
 
 #include <memory>
 
@@ -143,23 +143,17 @@ private:
       return;
     }
     const auto dets = classifier_.detect(gray, cam, types_);
-    workcell_msgs::WorkspaceDescription ws;
-    ws.header.stamp = img.header.stamp;
-    ws.header.frame_id = p_.table_frame;
+    workcell_lcm::Workspace ws;
+    ws.utime = static_cast<std::int64_t>(img.header.stamp.toNSec() / 1000);
     ws.frame = ++frame_;
     for (const auto& d : dets)
-    {
-      workcell_msgs::Detection m;
-      m.type = d.type;
-      m.x = d.x;
-      m.y = d.y;
-      m.theta = d.theta;
-      m.confidence = static_cast<float>(d.confidence);
-      ws.detections.push_back(m);
-    }
-    const auto l = toLcm(ws, static_cast<std::int64_t>(ros::Time::now().toNSec() / 1000));
+      ws.detections.push_back(workcell_lcm::Detection{ d.type, d.x, d.y, d.theta, d.confidence });
+    const auto l = workcell_lcm::toLcm(ws, static_cast<std::int64_t>(ros::Time::now().toNSec() / 1000));
     lcm_.publish(p_.lcm_channel, &l);
-    pub_.publish(ws);
+    workcell_msgs::WorkspaceDescription msg = workcell_lcm::toMsg(ws);
+    msg.header.stamp = img.header.stamp;  // to the nanosecond
+    msg.header.frame_id = p_.table_frame;
+    pub_.publish(msg);
   }
 
   ClassifierParams p_;

@@ -8,7 +8,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
-#include "vision_classifier/lcm_bridge.h"
+#include <workcell_lcm/ros.h>
 
 #include <algorithm>
 #include <atomic>
@@ -75,12 +75,14 @@ int main(int argc, char** argv)
     workcell_msgs::Detection d;
     d.type = "cylinder";
     ws.detections.assign(30, d);
+    workcell_lcm::Workspace plain = workcell_lcm::fromMsg(ws);
     for (int k = 0; k < count && ros::ok(); ++k)
     {
-      ws.frame = k;
+      ws.frame = plain.frame = k;
       const double now = wallUs();
       ws.header.stamp.fromNSec(static_cast<std::uint64_t>(now * 1e3));
-      const auto l = vision_classifier::toLcm(ws, static_cast<std::int64_t>(now));
+      plain.utime = static_cast<std::int64_t>(now);
+      const auto l = workcell_lcm::toLcm(plain, static_cast<std::int64_t>(now));
       // one path a message, alternating: neither waits for the other's send, nor the receiver's
       // threads for each other's wake-up (sent together on 2 cores, each path's figure held the other's)
       if (k % 2)
@@ -108,9 +110,9 @@ int main(int argc, char** argv)
     void on(const lcm::ReceiveBuffer* rb, const std::string&)
     {
       const double now = wallUs();
-      workcell_lcm::workspace_description_t w;
+      workcell_lcm::Workspace w;  // decoded as TLRPS decodes it
       std::string why;
-      if (!vision_classifier::decodeWorkspace(rb->data, rb->data_size, &w, &why))
+      if (!workcell_lcm::decodeWorkspace(rb->data, rb->data_size, &w, &why))
         return;
       std::lock_guard<std::mutex> g(*m);
       v->push_back(now - static_cast<double>(w.sent_utime));

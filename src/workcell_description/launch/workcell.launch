@@ -12,17 +12,18 @@
   <!-- LCM multicast reaches every process on the machine, whatever its ROS master: give each
        simultaneous run its own group or port (e.g. udpm://239.255.76.67:7701?ttl=0) -->
   <arg name="lcm_url" default=""/>
-  <include file="$(find tlrps_control)/launch/arm_sim.launch">
+  <include file="$(find workcell_sim)/launch/arm_sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="hold" value="$(arg hold)"/>
   </include>
   <!-- the arm's tf and the static frames (the camera's pose among them) -->
   <include file="$(find workcell_description)/launch/description.launch"/>
+  <include if="$(eval vision == 'camera')" file="$(find workcell_sim)/launch/camera_sim.launch"/>
   <include if="$(eval vision == 'camera')" file="$(find vision_classifier)/launch/vision.launch">
     <arg name="lcm_url" value="$(arg lcm_url)"/>
   </include>
-  <include if="$(eval vision == 'truth')" file="$(find vision_classifier)/launch/truth_vision.launch">
+  <include if="$(eval vision == 'truth')" file="$(find workcell_sim)/launch/truth_vision.launch">
     <arg name="lcm_url" value="$(arg lcm_url)"/>
   </include>
   <include file="$(find tlrps_control)/launch/tlrps.launch">

@@ -2,7 +2,7 @@
 // configurations and motions before the arm makes them. Queries name what would be hit.
 #pragma once
 
-#include "tlrps_control/scene.h"
+#include "tlrps_control/geometry.h"
 #include "tlrps_control/world_model.h"
 
 #include <string>

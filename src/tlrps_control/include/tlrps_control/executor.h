@@ -19,7 +19,7 @@
 
 #include "tlrps_control/pick_place.h"
 #include "tlrps_control/planner.h"
-#include "tlrps_control/plant.h"
+#include "tlrps_control/geometry.h"
 #include "tlrps_control/task.h"
 #include "tlrps_control/world_model.h"
 

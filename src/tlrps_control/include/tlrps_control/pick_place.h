@@ -11,7 +11,7 @@
 #pragma once
 
 #include "tlrps_control/collision_world.h"
-#include "tlrps_control/kinematics.h"
+#include "tlrps_control/geometry.h"
 #include "tlrps_control/task.h"
 
 #include <string>

@@ -9,6 +9,8 @@
 // held); nothing is added where the arm is (partly hidden, or carried in the hand). A compartment whose health goes from operating to not yields a Fail.
 #pragma once
 
+#include <workcell_lcm/workspace.h>
+
 #include <functional>
 #include <map>
 #include <set>
@@ -17,15 +19,9 @@
 
 namespace tlrps_control
 {
-/** @brief One detection of a frame (table frame, degrees). */
-struct Detection
-{
-  std::string type;
-  double x = 0.0;
-  double y = 0.0;
-  double theta = 0.0;
-  double confidence = 1.0;
-};
+/** @brief One detection of a frame (table frame, degrees): the vision system's own type, decoded
+ *  straight from LCM. */
+using Detection = workcell_lcm::Detection;
 
 /** @brief One change of an update, as in workcell_msgs/ObjectChange. */
 struct Change

@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.10)
+project(workcell_geometry)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS workcell_description)
+find_package(Eigen3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED bullet)
+pkg_check_modules(URDFDOM REQUIRED urdfdom)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES workcell_geometry
+  CATKIN_DEPENDS workcell_description
+  DEPENDS BULLET URDFDOM
+)
+
+# No ROS: the arm model (urdfdom), its inverse kinematics and the Bullet scene of the workcell, which
+# TLRPS (its collision world) and the simulated plant (its ground truth) both compute with.
+add_library(workcell_geometry src/arm_model.cpp src/kinematics.cpp src/scene.cpp)
+target_include_directories(workcell_geometry PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR}
+  ${BULLET_INCLUDE_DIRS} ${URDFDOM_INCLUDE_DIRS})
+target_link_libraries(workcell_geometry ${catkin_LIBRARIES} ${BULLET_LIBRARIES} ${URDFDOM_LIBRARIES})
+target_compile_options(workcell_geometry PRIVATE -Wall -Wextra)
+
+install(TARGETS workcell_geometry
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(kinematics_test test/kinematics_test.cpp)
+  if(TARGET kinematics_test)
+    target_compile_definitions(kinematics_test PRIVATE
+      DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../workcell_description")
+    target_link_libraries(kinematics_test workcell_geometry)
+  endif()
+endif()

@@ -1,0 +1,103 @@
+// The Bullet scene of the tabletop (no ROS): the table, the bin's walls, objects by their type's
+// shape, and the Alpha I's links posed by its joints, with an attached (held) object. Contact and
+// rest queries name what they hit. The plant keeps its ground truth in one; TLRPS keeps its belief
+// (the world model) in another, to check motions before they are made.
+#pragma once
+
+#include <workcell_description/config.h>
+
+#include "workcell_geometry/arm_model.h"
+
+#include <Eigen/Geometry>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace workcell_geometry
+{
+/** @brief What stopped (or would stop) the arm: the link (or held object) and what it ran into. */
+struct Contact
+{
+  std::string link;
+  std::string object;  // an object id, "table" or "bin"
+  bool empty() const
+  {
+    return object.empty();
+  }
+};
+
+/** @brief Width of a component type's outline, turned by theta_deg, measured along the table
+ *  direction direction_deg: what the fingers must open to when they close along that direction. */
+double extentAcross(const workcell_description::ComponentType& type, double theta_deg, double direction_deg);
+/** @brief The same outline's extent along direction_deg as an interval from its centre (a triangle's is
+ *  not symmetric: its centroid is nearer a side than the opposite vertex). */
+void extentRange(const workcell_description::ComponentType& type, double theta_deg, double direction_deg, double* lo,
+                 double* hi);
+
+/** @brief The symmetry of every type, for WorldModelParams::symmetry. */
+std::map<std::string, double> symmetries(const workcell_description::ComponentTypes& types);
+
+class Scene
+{
+public:
+  /** @brief penetration: contacts deeper than this (m) are collisions; touching is not. */
+  Scene(const ArmModel& arm, const workcell_description::ComponentTypes& types,
+        const workcell_description::Workcell& workcell, double penetration);
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  /** @brief Add the object, or move it, to a pose (its centre), table frame. */
+  void setObject(const std::string& id, const std::string& type, const Eigen::Isometry3d& pose);
+  void removeObject(const std::string& id);
+  bool hasObject(const std::string& id) const;
+  /** @brief The object's pose (its centre), table frame; false if there is no such object. */
+  bool objectPose(const std::string& id, Eigen::Isometry3d* pose) const;
+
+  /** @brief Height of the object's centre when dropped from `from` onto what is below it (not the arm). */
+  double restHeight(const std::string& id, const Eigen::Isometry3d& from);
+
+  /** @brief The object held by the hand at this pose in the hand's frame; "" holds nothing. */
+  void attach(const std::string& id, const Eigen::Isometry3d& in_hand = Eigen::Isometry3d::Identity());
+  const std::string& attached() const
+  {
+    return attached_;
+  }
+  const Eigen::Isometry3d& inHand() const
+  {
+    return in_hand_;
+  }
+
+  /** @brief Pose the arm (and what it holds) at s. */
+  void pose(const ArmState& s);
+  /** @brief The same, with the link poses already computed. */
+  void pose(const ArmState& s, const LinkPoses& poses);
+  /** @brief Pose the arm at s and report the first contact; the fingers may touch `grasped`. */
+  bool check(const ArmState& s, Contact* contact = nullptr, const std::string& grasped = "");
+
+  /** @brief Every arm link's pose in the table frame. */
+  LinkPoses linkPoses(const ArmState& s) const;
+  const Eigen::Isometry3d& base() const
+  {
+    return base_;
+  }
+  const ArmModel& arm() const
+  {
+    return arm_;
+  }
+
+private:
+  struct Bullet;
+  ArmModel arm_;
+  workcell_description::ComponentTypes types_;
+  double penetration_;
+  Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
+  std::unique_ptr<Bullet> bullet_;
+  std::string attached_;
+  Eigen::Isometry3d in_hand_ = Eigen::Isometry3d::Identity();
+  std::vector<bool> base_link_;  // per collision link: part of the base, which stands on the table
+};
+
+}  // namespace workcell_geometry

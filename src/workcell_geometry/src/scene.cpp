@@ -1,0 +1,414 @@
+#include "workcell_geometry/scene.h"
+
+#include <btBulletCollisionCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace workcell_geometry
+{
+namespace
+{
+enum Kind
+{
+  TABLE = 0,
+  WALL = 1,
+  OBJECT = 2,
+  LINK = 3
+};
+
+const double MARGIN = 0.0005;
+const double DEG = M_PI / 180.0;  // degrees to radians
+
+btTransform toBt(const Eigen::Isometry3d& t)
+{
+  const Eigen::Matrix3d& r = t.linear();
+  btMatrix3x3 m(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2));
+  return btTransform(m, btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
+}
+
+// Collects the first contact deeper than the tolerance that the filter does not ignore.
+struct Collector : public btCollisionWorld::ContactResultCallback
+{
+  const btCollisionObject* self = nullptr;
+  double tolerance = 0.0;
+  bool skip_table = false;  // the table is tested analytically for the arm's links
+  std::function<bool(const btCollisionObject*)> ignore;
+  const btCollisionObject* hit = nullptr;
+
+  // pairs the filter ignores (the arm's own links, the held object, the table) are dropped here, before
+  // Bullet's narrowphase: adjacent links always overlap, and their penetration depths are expensive
+  bool needsCollision(btBroadphaseProxy* proxy) const override
+  {
+    const auto* other = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    if (other == self || (skip_table && other->getUserIndex() == TABLE) || ignore(other))
+      return false;
+    return btCollisionWorld::ContactResultCallback::needsCollision(proxy);
+  }
+
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
+                           const btCollisionObjectWrapper* w1, int, int) override
+  {
+    const btCollisionObject* other =
+        w0->getCollisionObject() == self ? w1->getCollisionObject() : w0->getCollisionObject();
+    if (!hit && cp.getDistance() < -tolerance && !ignore(other))
+      hit = other;
+    return 0;
+  }
+};
+
+// A downward sweep that passes through the swept object itself and the arm.
+struct RestSweep : public btCollisionWorld::ClosestConvexResultCallback
+{
+  RestSweep(const btVector3& from, const btVector3& to, std::function<bool(const btCollisionObject*)> skip)
+    : btCollisionWorld::ClosestConvexResultCallback(from, to), skip_(std::move(skip))
+  {
+  }
+  bool needsCollision(btBroadphaseProxy* proxy) const override
+  {
+    if (skip_(static_cast<const btCollisionObject*>(proxy->m_clientObject)))
+      return false;
+    return btCollisionWorld::ClosestConvexResultCallback::needsCollision(proxy);
+  }
+  std::function<bool(const btCollisionObject*)> skip_;
+};
+}  // namespace
+
+struct Scene::Bullet
+{
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{ &config };
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world{ &dispatcher, &broadphase, &config };
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::map<std::string, btConvexShape*> type_shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> statics;
+  std::map<std::string, std::unique_ptr<btCollisionObject>> objects;
+  std::vector<std::pair<LinkShape, std::unique_ptr<btCollisionObject>>> links;
+  std::map<const btCollisionObject*, std::string> names;
+  std::map<std::string, std::string> types;  // object id -> component type
+
+  ~Bullet()
+  {
+    for (int i = world.getNumCollisionObjects() - 1; i >= 0; --i)
+      world.removeCollisionObject(world.getCollisionObjectArray()[i]);
+  }
+
+  template <typename Shape, typename... Args>
+  Shape* shape(Args&&... args)
+  {
+    auto s = std::make_unique<Shape>(std::forward<Args>(args)...);
+    s->setMargin(MARGIN);
+    Shape* raw = s.get();
+    shapes.push_back(std::move(s));
+    return raw;
+  }
+
+  btCollisionObject* add(std::unique_ptr<btCollisionObject> o, btCollisionShape* s, const btTransform& t, Kind kind,
+                         const std::string& name)
+  {
+    o->setCollisionShape(s);
+    o->setWorldTransform(t);
+    o->setUserIndex(kind);
+    world.addCollisionObject(o.get());
+    names[o.get()] = name;
+    return o.release();
+  }
+};
+
+Scene::Scene(const ArmModel& arm, const workcell_description::ComponentTypes& types,
+             const workcell_description::Workcell& workcell, double penetration)
+  : arm_(arm), types_(types), penetration_(penetration), bullet_(std::make_unique<Bullet>())
+{
+  Bullet& b = *bullet_;
+  base_.translation() = Eigen::Vector3d(workcell.base_x, workcell.base_y, 0.0);
+  base_.linear() = Eigen::AngleAxisd(workcell.base_theta * DEG, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+
+  // the tabletop: a slab whose top is z = 0
+  const auto& t = workcell.table;
+  auto* table = b.shape<btBoxShape>(btVector3(t.size_x / 2.0, t.size_y / 2.0, 0.025));
+  Eigen::Isometry3d tp = Eigen::Isometry3d::Identity();
+  tp.translation() = Eigen::Vector3d(t.x, t.y, -0.025);
+  b.statics.emplace_back(b.add(std::make_unique<btCollisionObject>(), table, toBt(tp), TABLE, "table"));
+
+  // the bin: walls between and around the compartments, compartment floors at table level
+  const double lx = workcell.cols * workcell.pitch_x, ly = workcell.rows * workcell.pitch_y;
+  const double wx = std::max(workcell.pitch_x - workcell.size_x, 0.002);
+  const double wy = std::max(workcell.pitch_y - workcell.size_y, 0.002);
+  Eigen::Isometry3d bin = Eigen::Isometry3d::Identity();
+  bin.translation() = Eigen::Vector3d(workcell.x, workcell.y, 0.0);
+  bin.linear() = Eigen::AngleAxisd(workcell.theta * DEG, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  auto wall = [&](double u, double v, double sx, double sy) {
+    auto* s = b.shape<btBoxShape>(btVector3(sx / 2.0, sy / 2.0, workcell.depth / 2.0));
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translation() = Eigen::Vector3d(u, v, workcell.depth / 2.0);
+    b.statics.emplace_back(b.add(std::make_unique<btCollisionObject>(), s, toBt(bin * p), WALL, "bin"));
+  };
+  for (int i = 0; i <= workcell.cols; ++i)
+    wall(-lx / 2.0 + i * workcell.pitch_x, 0.0, wx, ly + wy);
+  for (int j = 0; j <= workcell.rows; ++j)
+    wall(0.0, -ly / 2.0 + j * workcell.pitch_y, lx + wx, wy);
+
+  // one shape per component type, centred on the component's centre
+  for (const auto& kv : types)
+  {
+    const auto& ty = kv.second;
+    if (ty.shape == "cylinder")
+      b.type_shapes[kv.first] =
+          b.shape<btCylinderShapeZ>(btVector3(ty.size[0] / 2.0, ty.size[0] / 2.0, ty.size[1] / 2.0));
+    else if (ty.shape == "box")
+      b.type_shapes[kv.first] = b.shape<btBoxShape>(btVector3(ty.size[0] / 2.0, ty.size[1] / 2.0, ty.size[2] / 2.0));
+    else
+    {
+      auto* hull = b.shape<btConvexHullShape>();
+      for (const auto& p : ty.outline())
+        for (double z : { -ty.size[1] / 2.0, ty.size[1] / 2.0 })
+          hull->addPoint(btVector3(p.first, p.second, z));
+      b.type_shapes[kv.first] = hull;
+    }
+  }
+
+  // the arm's links
+  for (const auto& ls : arm_.shapes())
+  {
+    btCollisionShape* s = nullptr;
+    if (ls.type == LinkShape::BOX)
+      s = b.shape<btBoxShape>(btVector3(ls.size.x() / 2.0, ls.size.y() / 2.0, ls.size.z() / 2.0));
+    else
+      s = b.shape<btCylinderShapeZ>(btVector3(ls.size.x(), ls.size.x(), ls.size.y() / 2.0));
+    std::unique_ptr<btCollisionObject> o(
+        b.add(std::make_unique<btCollisionObject>(), s, btTransform::getIdentity(), LINK, ls.link));
+    b.links.emplace_back(ls, std::move(o));
+  }
+
+  const std::vector<std::string> bases = arm_.baseLinks();
+  for (const auto& entry : bullet_->links)
+    base_link_.push_back(std::find(bases.begin(), bases.end(), entry.first.link) != bases.end());
+  pose(ArmState());
+}
+
+Scene::~Scene() = default;
+
+LinkPoses Scene::linkPoses(const ArmState& s) const
+{
+  LinkPoses poses = arm_.forward(s);
+  for (auto& kv : poses)
+    kv.second = base_ * kv.second;
+  return poses;
+}
+
+void Scene::setObject(const std::string& id, const std::string& type, const Eigen::Isometry3d& pose)
+{
+  Bullet& b = *bullet_;
+  auto it = b.objects.find(id);
+  if (it == b.objects.end())
+  {
+    std::unique_ptr<btCollisionObject> obj(
+        b.add(std::make_unique<btCollisionObject>(), b.type_shapes.at(type), toBt(pose), OBJECT, id));
+    b.objects[id] = std::move(obj);
+    b.types[id] = type;
+    return;
+  }
+  it->second->setWorldTransform(toBt(pose));
+  b.world.updateSingleAabb(it->second.get());
+}
+
+void Scene::removeObject(const std::string& id)
+{
+  Bullet& b = *bullet_;
+  auto it = b.objects.find(id);
+  if (it == b.objects.end())
+    return;
+  if (attached_ == id)
+    attached_.clear();
+  b.world.removeCollisionObject(it->second.get());
+  b.names.erase(it->second.get());
+  b.types.erase(id);
+  b.objects.erase(it);
+}
+
+bool Scene::hasObject(const std::string& id) const
+{
+  return bullet_->objects.count(id) > 0;
+}
+
+bool Scene::objectPose(const std::string& id, Eigen::Isometry3d* pose) const
+{
+  const auto it = bullet_->objects.find(id);
+  if (it == bullet_->objects.end())
+    return false;
+  const btTransform& t = it->second->getWorldTransform();
+  Eigen::Matrix3d m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      m(r, c) = t.getBasis()[r][c];
+  pose->linear() = m;
+  pose->translation() = Eigen::Vector3d(t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z());
+  return true;
+}
+
+void extentRange(const workcell_description::ComponentType& ty, double theta_deg, double direction_deg, double* lo,
+                 double* hi)
+{
+  if (ty.shape == "cylinder")
+  {
+    *lo = -ty.size[0] / 2.0;
+    *hi = ty.size[0] / 2.0;
+    return;
+  }
+  std::vector<Eigen::Vector2d> pts;
+  for (const auto& p : ty.outline())
+    pts.emplace_back(p.first, p.second);
+  const Eigen::Rotation2Dd rot(theta_deg * DEG);
+  const Eigen::Vector2d d(std::cos(direction_deg * DEG), std::sin(direction_deg * DEG));
+  *lo = 1e9;
+  *hi = -1e9;
+  for (const auto& p : pts)
+  {
+    const double v = (rot * p).dot(d);
+    *lo = std::min(*lo, v);
+    *hi = std::max(*hi, v);
+  }
+}
+
+std::map<std::string, double> symmetries(const workcell_description::ComponentTypes& types)
+{
+  std::map<std::string, double> s;
+  for (const auto& kv : types)
+    s[kv.first] = kv.second.symmetry();
+  return s;
+}
+
+double extentAcross(const workcell_description::ComponentType& ty, double theta_deg, double direction_deg)
+{
+  double lo, hi;
+  extentRange(ty, theta_deg, direction_deg, &lo, &hi);
+  return hi - lo;
+}
+
+double Scene::restHeight(const std::string& id, const Eigen::Isometry3d& from)
+{
+  Bullet& b = *bullet_;
+  const btCollisionObject* self = b.objects.at(id).get();
+  const btCollisionObject* held = attached_.empty() ? nullptr : b.objects.at(attached_).get();
+  const std::string& type = b.types.at(id);
+  Eigen::Isometry3d to = from;
+  to.translation().z() = -0.2;
+  RestSweep sweep(btVector3(0, 0, 0), btVector3(0, 0, 0), [&](const btCollisionObject* c) {
+    return c == self || c == held || c->getUserIndex() == LINK;
+  });
+  b.world.convexSweepTest(b.type_shapes.at(type), toBt(from), toBt(to), sweep, 0.0);
+  const double h = types_.at(type).height();
+  double z = h / 2.0;
+  if (sweep.hasHit())
+    z = from.translation().z() + sweep.m_closestHitFraction * (to.translation().z() - from.translation().z());
+  return std::max(z, h / 2.0) + 1e-5;
+}
+
+void Scene::attach(const std::string& id, const Eigen::Isometry3d& in_hand)
+{
+  attached_ = id;
+  in_hand_ = in_hand;
+}
+
+void Scene::pose(const ArmState& s)
+{
+  pose(s, linkPoses(s));
+}
+
+void Scene::pose(const ArmState& /*s*/, const LinkPoses& poses)
+{
+  Bullet& b = *bullet_;
+  for (auto& entry : b.links)
+  {
+    entry.second->setWorldTransform(toBt(poses.at(entry.first.link) * entry.first.origin));
+    b.world.updateSingleAabb(entry.second.get());
+  }
+  if (!attached_.empty())
+  {
+    btCollisionObject* o = b.objects.at(attached_).get();
+    o->setWorldTransform(toBt(poses.at(arm_.finger().parent) * in_hand_));
+    b.world.updateSingleAabb(o);
+  }
+}
+
+bool Scene::check(const ArmState& s, Contact* contact, const std::string& grasped)
+{
+  Bullet& b = *bullet_;
+  const LinkPoses poses = linkPoses(s);
+  pose(s, poses);
+  const btCollisionObject* held = attached_.empty() ? nullptr : b.objects.at(attached_).get();
+  const btCollisionObject* candidate = grasped.empty() || !b.objects.count(grasped) ? nullptr : b.objects.at(grasped).get();
+  for (std::size_t li = 0; li < b.links.size(); ++li)
+  {
+    auto& entry = b.links[li];
+    const std::string& link = entry.first.link;
+    const bool base_link = base_link_[li];
+    const bool finger = link.find("finger") != std::string::npos;
+    Collector c;
+    c.self = entry.second.get();
+    c.tolerance = penetration_;
+    c.skip_table = true;
+    c.ignore = [&](const btCollisionObject* other) {
+      if (other->getUserIndex() == LINK || other == held)
+        return true;
+      if (other->getUserIndex() == TABLE && base_link)
+        return true;  // the base stands on the table
+      if (other == candidate && finger)
+        return true;  // the fingers closing on the object they grasp
+      return false;
+    };
+    b.world.contactTest(entry.second.get(), c);
+    if (c.hit)
+    {
+      if (contact)
+        *contact = Contact{ link, b.names.at(c.hit) };
+      return true;
+    }
+  }
+  // the tabletop is the plane z = 0: a link is in it when its lowest point is below (exact for boxes
+  // and cylinders, and far cheaper than Bullet's penetration solver on a large box)
+  for (std::size_t li = 0; li < b.links.size(); ++li)
+  {
+    if (base_link_[li])
+      continue;  // the base stands on the table
+    const LinkShape& ls = b.links[li].first;
+    const Eigen::Isometry3d t = poses.at(ls.link) * ls.origin;
+    const Eigen::Matrix3d& r = t.linear();
+    double low = t.translation().z();
+    if (ls.type == LinkShape::BOX)
+      low -= (std::abs(r(2, 0)) * ls.size.x() + std::abs(r(2, 1)) * ls.size.y() + std::abs(r(2, 2)) * ls.size.z()) / 2.0;
+    else
+    {
+      const double az = std::abs(r(2, 2));
+      low -= az * ls.size.y() / 2.0 + ls.size.x() * std::sqrt(std::max(0.0, 1.0 - az * az));
+    }
+    if (low < -penetration_)
+    {
+      if (contact)
+        *contact = Contact{ ls.link, "table" };
+      return true;
+    }
+  }
+  if (held)
+  {
+    Collector c;
+    c.self = held;
+    c.tolerance = penetration_;
+    c.ignore = [&](const btCollisionObject* other) { return other->getUserIndex() == LINK; };
+    b.world.contactTest(const_cast<btCollisionObject*>(held), c);
+    if (c.hit)
+    {
+      if (contact)
+        *contact = Contact{ attached_, b.names.at(c.hit) };
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace workcell_geometry

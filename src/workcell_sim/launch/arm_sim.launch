@@ -1,0 +1,14 @@
+<launch>
+  <!-- The simulated plant, headless: the Alpha I, the gripper, the tabletop and the workcell.
+       sim_time: arm_sim publishes /clock and runs at real_time_factor (0: as fast as it can). -->
+  <arg name="scenario" default="$(find workcell_description)/config/scenarios/default.yaml"/>
+  <arg name="sim_time" default="true"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="hold" default="0.0"/>
+  <param name="/use_sim_time" value="$(arg sim_time)"/>
+  <node pkg="workcell_sim" type="arm_sim" name="arm_sim" output="screen" required="true">
+    <param name="scenario_file" value="$(arg scenario)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="hold" value="$(arg hold)"/>
+  </node>
+</launch>

@@ -1,0 +1,413 @@
+// arm_sim: the hardware stand-in. A thin node over workcell_sim::Plant: it steps the plant on its own
+// clock, converts messages and serves the /sim/ ground-truth services. See README.md for the interface.
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Float64.h>
+#include <trajectory_msgs/JointTrajectory.h>
+#include <workcell_msgs/ArmStatus.h>
+#include <workcell_msgs/MoveObject.h>
+#include <workcell_msgs/ObjectCommand.h>
+#include <workcell_msgs/SimState.h>
+#include <workcell_msgs/SpawnObject.h>
+#include <workcell_msgs/WorkcellHealth.h>
+
+#include <ros/callback_queue.h>
+#include <ros/package.h>
+
+#include "workcell_sim/plant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace
+{
+/** @brief Every parameter of arm_sim (private namespace), with its default. */
+struct ArmSimParams
+{
+  std::string urdf_file;
+  std::string component_types_file;
+  std::string workcell_file;
+  std::string scenario_file;      // optional: its initial objects are spawned at start
+  double step = 0.005;            // s of plant time per step
+  double real_time_factor = 1.0;  // with use_sim_time: plant seconds per wall second; 0 = as fast as possible
+  double joint_state_rate = 50.0;
+  double objects_rate = 10.0;
+  double health_rate = 1.0;
+  double clock_period = 0.001;    // s of wall time between /clock messages, at most
+  double hold = 0.0;              // s of wall time to hold the plant at t = 0 while other nodes connect
+};
+
+ArmSimParams loadParams(const ros::NodeHandle& pnh)
+{
+  ArmSimParams p;
+  const std::string desc = ros::package::getPath("workcell_description");
+  pnh.param("urdf_file", p.urdf_file, desc + "/urdf/alpha1.urdf");
+  pnh.param("component_types_file", p.component_types_file, desc + "/config/component_types.yaml");
+  pnh.param("workcell_file", p.workcell_file, desc + "/config/workcell.yaml");
+  pnh.param("scenario_file", p.scenario_file, std::string());
+  pnh.param("step", p.step, p.step);
+  pnh.param("real_time_factor", p.real_time_factor, p.real_time_factor);
+  pnh.param("joint_state_rate", p.joint_state_rate, p.joint_state_rate);
+  pnh.param("objects_rate", p.objects_rate, p.objects_rate);
+  pnh.param("health_rate", p.health_rate, p.health_rate);
+  pnh.param("clock_period", p.clock_period, p.clock_period);
+  pnh.param("hold", p.hold, p.hold);
+  return p;
+}
+
+class ArmSim
+{
+public:
+  ArmSim(ros::NodeHandle& nh, const ArmSimParams& params, std::unique_ptr<workcell_sim::Plant> plant,
+         bool own_clock)
+    : params_(params), plant_(std::move(plant)), own_clock_(own_clock)
+  {
+    names_ = plant_->model().jointNames();
+    joints_pub_ = nh.advertise<sensor_msgs::JointState>("/joint_states", 10);
+    status_pub_ = nh.advertise<workcell_msgs::ArmStatus>("/arm/status", 10, true);
+    health_pub_ = nh.advertise<workcell_msgs::WorkcellHealth>("/workcell/health", 10, true);
+    objects_pub_ = nh.advertise<workcell_msgs::SimState>("/sim/objects", 10, true);
+    if (own_clock_)
+      clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    traj_sub_ = nh.subscribe("/arm/trajectory", 10, &ArmSim::onTrajectory, this);
+    gripper_sub_ = nh.subscribe("/arm/gripper", 10, &ArmSim::onGripper, this);
+    services_.push_back(nh.advertiseService("/sim/spawn", &ArmSim::onSpawn, this));
+    services_.push_back(nh.advertiseService("/sim/move", &ArmSim::onMove, this));
+    services_.push_back(nh.advertiseService("/sim/remove", &ArmSim::onRemove, this));
+    services_.push_back(nh.advertiseService("/sim/break", &ArmSim::onBreak, this));
+  }
+
+  /** @brief Step the plant and publish, until shutdown. */
+  void run()
+  {
+    const double dt = params_.step;
+    // hold the plant at its start while the rest of the system connects (like a simulator started paused)
+    const ros::WallTime hold_until = ros::WallTime::now() + ros::WallDuration(params_.hold);
+    while (ros::ok() && ros::WallTime::now() < hold_until)
+    {
+      ros::getGlobalCallbackQueue()->callAvailable();
+      if (own_clock_)
+      {
+        rosgraph_msgs::Clock c;
+        c.clock = stamp();
+        clock_pub_.publish(c);
+      }
+      publishObjects();
+      ros::WallDuration(0.05).sleep();
+    }
+    ros::WallTime wall_start = ros::WallTime::now();
+    double plant_start = plant_->time();
+    double next_joints = 0.0, next_objects = 0.0, next_health = 0.0;
+    publishAll();
+    while (ros::ok())
+    {
+      ros::getGlobalCallbackQueue()->callAvailable();
+      plant_->step(dt);
+      const double t = plant_->time();
+      // /clock at most once per wall millisecond: far faster than real time every rospy node with
+      // use_sim_time would otherwise receive tens of thousands of messages a second
+      const ros::WallTime wall = ros::WallTime::now();
+      if (own_clock_ && (wall - last_clock_).toSec() >= params_.clock_period)
+      {
+        rosgraph_msgs::Clock c;
+        c.clock = stamp();
+        clock_pub_.publish(c);
+        last_clock_ = wall;
+      }
+      if (t >= next_joints)
+      {
+        publishJoints();
+        next_joints = std::max(next_joints + 1.0 / params_.joint_state_rate, t);  // no drift, no bursts
+      }
+      if (t >= next_objects || changed_)
+      {
+        changed_ = false;
+        publishObjects();
+        next_objects = std::max(next_objects + 1.0 / params_.objects_rate, t);
+      }
+      const auto health = plant_->health();
+      if (t >= next_health || health != last_health_)
+      {
+        publishHealth(health);
+        if (t >= next_health)
+          next_health = std::max(next_health + 1.0 / params_.health_rate, t);
+      }
+      publishStatusIfChanged();
+      // pace: real time without sim time; real_time_factor x real time with it (0: no pacing)
+      const double factor = own_clock_ ? params_.real_time_factor : 1.0;
+      if (factor > 0.0)
+      {
+        const ros::WallTime due = wall_start + ros::WallDuration((t - plant_start) / factor);
+        const ros::WallTime now = ros::WallTime::now();
+        if (due > now)
+          (due - now).sleep();
+        else if ((now - due).toSec() > 1.0)
+        {
+          // fell behind by more than a second: do not try to catch up in a burst
+          wall_start = now;
+          plant_start = t;
+        }
+      }
+    }
+  }
+
+private:
+  ros::Time stamp() const
+  {
+    return own_clock_ ? ros::Time(start_offset_ + plant_->time()) : ros::Time::now();
+  }
+
+  void onTrajectory(const trajectory_msgs::JointTrajectory& msg)
+  {
+    ++trajectories_;
+    if (msg.points.empty())
+    {
+      // as ros_control's trajectory controllers do: an empty trajectory stops the arm where it is
+      plant_->stop();
+      return;
+    }
+    const auto& axes = plant_->model().axes();
+    std::vector<int> index;
+    for (const auto& a : axes)
+    {
+      const auto it = std::find(msg.joint_names.begin(), msg.joint_names.end(), a.name);
+      if (it == msg.joint_names.end())
+      {
+        ROS_ERROR("arm_sim: trajectory ignored: it does not name joint %s", a.name.c_str());
+        return;
+      }
+      index.push_back(static_cast<int>(it - msg.joint_names.begin()));
+    }
+    std::vector<workcell_sim::TrajectoryPoint> points;
+    for (std::size_t i = 0; i < msg.points.size(); ++i)
+    {
+      const auto& p = msg.points[i];
+      if (p.positions.size() != msg.joint_names.size())
+      {
+        ROS_ERROR("arm_sim: trajectory ignored: point %zu has %zu positions for %zu joints", i, p.positions.size(),
+                  msg.joint_names.size());
+        return;
+      }
+      workcell_sim::TrajectoryPoint tp;
+      for (int k : index)
+        tp.q.push_back(p.positions[k]);
+      tp.time = p.time_from_start.toSec();
+      points.push_back(tp);
+    }
+    try
+    {
+      plant_->followTrajectory(points);
+    }
+    catch (const workcell_sim::PlantError& e)
+    {
+      ROS_ERROR("arm_sim: trajectory ignored: %s", e.what());
+    }
+  }
+
+  void onGripper(const std_msgs::Float64& msg)
+  {
+    if (!std::isfinite(msg.data))
+    {
+      ROS_ERROR("arm_sim: gripper command ignored: the opening is not finite");
+      ++gripper_commands_;
+      return;
+    }
+    ++gripper_commands_;
+    plant_->setGripper(msg.data);
+  }
+
+  // Each /sim/ service: do it on the plant; a PlantError is refused with its reason and changes nothing.
+  template <typename Res, typename Do>
+  bool serve(Res& res, const std::string& verb, Do&& action)
+  {
+    try
+    {
+      res.detail = action();
+      res.ok = true;
+      changed_ = true;
+      ROS_INFO("arm_sim: %s", res.detail.c_str());
+    }
+    catch (const workcell_sim::PlantError& e)
+    {
+      res.ok = false;
+      res.detail = verb + " refused: " + e.what();
+      ROS_ERROR("arm_sim: %s", res.detail.c_str());
+    }
+    return true;
+  }
+
+  bool onSpawn(workcell_msgs::SpawnObject::Request& req, workcell_msgs::SpawnObject::Response& res)
+  {
+    return serve(res, "spawn", [&] {
+      res.id = plant_->addObject(req.type, req.x, req.y, req.theta);
+      return "spawned " + res.id;
+    });
+  }
+
+  bool onMove(workcell_msgs::MoveObject::Request& req, workcell_msgs::MoveObject::Response& res)
+  {
+    return serve(res, "move", [&] {
+      plant_->moveObject(req.id, req.x, req.y, req.theta);
+      return "moved " + req.id;
+    });
+  }
+
+  bool onRemove(workcell_msgs::ObjectCommand::Request& req, workcell_msgs::ObjectCommand::Response& res)
+  {
+    return serve(res, "remove", [&] {
+      plant_->removeObject(req.id);
+      return "removed " + req.id;
+    });
+  }
+
+  bool onBreak(workcell_msgs::ObjectCommand::Request& req, workcell_msgs::ObjectCommand::Response& res)
+  {
+    return serve(res, "break", [&] {
+      plant_->breakObject(req.id);
+      return "broke " + req.id;
+    });
+  }
+
+  void publishAll()
+  {
+    publishJoints();
+    publishObjects();
+    publishHealth(plant_->health());
+    publishStatusIfChanged(true);
+  }
+
+  void publishJoints()
+  {
+    sensor_msgs::JointState js;
+    js.header.stamp = stamp();
+    js.name = names_;
+    js.position = plant_->model().jointPositions(plant_->arm());
+    joints_pub_.publish(js);
+  }
+
+  void publishObjects()
+  {
+    workcell_msgs::SimState s;
+    s.header.stamp = stamp();
+    s.header.frame_id = "table";
+    for (const auto& kv : plant_->objects())
+    {
+      workcell_msgs::SimObject o;
+      o.id = kv.second.id;
+      o.type = kv.second.type;
+      o.x = kv.second.position.x();
+      o.y = kv.second.position.y();
+      o.z = kv.second.position.z();
+      o.theta = kv.second.theta;
+      o.held = kv.second.held;
+      o.failed = kv.second.failed;
+      o.compartment = kv.second.compartment;
+      o.installed_at = kv.second.compartment.empty() ? 0.0 : start_offset_ + kv.second.installed_at;
+      s.objects.push_back(o);
+    }
+    objects_pub_.publish(s);
+  }
+
+  void publishHealth(const std::vector<std::pair<std::string, bool>>& health)
+  {
+    workcell_msgs::WorkcellHealth h;
+    h.header.stamp = stamp();
+    for (const auto& c : health)
+    {
+      h.compartments.push_back(c.first);
+      h.operating.push_back(c.second);
+    }
+    health_pub_.publish(h);
+    last_health_ = health;
+  }
+
+  void publishStatusIfChanged(bool force = false)
+  {
+    workcell_msgs::ArmStatus s;
+    s.moving = plant_->moving() || plant_->fingersMoving();
+    s.gripper_closed = plant_->gripperClosed();
+    s.force_switch = plant_->forceSwitch();
+    s.stopped_by = plant_->stoppedBy().object;
+    s.stopped_link = plant_->stoppedBy().link;
+    s.trajectories = trajectories_;
+    s.gripper_commands = gripper_commands_;
+    if (!force && s.moving == last_status_.moving && s.gripper_closed == last_status_.gripper_closed &&
+        s.force_switch == last_status_.force_switch && s.stopped_by == last_status_.stopped_by &&
+        s.stopped_link == last_status_.stopped_link && s.trajectories == last_status_.trajectories &&
+        s.gripper_commands == last_status_.gripper_commands)
+      return;
+    if (s.force_switch != last_status_.force_switch || s.moving != last_status_.moving)
+      changed_ = true;  // an object was picked up or put down
+    s.header.stamp = stamp();
+    status_pub_.publish(s);
+    last_status_ = s;
+    if (!s.stopped_by.empty() && s.stopped_by != last_reported_stop_)
+      ROS_WARN("arm_sim: the arm stopped: %s ran into %s", s.stopped_link.c_str(), s.stopped_by.c_str());
+    last_reported_stop_ = s.stopped_by;
+  }
+
+  ArmSimParams params_;
+  std::unique_ptr<workcell_sim::Plant> plant_;
+  bool own_clock_;
+  double start_offset_ = 0.0;
+  ros::WallTime last_clock_;
+  std::vector<std::string> names_;
+  ros::Publisher joints_pub_, status_pub_, health_pub_, objects_pub_, clock_pub_;
+  ros::Subscriber traj_sub_, gripper_sub_;
+  std::vector<ros::ServiceServer> services_;
+  std::vector<std::pair<std::string, bool>> last_health_;
+  workcell_msgs::ArmStatus last_status_;
+  std::string last_reported_stop_;
+  std::uint32_t trajectories_ = 0;      // received, for /arm/status
+  std::uint32_t gripper_commands_ = 0;
+  bool changed_ = true;  // the ground truth changed: publish it now rather than at the next tick
+};
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "arm_sim");
+  ros::NodeHandle nh, pnh("~");
+  const ArmSimParams params = loadParams(pnh);
+  std::unique_ptr<workcell_sim::Plant> plant;
+  try
+  {
+    const auto arm = workcell_sim::ArmModel::fromFile(params.urdf_file);
+    workcell_description::ComponentTypes types;
+    workcell_description::Workcell workcell;
+    std::vector<workcell_description::ScenarioObject> initial;
+    if (!params.scenario_file.empty())
+    {
+      const auto scenario = workcell_description::loadScenario(params.scenario_file);
+      types = scenario.component_types;
+      workcell = scenario.workcell;
+      initial = scenario.initial_objects;
+    }
+    else
+    {
+      types = workcell_description::loadComponentTypes(params.component_types_file);
+      workcell = workcell_description::loadWorkcell(params.workcell_file, types);
+    }
+    plant = std::make_unique<workcell_sim::Plant>(arm, types, workcell);
+    for (const auto& o : initial)
+    {
+      const std::string id = plant->addObject(o.type, o.x, o.y, o.theta);
+      if (id != o.id)
+        ROS_WARN("arm_sim: scenario object %s got the id %s", o.id.c_str(), id.c_str());
+    }
+    ROS_INFO("arm_sim: %zu objects, %d x %d workcell, step %.4f s", plant->objects().size(), workcell.rows,
+             workcell.cols, params.step);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("arm_sim: %s", e.what());
+    return 1;
+  }
+  bool sim_time = false;
+  ros::param::param("/use_sim_time", sim_time, false);
+  ArmSim sim(nh, params, std::move(plant), sim_time);
+  sim.run();
+  return 0;
+}

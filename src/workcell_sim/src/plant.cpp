@@ -1,0 +1,380 @@
+#include "workcell_sim/plant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <set>
+
+namespace workcell_sim
+{
+using workcell_geometry::extentRange;
+
+namespace
+{
+const double DEG = M_PI / 180.0;
+
+Eigen::Isometry3d objectPose(const PlantObject& o)
+{
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = o.position;
+  t.linear() = Eigen::AngleAxisd(o.theta * DEG, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+
+bool finite(double a, double b, double c)
+{
+  return std::isfinite(a) && std::isfinite(b) && std::isfinite(c);
+}
+}  // namespace
+
+Plant::Plant(const ArmModel& arm, const workcell_description::ComponentTypes& types,
+             const workcell_description::Workcell& workcell, const PlantParams& params)
+  : arm_(arm), types_(types), workcell_(workcell), params_(params), scene_(arm, types, workcell, params.penetration)
+{
+  // the finger pads in the hand frame, from the finger link's collision box
+  for (const auto& ls : arm_.shapes())
+    if (ls.link == arm_.finger().child)
+    {
+      const double root = arm_.finger().origin.translation().x();
+      pad_x_min_ = root + ls.origin.translation().x() - ls.size.x() / 2.0;
+      pad_x_max_ = root + ls.origin.translation().x() + ls.size.x() / 2.0;
+      pad_half_z_ = ls.size.z() / 2.0;
+    }
+  state_.finger = arm_.finger().upper;  // start open
+  scene_.pose(state_);
+}
+
+Plant::~Plant() = default;
+
+PlantObject& Plant::get(const std::string& id)
+{
+  auto it = objects_.find(id);
+  if (it == objects_.end())
+    throw PlantError("unknown object '" + id + "'");
+  return it->second;
+}
+
+LinkPoses Plant::linkPoses(const ArmState& s) const
+{
+  return scene_.linkPoses(s);
+}
+
+void Plant::syncObject(const PlantObject& o)
+{
+  scene_.setObject(o.id, o.type, objectPose(o));
+}
+
+void Plant::placeAtRest(PlantObject& o)
+{
+  o.position.z() = scene_.restHeight(o.id, objectPose(o));
+  syncObject(o);
+}
+
+void Plant::updateInstallation(PlantObject& o)
+{
+  const std::string before = o.compartment;
+  o.compartment.clear();
+  if (o.held)
+    return;
+  const auto* c = workcell_.compartmentAt(o.position.x(), o.position.y());
+  const double h = types_.at(o.type).height();
+  if (!c || !c->acceptsType(o.type) || o.position.z() > h / 2.0 + 0.002)
+    return;  // not in a compartment, not accepted, or lying on something else
+  for (const auto& kv : objects_)
+    if (kv.first != o.id && kv.second.compartment == c->id)
+      return;  // the compartment already holds a component
+  o.compartment = c->id;
+  if (before != o.compartment)
+    o.installed_at = time_;
+}
+
+std::string Plant::addObject(const std::string& type, double x, double y, double theta)
+{
+  if (!types_.count(type))
+    throw PlantError("unknown component type '" + type + "'");
+  if (!finite(x, y, theta))
+    throw PlantError("the pose (" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(theta) +
+                     ") is not finite");
+  if (!workcell_.onTable(x, y))
+    throw PlantError("(" + std::to_string(x) + ", " + std::to_string(y) + ") is off the table");
+  keepClearOfHand(type, x, y);
+  const std::string id = type + "-" + std::to_string(++counters_[type]);
+  PlantObject o;
+  o.id = id;
+  o.type = type;
+  o.position = Eigen::Vector3d(x, y, 0.5);
+  o.theta = theta;
+  scene_.setObject(id, type, objectPose(o));
+  placeAtRest(o);
+  Contact c;
+  if (inCollision(state_, &c) && c.object == id)
+  {
+    scene_.removeObject(id);
+    throw PlantError("an object at (" + std::to_string(x) + ", " + std::to_string(y) + ") would be inside the arm's " +
+                     c.link);
+  }
+  updateInstallation(o);
+  objects_[id] = o;
+  return id;
+}
+
+void Plant::keepClearOfHand(const std::string& type, double x, double y) const
+{
+  const Eigen::Vector3d tool = linkPoses(state_).at("tool_link").translation();
+  const double reach = types_.at(type).footprint() / 2.0 + params_.hand_clearance;
+  if (tool.z() < params_.hand_clear_height && std::hypot(tool.x() - x, tool.y() - y) < reach)
+    throw PlantError("(" + std::to_string(x) + ", " + std::to_string(y) +
+                     ") is at the gripper, which is working there: nobody puts a part into a working hand");
+}
+
+void Plant::removeObject(const std::string& id)
+{
+  PlantObject& o = get(id);
+  if (o.held)
+    throw PlantError("'" + id + "' is in the gripper; it cannot be removed");
+  scene_.removeObject(id);
+  objects_.erase(id);
+  if (grasping_ == id)
+    grasping_.clear();
+}
+
+void Plant::moveObject(const std::string& id, double x, double y, double theta)
+{
+  PlantObject& o = get(id);
+  if (o.held)
+    throw PlantError("'" + id + "' is in the gripper; it cannot be moved");
+  if (!finite(x, y, theta))
+    throw PlantError("the pose is not finite");
+  if (!workcell_.onTable(x, y))
+    throw PlantError("(" + std::to_string(x) + ", " + std::to_string(y) + ") is off the table");
+  keepClearOfHand(o.type, x, y);
+  const PlantObject before = o;
+  o.position = Eigen::Vector3d(x, y, 0.5);
+  o.theta = theta;
+  o.compartment.clear();
+  syncObject(o);
+  placeAtRest(o);
+  Contact c;
+  if (inCollision(state_, &c) && c.object == id)
+  {
+    o = before;
+    syncObject(o);
+    throw PlantError("(" + std::to_string(x) + ", " + std::to_string(y) + ") would put " + id + " inside the arm's " +
+                     c.link);
+  }
+  updateInstallation(o);
+}
+
+void Plant::breakObject(const std::string& id)
+{
+  get(id).failed = true;
+}
+
+void Plant::followTrajectory(const std::vector<TrajectoryPoint>& points)
+{
+  if (points.empty())
+    throw PlantError("the trajectory has no points");
+  double last = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const auto& p = points[i];
+    if (p.q.size() != arm_.axes().size())
+      throw PlantError("point " + std::to_string(i) + " has " + std::to_string(p.q.size()) + " positions, not " +
+                       std::to_string(arm_.axes().size()));
+    if (!std::isfinite(p.time) || p.time < last)
+      throw PlantError("point " + std::to_string(i) + ": time_from_start must be finite and not decrease");
+    ArmState s;
+    s.q = p.q;
+    s.finger = state_.finger;
+    if (!arm_.withinLimits(s))
+      throw PlantError("point " + std::to_string(i) + " is outside the joint limits or not finite");
+    last = p.time;
+  }
+  trajectory_ = points;
+  trajectory_time_ = 0.0;
+  stopped_by_ = Contact();
+}
+
+void Plant::stop()
+{
+  trajectory_.clear();
+}
+
+void Plant::setGripper(double opening)
+{
+  const bool close = !(opening > 0.0);
+  const std::string held_before = held_;
+  if (!close && !held_.empty())
+  {
+    PlantObject& o = objects_.at(held_);
+    const Eigen::Isometry3d pose = linkPoses(state_).at(arm_.finger().parent) * held_in_hand_;
+    o.position = pose.translation();
+    o.theta = std::atan2(pose.linear()(1, 0), pose.linear()(0, 0)) / DEG;
+    o.held = false;
+    held_.clear();
+    scene_.attach("");
+    syncObject(o);
+    placeAtRest(o);
+    updateInstallation(o);
+  }
+  const std::string released = close ? "" : held_before;
+  closing_ = close;
+  finger_target_ = close ? arm_.finger().lower : std::min(opening / 2.0, arm_.finger().upper);
+  finger_stopped_ = false;
+  // the fingers part from the object they let go: it may touch them until they have stopped
+  grasping_ = released;
+}
+
+std::string Plant::graspCandidate(const LinkPoses& poses, double finger, double* width, double* centre) const
+{
+  const Eigen::Isometry3d& hand = poses.at(arm_.finger().parent);
+  const Eigen::Vector3d along = hand.linear().col(0);
+  if (along.dot(-Eigen::Vector3d::UnitZ()) < params_.upright_tolerance)
+    return "";  // grasps are from above: the fingers must point down
+  const Eigen::Vector3d across = hand.linear().col(1);
+  const Eigen::Isometry3d inv = hand.inverse();
+  std::string best;
+  double best_score = 1e9;
+  for (const auto& kv : objects_)
+  {
+    const PlantObject& o = kv.second;
+    if (o.held)
+      continue;
+    const Eigen::Vector3d p = inv * o.position;
+    const double h = types_.at(o.type).height();
+    const double overlap = std::min(p.x() + h / 2.0, pad_x_max_) - std::max(p.x() - h / 2.0, pad_x_min_);
+    if (overlap < params_.pad_overlap || std::abs(p.z()) > pad_half_z_)
+      continue;
+    double lo, hi;
+    extentRange(types_.at(o.type), o.theta, std::atan2(across.y(), across.x()) / DEG, &lo, &hi);
+    if (p.y() + hi > finger + 1e-4 || p.y() + lo < -finger - 1e-4)
+      continue;  // not between the fingers
+    const double score = std::abs(p.y()) + std::abs(p.z());
+    if (score < best_score)
+    {
+      best_score = score;
+      best = o.id;
+      *width = hi - lo;
+      *centre = (lo + hi) / 2.0;
+    }
+  }
+  return best;
+}
+
+bool Plant::inCollision(const ArmState& s, Contact* contact)
+{
+  return scene_.check(s, contact, grasping_);
+}
+
+void Plant::setArm(const ArmState& s)
+{
+  if (!arm_.withinLimits(s))
+    throw PlantError("the configuration is outside the joint limits");
+  Contact c;
+  if (inCollision(s, &c))
+  {
+    scene_.pose(state_);
+    throw PlantError("the configuration collides: " + c.link + " with " + c.object);
+  }
+  state_ = s;
+}
+
+void Plant::step(double dt)
+{
+  time_ += dt;
+  ArmState next = state_;
+  if (!trajectory_.empty())
+  {
+    const TrajectoryPoint& wp = trajectory_.front();
+    double t_limit = 0.0;
+    for (std::size_t j = 0; j < next.q.size(); ++j)
+      t_limit = std::max(t_limit, std::abs(wp.q[j] - next.q[j]) / arm_.axes()[j].velocity);
+    const double t_asked = wp.time - trajectory_time_;
+    const double t = std::max(t_limit, t_asked);
+    const double frac = t <= dt ? 1.0 : dt / t;
+    for (std::size_t j = 0; j < next.q.size(); ++j)
+      next.q[j] += frac * (wp.q[j] - next.q[j]);
+    trajectory_time_ += dt;
+    if (frac >= 1.0)
+      trajectory_.erase(trajectory_.begin());
+  }
+  bool grasp_now = false;
+  bool releasing_done = false;
+  if (!finger_stopped_)
+  {
+    const double lower = arm_.finger().lower, upper = arm_.finger().upper;
+    if (closing_)
+    {
+      // the first object found between the closing fingers is the one they close on (its width and
+      // where its outline's middle is are kept: the fingers push it to the middle as they close)
+      if (held_.empty() && grasping_.empty())
+        grasping_ = graspCandidate(linkPoses(state_), state_.finger, &grasp_width_, &grasp_centre_);
+      const double target = grasping_.empty() ? lower : grasp_width_ / 2.0;
+      next.finger = std::max(target, state_.finger - params_.finger_speed * dt);
+      if (next.finger <= target + 1e-9)
+      {
+        finger_stopped_ = true;
+        grasp_now = !grasping_.empty();
+      }
+    }
+    else
+    {
+      const double d = finger_target_ - state_.finger;
+      const double stepd = params_.finger_speed * dt;
+      next.finger = std::abs(d) <= stepd ? finger_target_ : state_.finger + (d > 0 ? stepd : -stepd);
+      next.finger = std::min(std::max(next.finger, lower), upper);
+      finger_stopped_ = next.finger == finger_target_;
+      if (finger_stopped_)
+        releasing_done = true;
+    }
+  }
+  Contact c;
+  if (inCollision(next, &c))
+  {
+    scene_.pose(state_);
+    trajectory_.clear();
+    finger_stopped_ = true;
+    stopped_by_ = c;
+    grasping_.clear();
+    return;
+  }
+  state_ = next;
+  if (releasing_done)
+    grasping_.clear();
+  if (grasp_now)
+  {
+    PlantObject& o = objects_.at(grasping_);
+    const Eigen::Isometry3d hand = linkPoses(state_).at(arm_.finger().parent);
+    held_in_hand_ = hand.inverse() * objectPose(o);
+    held_in_hand_.translation().y() = -grasp_centre_;  // the closing fingers centre the object's outline
+    held_ = o.id;
+    scene_.attach(held_, held_in_hand_);
+    o.held = true;
+    o.compartment.clear();
+    grasping_.clear();
+  }
+  if (!held_.empty())
+  {
+    PlantObject& o = objects_.at(held_);
+    const Eigen::Isometry3d pose = linkPoses(state_).at(arm_.finger().parent) * held_in_hand_;
+    o.position = pose.translation();
+    o.theta = std::atan2(pose.linear()(1, 0), pose.linear()(0, 0)) / DEG;
+    syncObject(o);
+  }
+}
+
+std::vector<std::pair<std::string, bool>> Plant::health() const
+{
+  std::vector<std::pair<std::string, bool>> out;
+  for (const auto& c : workcell_.compartments)
+  {
+    bool operating = false;
+    for (const auto& kv : objects_)
+      if (kv.second.compartment == c.id && !kv.second.failed)
+        operating = true;
+    out.emplace_back(c.id, operating);
+  }
+  return out;
+}
+
+}  // namespace workcell_sim

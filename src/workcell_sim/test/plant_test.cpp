@@ -1,0 +1,233 @@
+// The plant core, no master: grasping by the force switch, resting, installation, stopping at contact.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "workcell_sim/plant.h"
+#include <workcell_geometry/testing.h>
+
+using namespace workcell_sim;
+namespace wd = workcell_description;
+
+namespace
+{
+using World = workcell_geometry::test::Description;
+
+// Grasp from above with the hand pointing down, the fingers opening across the radial direction, as
+// the tests were written for (roll 0): the real IK, asked for the tangential opening.
+ArmState topDown(double x, double y, double z, double roll = 0.0, double finger = 0.038)
+{
+  static const World w;
+  const double tangential = std::atan2(y, x) * 180.0 / M_PI + 90.0 - roll * 180.0 / M_PI;
+  return w.at(x, y, z, finger, tangential);
+}
+
+void run(Plant& p, double seconds, double dt = 0.005)
+{
+  for (double t = 0.0; t < seconds; t += dt)
+    p.step(dt);
+}
+
+void moveTo(Plant& p, const ArmState& s, double seconds = 6.0)
+{
+  p.followTrajectory({ TrajectoryPoint{ s.q, 0.0 } });
+  run(p, seconds);
+}
+
+// Up to a safe height over the current grasp point, across at that height, then down to (x y z).
+void approach(Plant& p, double x, double y, double z)
+{
+  const Eigen::Vector3d tool = p.linkPoses(p.arm()).at("tool_link").translation();
+  moveTo(p, topDown(tool.x(), tool.y(), 0.12, 0.0, p.arm().finger));
+  moveTo(p, topDown(x, y, 0.12, 0.0, p.arm().finger));
+  moveTo(p, topDown(x, y, z, 0.0, p.arm().finger));
+}
+}  // namespace
+
+TEST(ArmModel, ForwardKinematicsMatchesTheUrdf)
+{
+  World w;
+  ASSERT_EQ(w.arm.axes().size(), 5u);
+  const LinkPoses poses = w.arm.forward(ArmState());
+  EXPECT_NEAR(poses.at("tool_link").translation().x(), 0.43425, 1e-9);
+  EXPECT_NEAR(poses.at("tool_link").translation().z(), 0.195, 1e-9);
+  const ArmState s = topDown(0.24, 0.0, 0.02);
+  const LinkPoses down = w.arm.forward(s);
+  EXPECT_NEAR(down.at("tool_link").translation().x(), 0.24, 1e-9);
+  EXPECT_NEAR(down.at("tool_link").translation().z(), 0.02, 1e-9);
+  EXPECT_NEAR(down.at("hand_link").linear().col(0).z(), -1.0, 1e-9);
+  EXPECT_TRUE(w.arm.withinLimits(s));
+  ArmState bad = s;
+  bad.q[1] = 3.0;
+  EXPECT_FALSE(w.arm.withinLimits(bad));
+}
+
+TEST(Plant, ObjectsRestOnTheTableAndInstallOnlyWhenAccepted)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  const std::string spare = p.addObject("cylinder", 0.05, 0.21, 0.0);
+  EXPECT_EQ(spare, "cylinder-1");
+  EXPECT_NEAR(p.objects().at(spare).position.z(), 0.02, 1e-3);
+  EXPECT_TRUE(p.objects().at(spare).compartment.empty());
+  const auto* c11 = w.wc.compartment("compartment-1-1");  // accepts cylinder
+  const auto* c13 = w.wc.compartment("compartment-1-3");  // accepts box only
+  run(p, 1.0);
+  const std::string in = p.addObject("cylinder", c11->x, c11->y, 0.0);
+  EXPECT_EQ(p.objects().at(in).compartment, "compartment-1-1");
+  EXPECT_NEAR(p.objects().at(in).installed_at, 1.0, 0.01);
+  const std::string wrong = p.addObject("cylinder", c13->x, c13->y, 0.0);
+  EXPECT_TRUE(p.objects().at(wrong).compartment.empty());
+  // a second component dropped on the first rests on top of it and is not installed
+  const std::string stacked = p.addObject("cylinder", c11->x, c11->y, 0.0);
+  EXPECT_NEAR(p.objects().at(stacked).position.z(), 0.06, 2e-3);
+  EXPECT_TRUE(p.objects().at(stacked).compartment.empty());
+  const auto health = p.health();
+  EXPECT_EQ(health[0].first, "compartment-1-1");
+  EXPECT_TRUE(health[0].second);
+  p.breakObject(in);
+  EXPECT_FALSE(p.health()[0].second);
+}
+
+TEST(Plant, RequestsAreCheckedAndChangeNothing)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  EXPECT_THROW(p.addObject("sphere", 0.1, 0.2, 0.0), PlantError);
+  EXPECT_THROW(p.addObject("box", 5.0, 0.2, 0.0), PlantError);
+  EXPECT_THROW(p.addObject("box", NAN, 0.2, 0.0), PlantError);
+  EXPECT_THROW(p.removeObject("box-7"), PlantError);
+  EXPECT_THROW(p.breakObject("box-7"), PlantError);
+  EXPECT_TRUE(p.objects().empty());
+  EXPECT_THROW(p.followTrajectory({}), PlantError);
+  EXPECT_THROW(p.followTrajectory({ TrajectoryPoint{ { 0.0, 0.0, 0.0 }, 1.0 } }), PlantError);
+  EXPECT_THROW(p.followTrajectory({ TrajectoryPoint{ { 0.0, 5.0, 0.0, 0.0, 0.0 }, 1.0 } }), PlantError);
+  EXPECT_FALSE(p.moving());
+}
+
+TEST(Plant, GraspSucceedsOnlyWithTheObjectBetweenTheFingers)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  const std::string obj = p.addObject("cylinder", 0.10, 0.22, 0.0);
+  // beside the object: the force switch stays open
+  moveTo(p, topDown(0.24, 0.0, 0.12));
+  approach(p, 0.10, 0.22 + 0.06, 0.02);
+  EXPECT_FALSE(p.moving());
+  EXPECT_TRUE(p.stoppedBy().empty()) << p.stoppedBy().link << " hit " << p.stoppedBy().object;
+  p.setGripper(0.0);
+  run(p, 3.0);
+  EXPECT_FALSE(p.forceSwitch());
+  EXPECT_NEAR(p.arm().finger, 0.0, 1e-9);
+  // over it, fingers open, at mid height: the switch closes and the object comes along
+  p.setGripper(0.076);
+  run(p, 3.0);
+  // the palm is 18 mm above the grasp point: for a 40 mm component the grasp point is at 25 mm
+  approach(p, 0.10, 0.22, 0.025);
+  ASSERT_TRUE(p.stoppedBy().empty()) << p.stoppedBy().link << " hit " << p.stoppedBy().object;
+  p.setGripper(0.0);
+  run(p, 3.0);
+  EXPECT_TRUE(p.forceSwitch());
+  EXPECT_EQ(p.held(), obj);
+  EXPECT_NEAR(p.arm().finger, 0.015, 1e-6);
+  moveTo(p, topDown(0.10, 0.22, 0.08));
+  // it rose as far as the hand did: grasped 5 mm below the grasp point, it stays 5 mm below it
+  EXPECT_NEAR(p.objects().at(obj).position.z(), 0.02 + (0.08 - 0.025), 1e-3);
+  EXPECT_TRUE(p.objects().at(obj).held);
+}
+
+TEST(Plant, ReleasedObjectRestsBelowAndInstallsInAnAcceptingCompartment)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  const std::string obj = p.addObject("cylinder", 0.05, 0.21, 0.0);
+  const auto* c = w.wc.compartment("compartment-1-1");
+  moveTo(p, topDown(0.05, 0.21, 0.06));
+  moveTo(p, topDown(0.05, 0.21, 0.025));
+  ASSERT_TRUE(p.stoppedBy().empty()) << p.stoppedBy().link << " hit " << p.stoppedBy().object;
+  p.setGripper(0.0);
+  run(p, 3.0);
+  ASSERT_EQ(p.held(), obj);
+  moveTo(p, topDown(0.05, 0.21, 0.08));
+  moveTo(p, topDown(c->x, c->y, 0.08));
+  moveTo(p, topDown(c->x, c->y, 0.025));
+  ASSERT_TRUE(p.stoppedBy().empty()) << p.stoppedBy().link << " hit " << p.stoppedBy().object;
+  p.setGripper(0.040);   // open just enough, inside the compartment's walls
+  run(p, 1.0);
+  EXPECT_TRUE(p.held().empty());
+  EXPECT_NEAR(p.objects().at(obj).position.x(), c->x, 1e-3);
+  EXPECT_NEAR(p.objects().at(obj).position.z(), 0.02, 2e-3);
+  EXPECT_EQ(p.objects().at(obj).compartment, "compartment-1-1");
+  EXPECT_TRUE(p.health()[0].second);
+}
+
+TEST(Plant, ThePalmCannotGoBelowTheComponentsTop)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  p.addObject("cylinder", 0.10, 0.22, 0.0);
+  Contact c;
+  EXPECT_FALSE(p.inCollision(topDown(0.10, 0.22, 0.025), &c)) << c.link << " hit " << c.object;
+  EXPECT_TRUE(p.inCollision(topDown(0.10, 0.22, 0.019), &c));
+  EXPECT_EQ(c.link, "hand_link");
+  EXPECT_EQ(c.object, "cylinder-1");
+}
+
+TEST(Plant, TrajectoryIntoAnObstacleStopsAtContact)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  const std::string box = p.addObject("box", 0.22, -0.15, 0.0);
+  moveTo(p, topDown(0.22, -0.15, 0.10));
+  ASSERT_TRUE(p.stoppedBy().empty());
+  const double before = p.objects().at(box).position.z();
+  // straight down onto the box's top with the fingers closed
+  p.setGripper(0.0);
+  run(p, 3.0);
+  moveTo(p, topDown(0.22, -0.15, 0.0));
+  EXPECT_FALSE(p.moving());
+  EXPECT_EQ(p.stoppedBy().object, box);
+  EXPECT_NE(p.stoppedBy().link.find("finger"), std::string::npos) << p.stoppedBy().link;
+  // it stopped above the box, which did not move
+  const Eigen::Vector3d tool = p.linkPoses(p.arm()).at("tool_link").translation();
+  EXPECT_GT(tool.z(), 0.04 - 0.02);
+  EXPECT_DOUBLE_EQ(p.objects().at(box).position.z(), before);
+  EXPECT_FALSE(p.inCollision(p.arm()));
+}
+
+TEST(Plant, NothingIsPutIntoTheWorkingHand)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  const std::string c = p.addObject("cylinder", 0.10, 0.20, 0.0);
+  p.setArm(topDown(0.10, 0.20, 0.025, 0.0, 0.038));  // the open hand around the cylinder
+  EXPECT_THROW(p.addObject("box", 0.11, 0.20, 0.0), PlantError);
+  EXPECT_THROW(p.moveObject(c, 0.105, 0.20, 0.0), PlantError);
+  EXPECT_EQ(p.objects().size(), 1u);
+  EXPECT_NEAR(p.objects().at(c).position.x(), 0.10, 1e-9) << "a refused move changes nothing";
+  EXPECT_NO_THROW(p.addObject("box", 0.10, -0.20, 0.0)) << "elsewhere is fine";
+  // the hand up high: under it is fine too
+  p.setArm(topDown(0.10, 0.20, 0.12, 0.0, 0.038));
+  EXPECT_NO_THROW(p.addObject("box", 0.15, 0.20, 0.0));
+}
+
+TEST(Plant, MotionRespectsVelocityLimits)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  ArmState target = p.arm();
+  target.q[0] = 1.0;  // base at 0.8 rad/s: 1.25 s at least
+  p.followTrajectory({ TrajectoryPoint{ target.q, 0.0 } });
+  run(p, 1.0);
+  EXPECT_NEAR(p.arm().q[0], 0.8, 0.01);
+  EXPECT_TRUE(p.moving());
+  run(p, 0.5);
+  EXPECT_NEAR(p.arm().q[0], 1.0, 1e-9);
+  EXPECT_FALSE(p.moving());
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
