@@ -16,7 +16,7 @@ def print_scenario(path):
     print('  component types:')
     for t in sc.component_types.values():
         print('    %-9s %-8s size %-22s MTTF %6.0f s (%s%s), replace after %.0f s' % (
-            t.name, t.shape, ' x '.join('%.3f' % v for v in t.size), t.mttf, t.distribution,
+            t.name, t.shape.value, ' x '.join('%.3f' % v for v in t.size), t.mttf, t.distribution,
             ', k=%.1f' % t.weibull_shape if t.distribution == 'weibull' else '', t.replace_after))
     print('  workcell: %d x %d bin at (%.3f, %.3f), pitch %.3f m; arm reach %.2f to %.2f m' % (
         wc.rows, wc.cols, wc.x, wc.y, wc.pitch_x, wc.reach_min, wc.reach_max))

@@ -23,13 +23,13 @@ catkin_package(
 # The ROS-free core: the world model, the collision world, OMPL planning, pick and place and the
 # executor, over workcell_geometry (the arm model, IK, the Bullet scene). It links no ROS library.
 add_library(tlrps_core src/world_model.cpp src/collision_world.cpp src/planner.cpp src/pick_place.cpp
-  src/executor.cpp)
+  src/executor.cpp src/tlrps.cpp)
 target_include_directories(tlrps_core PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(tlrps_core ${workcell_geometry_LIBRARIES} ${workcell_description_LIBRARIES} ${OMPL_LIBRARIES})
 target_compile_options(tlrps_core PRIVATE -Wall -Wextra)
 
 # tlrps_node: TLRPS itself (world model, executor, the CSR interface); reads vision on LCM or ROS.
-add_executable(tlrps_node src/tlrps_node.cpp)
+add_executable(tlrps_node src/tlrps_node.cpp src/markers.cpp)
 target_include_directories(tlrps_node PRIVATE ${LCM_INCLUDE_DIRS})
 target_link_libraries(tlrps_node tlrps_core ${catkin_LIBRARIES} ${LCM_LIBRARIES})
 add_dependencies(tlrps_node ${catkin_EXPORTED_TARGETS})
@@ -51,7 +51,7 @@ if(CATKIN_ENABLE_TESTING)
   # the executor's gtests run it against the simulated plant (workcell_sim), as the rostests do
   # against arm_sim: the controller's library never links the simulator, its tests do
   find_package(workcell_sim REQUIRED)
-  foreach(unit collision_world planner world_model executor)
+  foreach(unit collision_world planner world_model executor tlrps)
     catkin_add_gtest(${unit}_test test/${unit}_test.cpp)
     if(TARGET ${unit}_test)
       target_compile_definitions(${unit}_test PRIVATE
@@ -60,9 +60,11 @@ if(CATKIN_ENABLE_TESTING)
       target_link_libraries(${unit}_test tlrps_core)
     endif()
   endforeach()
-  if(TARGET executor_test)
-    target_link_libraries(executor_test ${workcell_sim_LIBRARIES})
-  endif()
+  foreach(unit executor tlrps)
+    if(TARGET ${unit}_test)
+      target_link_libraries(${unit}_test ${workcell_sim_LIBRARIES})
+    endif()
+  endforeach()
   find_package(rostest REQUIRED)
   add_rostest(test/tlrps.test DEPENDENCIES tlrps_node)
   add_rostest(test/tlrps_hold.test DEPENDENCIES tlrps_node)

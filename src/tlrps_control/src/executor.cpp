@@ -95,7 +95,7 @@ bool Executor::setMode(const std::string& mode, std::string* detail)
     *detail = "unknown control mode '" + mode + "': use csr or user";
     return false;
   }
-  if (busy_ && mode != mode_)
+  if (busy() && mode != mode_)
   {
     *detail = "busy with command " + std::to_string(cmd_.id) + ": the mode changes once it is reported";
     return false;
@@ -170,9 +170,9 @@ bool Executor::validate(const TaskCommand& cmd, TaskReport* report) const
     *report = reject(cmd, d);
     return false;
   };
-  if (busy_ && internal_)
+  if (busy() && homing_)
     return no("busy: the arm is on its way to the home pose; send the command once it is there");
-  if (busy_)
+  if (busy())
     return no("busy with command " + std::to_string(cmd_.id) + " (" + verbName(cmd_.verb) + " " + cmd_.object +
               "): send the next command after its report");
   if (cmd.source != mode_)
@@ -234,7 +234,7 @@ bool Executor::validate(const TaskCommand& cmd, TaskReport* report) const
 bool Executor::goHome(const ArmFeedback& fb, double now)
 {
   (void)now;
-  if (busy_ || !fb.valid)
+  if (busy() || !fb.valid)
     return false;
   cmd_ = TaskCommand();
   cmd_.object = "the arm";
@@ -242,11 +242,9 @@ bool Executor::goHome(const ArmFeedback& fb, double now)
   steps_.clear();
   steps_.push_back(Step{ Step::ESCAPE, {}, {}, 0.0 });
   steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
-  busy_ = true;
-  internal_ = true;
-  recovering_ = false;
-  have_pending_ = false;
-  step_active_ = false;
+  phase_ = Phase::NEXT_STEP;
+  homing_ = true;
+  outcome_.reset();
   path_.clear();
   return true;
 }
@@ -315,10 +313,8 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
   queuePlace();
   if (params_.home_after)
     steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
-  busy_ = true;
-  recovering_ = false;
-  have_pending_ = false;
-  step_active_ = false;
+  phase_ = Phase::NEXT_STEP;
+  outcome_.reset();
   path_.clear();
   return false;
 }
@@ -406,10 +402,10 @@ void Executor::fail(const ArmFeedback& fb, TaskReport::Outcome outcome, const st
   (void)fb;
   if (stop)
     out->push_back(ArmCommand{ ArmCommand::STOP, {}, 0.0 });
-  if (recovering_)
+  phase_ = Phase::NEXT_STEP;
+  if (recovering())
   {
     steps_.clear();
-    step_active_ = false;
     pieces_.clear();
     if (!held_.empty() && params_.recovery != "hold" && return_tries_ < 3)
     {
@@ -421,7 +417,7 @@ void Executor::fail(const ArmFeedback& fb, TaskReport::Outcome outcome, const st
       steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
       return;
     }
-    pending_.detail += "; the recovery stopped: " + detail;
+    outcome_->detail += "; the recovery stopped: " + detail;
     return;
   }
   TaskReport r = result(outcome, detail);
@@ -433,14 +429,11 @@ void Executor::startRecovery(const TaskReport& report, bool back_out)
 {
   const ArmState back_to = piece_start_;
   const bool had_motion = !pieces_.empty();
-  recovering_ = true;
+  outcome_ = report;
   return_tries_ = 0;
-  pending_ = report;
-  have_pending_ = true;
   steps_.clear();
-  step_active_ = false;
+  phase_ = Phase::NEXT_STEP;
   pieces_.clear();
-  waiting_gripper_ = false;
   grasped_.clear();
   release_note_.clear();
   if (back_out && had_motion)
@@ -476,7 +469,7 @@ bool Executor::startMotion(const ArmFeedback& fb, const std::vector<ArmState>& w
     }
   }
   piece_ = 0;
-  stop_after_piece_ = false;
+  ahead_.reset();
   if (pieces_.empty())
     return false;  // already there
   sendPiece(fb, now, out);
@@ -486,16 +479,12 @@ bool Executor::startMotion(const ArmFeedback& fb, const std::vector<ArmState>& w
 void Executor::sendPiece(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out)
 {
   // the simulation one step ahead: the piece after this one, against the latest world model
-  stop_after_piece_ = false;
+  ahead_.reset();
   if (piece_ + 1 < pieces_.size())
   {
     Contact c;
     if (!pieceFree(piece_ + 1, nullptr, &c))
-    {
-      stop_after_piece_ = true;
-      ahead_blocker_ = blockerOf(c);
-      ahead_detail_ = c.link + " would hit " + c.object;
-    }
+      ahead_ = Blocked{ blockerOf(c), c.link + " would hit " + c.object };
   }
   ArmCommand cmd;
   cmd.kind = ArmCommand::TRAJECTORY;
@@ -514,10 +503,10 @@ void Executor::sendPiece(const ArmFeedback& fb, double now, std::vector<ArmComma
   checked_revision_ = model_.revision();
 }
 
-bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out,
-                         std::vector<Change>* changes)
+Executor::Phase Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out,
+                                    std::vector<Change>* changes)
 {
-  Step step = steps_.front();
+  const Step step = steps_.front();
   steps_.pop_front();
   // the fingers as last commanded: /joint_states may not have caught up with the gripper yet
   const double finger = finger_ >= 0.0 ? finger_ : fb.state.finger;
@@ -526,337 +515,367 @@ bool Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmComma
   switch (step.kind)
   {
     case Step::PLAN:
-    {
-      syncWorld();
-      ArmState goal = step.target;
-      goal.finger = finger;
-      const Plan plan = planner_.plan(from, goal);
-      if (!plan.ok && !escaped_ && plan.why.rfind("the start is in contact", 0) == 0)
-      {
-        // the arm starts touching something (an object put against the hand): rise out of it, then plan
-        escaped_ = true;
-        steps_.push_front(step);
-        steps_.push_front(Step{ Step::ESCAPE, {}, {}, 0.0 });
-        return false;
-      }
-      escaped_ = false;
-      if (!plan.ok)
-      {
-        const std::string blocker = blockerOf(plan.contact);
-        const auto outcome = !blocker.empty() ? TaskReport::COLLISION :
-                             held_.empty() && !recovering_ ? TaskReport::UNREACHABLE_OBJECT :
-                                                             TaskReport::UNREACHABLE_LOCATION;
-        fail(fb, outcome, blocker, cmd_.object + ": " + plan.why, out, false);
-        return false;
-      }
-      return startMotion(fb, plan.waypoints, plan.times, now, out);
-    }
+      return startPlan(step, from, fb, now, out);
     case Step::LINE:
     case Step::BACK_OUT:
-    {
-      syncWorld();
-      std::vector<ArmState> wp{ from };
-      if (step.kind == Step::LINE)
-      {
-        const auto line = withFinger(step.line, finger);
-        wp.insert(wp.end(), line.begin(), line.end());
-        // the line down to a grasp ends touching the object the fingers close on
-        grasped_ = held_.empty() && !recovering_ && !pick_.down.empty() && step.line.back().q == pick_.at.q ?
-                       cmd_.object :
-                       "";
-      }
-      else
-      {
-        ArmState t = step.target;
-        t.finger = finger;
-        wp.push_back(t);
-      }
-      const bool moving = startMotion(fb, wp, planner_.timeParameterise(wp), now, out);
-      if (moving && step.kind == Step::LINE)
-      {
-        Contact c;
-        if (!pieceFree(0, &from, &c))
-        {
-          out->pop_back();  // not sent after all
-          fail(fb, blockerOf(c).empty() ? TaskReport::UNREACHABLE_LOCATION : TaskReport::COLLISION, blockerOf(c),
-               cmd_.object + ": " + c.link + " would hit " + c.object, out, false);
-          return false;
-        }
-      }
-      return moving;
-    }
+      return startLine(step, from, fb, now, out);
     case Step::OPEN:
     case Step::CLOSE:
-    {
-      ArmCommand g;
-      g.kind = ArmCommand::GRIPPER;
-      g.opening = step.kind == Step::OPEN ? step.width : 0.0;
-      out->push_back(g);
-      finger_ = step.kind == Step::OPEN ? std::min(step.width / 2.0, arm_.finger().upper) : -1.0;
-      grip_base_ = fb.gripper_commands + 1;
-      waiting_gripper_ = true;
-      deadline_ = now + arm_.finger().upper / params_.gripper_speed + params_.timeout_margin;
-      return true;
-    }
+      return startGripper(step, fb, now, out);
     case Step::GRASPED:
-    {
-      finger_ = fb.force_switch ? pick_.held_width / 2.0 : arm_.finger().lower;
-      if (fb.force_switch)
-      {
-        held_ = cmd_.object;
-        const Eigen::Isometry3d hand = world_.scene().linkPoses(fb.state).at(pick_place_.handLink());
-        in_hand_ = hand.inverse() * pick_.object;
-        held_width_ = pick_.held_width;
-        model_.setHeld(held_);
-        syncWorld();
-        world_.attach(held_, in_hand_);
-        grasped_.clear();
-        return false;
-      }
-      // the force switch did not close: the object is not where the world model has it
-      recovering_ = true;
-      pending_ = result(TaskReport::FAILED_GRASP, cmd_.object + ": the force switch did not close at " +
-                                                      at(pick_.object.translation().x(), pick_.object.translation().y()) +
-                                                      "; the hand opened and went home");
-      have_pending_ = true;
-      steps_.clear();
-      steps_.push_back(Step{ Step::OPEN, {}, {}, pick_.width });
-      std::vector<ArmState> up(pick_.down.rbegin(), pick_.down.rend());
-      steps_.push_back(Step{ Step::LINE, {}, up, 0.0 });
-      // out of the camera's view, so that it can see where the object went
-      steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
-      return false;
-    }
+      return onGrasped(fb);
     case Step::RELEASED:
-    {
-      const Eigen::Isometry3d& where = place_.object;
-      changes->push_back(model_.placed(held_, where.translation().x(), where.translation().y(), yawOf(where)));
-      if (!release_note_.empty())
-        pending_.detail += "; " + release_note_;
-      release_note_.clear();
-      world_.attach("");
-      held_.clear();
-      syncWorld();
-      return false;
-    }
+      return onReleased(changes);
     case Step::PLACE:
-    {
-      syncWorld();
-      place_ = pick_place_.place(held_, type_, in_hand_, held_width_, place_x_, place_y_, compartment_,
-                                 pick_.ok ? pick_.opening_deg : place_.opening_deg);
-      if (!place_.ok)
-      {
-        fail(fb, place_.failure, place_.blocker, cmd_.object + ": " + place_.why, out, false);
-        return false;
-      }
-      queueRelease();
-      return false;
-    }
+      return startPlace(fb, out);
     case Step::RETURN:
-    {
-      // where it came from first (a place known to hold it), else the nearest free spot on the table
-      syncWorld();
-      const double prefer = place_.ok ? place_.opening_deg : pick_.opening_deg;
-      std::vector<std::pair<double, double>> spots;
-      std::string cpt;
-      if (pick_.ok)
-      {
-        const double px = pick_.object.translation().x(), py = pick_.object.translation().y();
-        const auto* c = workcell_.compartmentAt(px, py);
-        cpt = c ? c->id : "";
-        place_ = pick_place_.place(held_, type_, in_hand_, held_width_, c ? c->x : px, c ? c->y : py, cpt, prefer);
-        if (place_.ok)
-        {
-          release_note_ = held_ + " was put back " + (cpt.empty() ? "at " + at(px, py) : "in " + cpt);
-          queueRelease();
-          return false;
-        }
-        spots = spotsNear(px, py);
-      }
-      const Eigen::Vector3d tool = ik_.tool(fb.state).translation();
-      const auto here = spotsNear(tool.x(), tool.y());
-      spots.insert(spots.end(), here.begin(), here.end());
-      for (const auto& sp : spots)
-      {
-        place_ = pick_place_.place(held_, type_, in_hand_, held_width_, sp.first, sp.second, "", prefer);
-        if (place_.ok)
-        {
-          release_note_ = held_ + " was put down at " + at(sp.first, sp.second);
-          queueRelease();
-          return false;
-        }
-      }
-      if (return_tries_ >= 3)
-        pending_.detail += "; no free place to put " + held_ + " down was found";
-      return false;
-    }
+      return startReturn(fb);
     case Step::ESCAPE:
+      return startEscape(from, fb, now, out);
+  }
+  return Phase::NEXT_STEP;
+}
+
+Executor::Phase Executor::startPlan(const Step& step, const ArmState& from, const ArmFeedback& fb, double now,
+                                    std::vector<ArmCommand>* out)
+{
+  syncWorld();
+  ArmState goal = step.target;
+  goal.finger = from.finger;
+  const Plan plan = planner_.plan(from, goal);
+  if (!plan.ok && !step.after_escape && plan.failure == Plan::START_IN_CONTACT)
+  {
+    // the arm starts touching something (an object put against the hand): rise out of it, then plan
+    Step again = step;
+    again.after_escape = true;
+    steps_.push_front(again);
+    steps_.push_front(Step{ Step::ESCAPE, {}, {}, 0.0 });
+    return Phase::NEXT_STEP;
+  }
+  if (!plan.ok)
+  {
+    const std::string blocker = blockerOf(plan.contact);
+    const auto outcome = !blocker.empty()                  ? TaskReport::COLLISION :
+                         held_.empty() && !recovering() ? TaskReport::UNREACHABLE_OBJECT :
+                                                             TaskReport::UNREACHABLE_LOCATION;
+    fail(fb, outcome, blocker, cmd_.object + ": " + plan.why, out, false);
+    return Phase::NEXT_STEP;
+  }
+  return startMotion(fb, plan.waypoints, plan.times, now, out) ? Phase::MOVING : Phase::NEXT_STEP;
+}
+
+Executor::Phase Executor::startLine(const Step& step, const ArmState& from, const ArmFeedback& fb, double now,
+                                    std::vector<ArmCommand>* out)
+{
+  syncWorld();
+  std::vector<ArmState> wp{ from };
+  if (step.kind == Step::LINE)
+  {
+    const auto line = withFinger(step.line, from.finger);
+    wp.insert(wp.end(), line.begin(), line.end());
+    // the line down to a grasp ends touching the object the fingers close on
+    grasped_ = held_.empty() && !recovering() && !pick_.down.empty() && step.line.back().q == pick_.at.q ?
+                   cmd_.object :
+                   "";
+  }
+  else
+  {
+    ArmState t = step.target;
+    t.finger = from.finger;
+    wp.push_back(t);
+  }
+  if (!startMotion(fb, wp, planner_.timeParameterise(wp), now, out))
+    return Phase::NEXT_STEP;
+  if (step.kind == Step::LINE)
+  {
+    Contact c;
+    if (!pieceFree(0, &from, &c))
     {
-      // straight up from where the hand is, unchecked: it leaves what it touches below it. Nothing to
-      // do if it touches nothing, or if the hand does not point down (it is not among things then)
-      syncWorld();
-      const Eigen::Isometry3d tool = ik_.tool(from);
-      if (world_.valid(from, nullptr, grasped_) || tool.linear().col(0).z() > -0.9)
-        return false;
-      const double roll = std::atan2(tool.linear()(1, 1), tool.linear()(0, 1)) / DEG;
-      const auto up = pick_place_.line(tool.translation().x(), tool.translation().y(), tool.translation().z(),
-                                       std::max(tool.translation().z(), params_.pick_place.approach_height), roll,
-                                       finger);
-      if (up.empty())
-      {
-        fail(fb, TaskReport::COLLISION, "", cmd_.object + ": the arm is in contact and cannot rise out of it", out,
-             false);
-        return false;
-      }
-      std::vector<ArmState> wp{ from };
-      wp.insert(wp.end(), up.begin(), up.end());
-      return startMotion(fb, wp, planner_.timeParameterise(wp), now, out);
+      out->pop_back();  // not sent after all
+      fail(fb, blockerOf(c).empty() ? TaskReport::UNREACHABLE_LOCATION : TaskReport::COLLISION, blockerOf(c),
+           cmd_.object + ": " + c.link + " would hit " + c.object, out, false);
+      return Phase::NEXT_STEP;
     }
   }
-  return false;
+  return Phase::MOVING;
+}
+
+Executor::Phase Executor::startGripper(const Step& step, const ArmFeedback& fb, double now,
+                                       std::vector<ArmCommand>* out)
+{
+  ArmCommand g;
+  g.kind = ArmCommand::GRIPPER;
+  g.opening = step.kind == Step::OPEN ? step.width : 0.0;
+  out->push_back(g);
+  finger_ = step.kind == Step::OPEN ? std::min(step.width / 2.0, arm_.finger().upper) : -1.0;
+  grip_base_ = fb.gripper_commands + 1;
+  deadline_ = now + arm_.finger().upper / params_.gripper_speed + params_.timeout_margin;
+  return Phase::GRIPPING;
+}
+
+Executor::Phase Executor::onGrasped(const ArmFeedback& fb)
+{
+  finger_ = fb.force_switch ? pick_.held_width / 2.0 : arm_.finger().lower;
+  if (fb.force_switch)
+  {
+    held_ = cmd_.object;
+    const Eigen::Isometry3d hand = world_.scene().linkPoses(fb.state).at(pick_place_.handLink());
+    in_hand_ = hand.inverse() * pick_.object;
+    held_width_ = pick_.held_width;
+    model_.setHeld(held_);
+    syncWorld();
+    world_.attach(held_, in_hand_);
+    grasped_.clear();
+    return Phase::NEXT_STEP;
+  }
+  // the force switch did not close: the object is not where the world model has it
+  outcome_ = result(TaskReport::FAILED_GRASP, cmd_.object + ": the force switch did not close at " +
+                                                  at(pick_.object.translation().x(), pick_.object.translation().y()) +
+                                                  "; the hand opened and went home");
+  steps_.clear();
+  steps_.push_back(Step{ Step::OPEN, {}, {}, pick_.width });
+  std::vector<ArmState> up(pick_.down.rbegin(), pick_.down.rend());
+  steps_.push_back(Step{ Step::LINE, {}, up, 0.0 });
+  // out of the camera's view, so that it can see where the object went
+  steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
+  return Phase::NEXT_STEP;
+}
+
+Executor::Phase Executor::onReleased(std::vector<Change>* changes)
+{
+  const Eigen::Isometry3d& where = place_.object;
+  changes->push_back(model_.placed(held_, where.translation().x(), where.translation().y(), yawOf(where)));
+  if (!release_note_.empty() && outcome_)
+    outcome_->detail += "; " + release_note_;
+  release_note_.clear();
+  world_.attach("");
+  held_.clear();
+  syncWorld();
+  return Phase::NEXT_STEP;
+}
+
+Executor::Phase Executor::startPlace(const ArmFeedback& fb, std::vector<ArmCommand>* out)
+{
+  syncWorld();
+  place_ = pick_place_.place(held_, type_, in_hand_, held_width_, place_x_, place_y_, compartment_,
+                             pick_.ok ? pick_.opening_deg : place_.opening_deg);
+  if (!place_.ok)
+  {
+    fail(fb, place_.failure, place_.blocker, cmd_.object + ": " + place_.why, out, false);
+    return Phase::NEXT_STEP;
+  }
+  queueRelease();
+  return Phase::NEXT_STEP;
+}
+
+Executor::Phase Executor::startReturn(const ArmFeedback& fb)
+{
+  // where it came from first (a place known to hold it), else the nearest free spot on the table
+  syncWorld();
+  const double prefer = place_.ok ? place_.opening_deg : pick_.opening_deg;
+  std::vector<std::pair<double, double>> spots;
+  std::string cpt;
+  if (pick_.ok)
+  {
+    const double px = pick_.object.translation().x(), py = pick_.object.translation().y();
+    const auto* c = workcell_.compartmentAt(px, py);
+    cpt = c ? c->id : "";
+    place_ = pick_place_.place(held_, type_, in_hand_, held_width_, c ? c->x : px, c ? c->y : py, cpt, prefer);
+    if (place_.ok)
+    {
+      release_note_ = held_ + " was put back " + (cpt.empty() ? "at " + at(px, py) : "in " + cpt);
+      queueRelease();
+      return Phase::NEXT_STEP;
+    }
+    spots = spotsNear(px, py);
+  }
+  const Eigen::Vector3d tool = ik_.tool(fb.state).translation();
+  const auto here = spotsNear(tool.x(), tool.y());
+  spots.insert(spots.end(), here.begin(), here.end());
+  for (const auto& sp : spots)
+  {
+    place_ = pick_place_.place(held_, type_, in_hand_, held_width_, sp.first, sp.second, "", prefer);
+    if (place_.ok)
+    {
+      release_note_ = held_ + " was put down at " + at(sp.first, sp.second);
+      queueRelease();
+      return Phase::NEXT_STEP;
+    }
+  }
+  if (return_tries_ >= 3 && outcome_)
+    outcome_->detail += "; no free place to put " + held_ + " down was found";
+  return Phase::NEXT_STEP;
+}
+
+Executor::Phase Executor::startEscape(const ArmState& from, const ArmFeedback& fb, double now,
+                                      std::vector<ArmCommand>* out)
+{
+  // straight up from where the hand is, unchecked: it leaves what it touches below it. Nothing to
+  // do if it touches nothing, or if the hand does not point down (it is not among things then)
+  syncWorld();
+  const Eigen::Isometry3d tool = ik_.tool(from);
+  if (world_.valid(from, nullptr, grasped_) || tool.linear().col(0).z() > -0.9)
+    return Phase::NEXT_STEP;
+  const double roll = std::atan2(tool.linear()(1, 1), tool.linear()(0, 1)) / DEG;
+  const auto up = pick_place_.line(tool.translation().x(), tool.translation().y(), tool.translation().z(),
+                                   std::max(tool.translation().z(), params_.pick_place.approach_height), roll,
+                                   from.finger);
+  if (up.empty())
+  {
+    fail(fb, TaskReport::COLLISION, "", cmd_.object + ": the arm is in contact and cannot rise out of it", out,
+         false);
+    return Phase::NEXT_STEP;
+  }
+  std::vector<ArmState> wp{ from };
+  wp.insert(wp.end(), up.begin(), up.end());
+  return startMotion(fb, wp, planner_.timeParameterise(wp), now, out) ? Phase::MOVING : Phase::NEXT_STEP;
+}
+
+void Executor::tickGripper(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out)
+{
+  if (static_cast<std::int32_t>(fb.gripper_commands - grip_base_) >= 0 && !fb.moving)
+    phase_ = Phase::NEXT_STEP;
+  else if (now > deadline_)
+  {
+    phase_ = Phase::NEXT_STEP;
+    fail(fb, TaskReport::FAILED_GRASP, "", cmd_.object + ": the gripper did not finish within " +
+                                               num(params_.timeout_margin) + " s of its time (is the arm running?)",
+         out, false);
+    steps_.clear();  // an arm that does not answer cannot be recovered
+  }
+}
+
+void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out)
+{
+  const bool acknowledged = static_cast<std::int32_t>(fb.trajectories - traj_base_) >= 0;
+  // the one-step-ahead simulation: a changed world model re-checks the rest of this piece and the next
+  if (model_.revision() != checked_revision_)
+  {
+    checked_revision_ = model_.revision();
+    syncWorld();
+    ++rechecks_;
+    Contact c;
+    if (!pieceFree(piece_, &fb.state, &c))
+    {
+      fail(fb, TaskReport::COLLISION, blockerOf(c),
+           cmd_.object + ": " + c.link + " would hit " + c.object + "; the arm was stopped", out, true);
+      return;
+    }
+    if (piece_ + 1 < pieces_.size() && !pieceFree(piece_ + 1, nullptr, &c))
+      ahead_ = Blocked{ blockerOf(c), c.link + " would hit " + c.object };
+    else
+      ahead_.reset();
+  }
+  if (acknowledged && !fb.moving)
+  {
+    double err = 0.0;
+    for (std::size_t j = 0; j < fb.state.q.size(); ++j)
+      err = std::max(err, std::abs(fb.state.q[j] - pieces_[piece_][1].q[j]));
+    if (!fb.stopped_by.empty())
+    {
+      // the arm ran into something the world model did not have where it is: find it in the world model
+      Contact c;
+      pieceFree(piece_, &fb.state, &c);
+      const std::string blocker = blockerOf(c);
+      const std::string what = blocker.empty() ? fb.stopped_by : blocker;
+      fail(fb, TaskReport::COLLISION, blocker,
+           cmd_.object + ": the arm stopped at contact with " + what + " (the controller names it " +
+               fb.stopped_by + ")",
+           out, false);
+    }
+    else if (err <= params_.goal_tolerance)
+    {
+      ++piece_;
+      if (piece_ == pieces_.size())
+        phase_ = Phase::NEXT_STEP;
+      else if (ahead_)
+      {
+        const Blocked b = *ahead_;
+        fail(fb, TaskReport::COLLISION, b.blocker,
+             cmd_.object + ": " + b.detail + " in the next piece; the arm was stopped before it", out, false);
+      }
+      else
+        sendPiece(fb, now, out);
+    }
+  }
+  if (phase_ == Phase::MOVING && !acknowledged && now > piece_sent_at_ + 1.0 && resent_ < 3)
+  {
+    // the arm has not heard of the piece a second after it went (a message lost as a connection
+    // came up): send it again from where the arm is
+    ++resent_;
+    ArmCommand again;
+    again.kind = ArmCommand::TRAJECTORY;
+    again.points.push_back(TrajectoryPoint{ fb.state.q, 0.0 });
+    again.points.push_back(TrajectoryPoint{ pieces_[piece_][1].q, durations_[piece_] });
+    out->push_back(again);
+    traj_base_ = fb.trajectories + 1;
+    piece_sent_at_ = now;
+  }
+  if (phase_ == Phase::MOVING && now > deadline_)
+  {
+    fail(fb, TaskReport::COLLISION, "", cmd_.object + ": the arm did not finish its motion within " +
+                                            num(params_.timeout_margin) + " s of its time (is the arm running?)",
+         out, true);
+    steps_.clear();  // an arm that does not answer cannot be recovered
+  }
+}
+
+bool Executor::finish(const ArmFeedback& fb, TaskReport* report)
+{
+  if (outcome_)
+  {
+    *report = *outcome_;
+    if (outcome_->outcome == TaskReport::COLLISION)
+    {
+      double err = 0.0;
+      for (std::size_t j = 0; j < fb.state.q.size(); ++j)
+        err = std::max(err, std::abs(fb.state.q[j] - home_.q[j]));
+      if (err < 0.01)
+        report->detail += "; the arm is at the home pose";
+    }
+  }
+  else
+  {
+    *report = result(TaskReport::DONE, cmd_.object + (compartment_.empty() ? " put at " + at(place_x_, place_y_) :
+                                                                             " put in " + compartment_));
+    report->x = place_.object.translation().x();
+    report->y = place_.object.translation().y();
+  }
+  if (!held_.empty())
+    report->detail += "; the hand still holds " + held_ + " (put-down puts it on the table)";
+  phase_ = Phase::IDLE;
+  outcome_.reset();
+  pieces_.clear();
+  path_.clear();
+  if (homing_)
+  {
+    homing_ = false;
+    return false;  // homing: nobody asked, nobody is told
+  }
+  return true;
 }
 
 bool Executor::tick(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out, TaskReport* report,
                     std::vector<Change>* changes)
 {
-  if (!busy_)
-    return false;
-  if (step_active_ && waiting_gripper_)
+  switch (phase_)
   {
-    if (static_cast<std::int32_t>(fb.gripper_commands - grip_base_) >= 0 && !fb.moving)
-    {
-      waiting_gripper_ = false;
-      step_active_ = false;
-    }
-    else if (now > deadline_)
-    {
-      waiting_gripper_ = false;
-      step_active_ = false;
-      fail(fb, TaskReport::FAILED_GRASP, "", cmd_.object + ": the gripper did not finish within " +
-                                                 num(params_.timeout_margin) + " s of its time (is the arm running?)",
-           out, false);
-      steps_.clear();  // an arm that does not answer cannot be recovered
-    }
+    case Phase::IDLE:
+      return false;
+    case Phase::GRIPPING:
+      tickGripper(fb, now, out);
+      break;
+    case Phase::MOVING:
+      tickMotion(fb, now, out);
+      break;
+    case Phase::NEXT_STEP:
+      break;
   }
-  else if (step_active_)
-  {
-    const bool acknowledged = static_cast<std::int32_t>(fb.trajectories - traj_base_) >= 0;
-    // the one-step-ahead simulation: a changed world model re-checks the rest of this piece and the next
-    if (model_.revision() != checked_revision_)
-    {
-      checked_revision_ = model_.revision();
-      syncWorld();
-      ++rechecks_;
-      Contact c;
-      if (!pieceFree(piece_, &fb.state, &c))
-      {
-        step_active_ = false;
-        fail(fb, TaskReport::COLLISION, blockerOf(c),
-             cmd_.object + ": " + c.link + " would hit " + c.object + "; the arm was stopped", out, true);
-        return tick(fb, now, out, report, changes);
-      }
-      if (piece_ + 1 < pieces_.size() && !pieceFree(piece_ + 1, nullptr, &c))
-      {
-        stop_after_piece_ = true;
-        ahead_blocker_ = blockerOf(c);
-        ahead_detail_ = c.link + " would hit " + c.object;
-      }
-      else
-        stop_after_piece_ = false;
-    }
-    if (acknowledged && !fb.moving)
-    {
-      double err = 0.0;
-      for (std::size_t j = 0; j < fb.state.q.size(); ++j)
-        err = std::max(err, std::abs(fb.state.q[j] - pieces_[piece_][1].q[j]));
-      if (!fb.stopped_by.empty())
-      {
-        // the arm ran into something the world model did not have where it is: find it in the world model
-        Contact c;
-        pieceFree(piece_, &fb.state, &c);
-        std::string blocker = blockerOf(c);
-        std::string what = blocker.empty() ? fb.stopped_by : blocker;
-        step_active_ = false;
-        fail(fb, TaskReport::COLLISION, blocker,
-             cmd_.object + ": the arm stopped at contact with " + what + " (the controller names it " +
-                 fb.stopped_by + ")",
-             out, false);
-      }
-      else if (err <= params_.goal_tolerance)
-      {
-        ++piece_;
-        if (piece_ == pieces_.size())
-          step_active_ = false;
-        else if (stop_after_piece_)
-        {
-          step_active_ = false;
-          fail(fb, TaskReport::COLLISION, ahead_blocker_,
-               cmd_.object + ": " + ahead_detail_ + " in the next piece; the arm was stopped before it", out, false);
-        }
-        else
-          sendPiece(fb, now, out);
-      }
-    }
-    if (step_active_ && !acknowledged && now > piece_sent_at_ + 1.0 && resent_ < 3)
-    {
-      // the arm has not heard of the piece a second after it went (a message lost as a connection
-      // came up): send it again from where the arm is
-      ++resent_;
-      ArmCommand again;
-      again.kind = ArmCommand::TRAJECTORY;
-      again.points.push_back(TrajectoryPoint{ fb.state.q, 0.0 });
-      again.points.push_back(TrajectoryPoint{ pieces_[piece_][1].q, durations_[piece_] });
-      out->push_back(again);
-      traj_base_ = fb.trajectories + 1;
-      piece_sent_at_ = now;
-    }
-    if (step_active_ && now > deadline_)
-    {
-      step_active_ = false;
-      fail(fb, TaskReport::COLLISION, "", cmd_.object + ": the arm did not finish its motion within " +
-                                              num(params_.timeout_margin) + " s of its time (is the arm running?)",
-           out, true);
-      steps_.clear();  // an arm that does not answer cannot be recovered
-    }
-  }
-  while (!step_active_)
+  while (phase_ == Phase::NEXT_STEP)
   {
     if (steps_.empty())
-    {
-      if (have_pending_)
-      {
-        *report = pending_;
-        if (recovering_ && pending_.outcome == TaskReport::COLLISION)
-        {
-          double err = 0.0;
-          for (std::size_t j = 0; j < fb.state.q.size(); ++j)
-            err = std::max(err, std::abs(fb.state.q[j] - home_.q[j]));
-          if (err < 0.01)
-            report->detail += "; the arm is at the home pose";
-        }
-      }
-      else
-      {
-        *report = result(TaskReport::DONE, cmd_.object + (compartment_.empty() ? " put at " + at(place_x_, place_y_) :
-                                                                                 " put in " + compartment_));
-        report->x = place_.object.translation().x();
-        report->y = place_.object.translation().y();
-      }
-      if (!held_.empty())
-        report->detail += "; the hand still holds " + held_ + " (put-down puts it on the table)";
-      busy_ = false;
-      recovering_ = false;
-      have_pending_ = false;
-      pieces_.clear();
-      path_.clear();
-      if (internal_)
-      {
-        internal_ = false;
-        return false;  // homing: nobody asked, nobody is told
-      }
-      return true;
-    }
-    step_active_ = startStep(fb, now, out, changes);
+      return finish(fb, report);
+    phase_ = startStep(fb, now, out, changes);
   }
   return false;
 }

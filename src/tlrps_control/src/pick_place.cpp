@@ -140,7 +140,7 @@ HandPose PickPlace::pick(const std::string& id, const std::string& type)
   const double max_width = 2.0 * arm_.finger().upper;
   for (double d : dirs)
   {
-    const double e = extentAcross(ty->second, theta, d);
+    const double e = ty->second.extentAcross(theta, d);
     if (e + 2.0 * params_.min_clearance > max_width)
       continue;
     const double misalign = in_bin ? std::min(axisDiff(d, workcell_.theta), axisDiff(d, workcell_.theta + 90.0)) : 0.0;
@@ -159,7 +159,7 @@ HandPose PickPlace::pick(const std::string& id, const std::string& type)
     const double d = std::get<2>(cand), e = std::get<3>(cand);
     // the tool point goes over the middle of the outline across the fingers, not the centroid
     double lo, hi;
-    extentRange(ty->second, theta, d, &lo, &hi);
+    ty->second.extentRange(theta, d, &lo, &hi);
     const double gx = x + 0.5 * (lo + hi) * std::cos(d * DEG), gy = y + 0.5 * (lo + hi) * std::sin(d * DEG);
     for (double w = std::min(e + 2.0 * params_.finger_clearance, max_width); w >= e + 2.0 * params_.min_clearance - 1e-9;
          w -= 0.002)

@@ -9,6 +9,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <chrono>
+#include <stdexcept>
 #include <cmath>
 #include <mutex>
 
@@ -22,8 +23,50 @@ namespace
 std::once_flag seeded;
 }
 
+namespace
+{
+using Make = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
+
+template <class P>
+ob::PlannerPtr make(const ob::SpaceInformationPtr& si)
+{
+  return std::make_shared<P>(si);
+}
+
+/** @brief Every planner TLRPS can use, by name: a new one is an entry here. */
+const std::vector<std::pair<std::string, Make>>& planners()
+{
+  static const std::vector<std::pair<std::string, Make>> p{
+    { "RRTConnect", make<og::RRTConnect> },
+    { "RRT", make<og::RRT> },
+    { "PRM", make<og::PRM> },
+  };
+  return p;
+}
+
+Make plannerNamed(const std::string& name)
+{
+  std::string known;
+  for (const auto& p : planners())
+  {
+    if (p.first == name)
+      return p.second;
+    known += (known.empty() ? "" : ", ") + p.first;
+  }
+  throw std::invalid_argument("unknown planner '" + name + "': use one of " + known);
+}
+}  // namespace
+
+std::vector<std::string> plannerNames()
+{
+  std::vector<std::string> names;
+  for (const auto& p : planners())
+    names.push_back(p.first);
+  return names;
+}
+
 Planner::Planner(CollisionWorld& world, const ArmModel& arm, const PlannerParams& params)
-  : world_(world), arm_(arm), params_(params)
+  : world_(world), arm_(arm), params_(params), make_(plannerNamed(params.planner))
 {
   std::call_once(seeded, [&] {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // its "may slightly touch" warning: we re-check every path
@@ -58,11 +101,13 @@ Plan Planner::plan(const ArmState& start, const ArmState& goal, const std::strin
   g.finger = start.finger;
   if (!world_.valid(start, &p.contact, grasped))
   {
+    p.failure = Plan::START_IN_CONTACT;
     p.why = "the start is in contact: " + p.contact.link + " with " + p.contact.object;
     return done(p);
   }
   if (!world_.valid(g, &p.contact, grasped))
   {
+    p.failure = Plan::GOAL_IN_CONTACT;
     p.why = "the goal is in contact: " + p.contact.link + " with " + p.contact.object;
     return done(p);
   }
@@ -93,12 +138,7 @@ Plan Planner::plan(const ArmState& start, const ArmState& goal, const std::strin
   ss.setStateValidityChecker([&](const ob::State* s) { return world_.valid(toArm(s), nullptr, grasped); });
   ss.getSpaceInformation()->setStateValidityCheckingResolution(params_.resolution / space->getMaximumExtent());
   const auto si = ss.getSpaceInformation();
-  if (params_.planner == "RRT")
-    ss.setPlanner(std::make_shared<og::RRT>(si));
-  else if (params_.planner == "PRM")
-    ss.setPlanner(std::make_shared<og::PRM>(si));
-  else
-    ss.setPlanner(std::make_shared<og::RRTConnect>(si));
+  ss.setPlanner(make_(si));
   ob::ScopedState<> s0(space), s1(space);
   for (std::size_t j = 0; j < n; ++j)
   {
@@ -119,6 +159,7 @@ Plan Planner::plan(const ArmState& start, const ArmState& goal, const std::strin
     const ob::PlannerStatus status = ss.solve(std::max(left, 0.0));
     if (status != ob::PlannerStatus::EXACT_SOLUTION)
     {
+      p.failure = Plan::NO_PATH;
       p.why = "no collision-free path found in " + std::to_string(params_.timeout) + " s";
       return done(p);
     }
@@ -135,9 +176,11 @@ Plan Planner::plan(const ArmState& start, const ArmState& goal, const std::strin
     if (valid)
     {
       p.ok = true;
+      p.failure = Plan::NONE;
       return done(p);
     }
     p.waypoints.clear();
+    p.failure = Plan::PATH_IN_CONTACT;
     p.why = "the planned path touches " + p.contact.object + " at the check resolution";
   }
 }

@@ -75,6 +75,46 @@ TEST(Planner, RefusesAGoalInContactAndSaysWith)
   EXPECT_FALSE(p.ok);
   EXPECT_EQ(p.contact.object, "box-1");
   EXPECT_NE(p.why.find("goal"), std::string::npos) << p.why;
+  EXPECT_EQ(p.failure, Plan::GOAL_IN_CONTACT);
+}
+
+TEST(Planner, SaysTypedWhyTheStartIsInContact)
+{
+  Fixture f;
+  f.see({ { "box", 0.22, -0.15, 0.0, 1.0 } });
+  const Plan p = f.planner.plan(f.at(0.22, -0.15, 0.02), f.at(0.10, 0.22, 0.12));
+  EXPECT_FALSE(p.ok);
+  EXPECT_EQ(p.failure, Plan::START_IN_CONTACT);
+}
+
+TEST(Planner, KnowsItsPlannersByNameAndRefusesOthers)
+{
+  EXPECT_EQ(plannerNames(), (std::vector<std::string>{ "RRTConnect", "RRT", "PRM" }));
+  Fixture f;
+  // the row of boxes of GoesAroundAnObstacleInTheWay: each planner must find its way around them
+  f.see({ { "box", 0.16, 0.10, 0.0, 1.0 }, { "box", 0.12, 0.14, 0.0, 1.0 }, { "box", 0.14, 0.12, 0.0, 1.0 } });
+  for (const auto& name : plannerNames())
+  {
+    PlannerParams p;
+    p.planner = name;
+    Planner planner(f.world, f.arm, p);
+    const Plan plan = planner.plan(f.at(0.10, 0.22, 0.03), f.at(0.25, -0.17, 0.03));
+    EXPECT_TRUE(plan.ok) << name << ": " << plan.why;
+    EXPECT_FALSE(plan.direct) << name;
+  }
+  PlannerParams bad;
+  bad.planner = "rrtconnect";
+  try
+  {
+    Planner planner(f.world, f.arm, bad);
+    FAIL() << "an unknown planner name was taken";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("unknown planner 'rrtconnect': use one of RRTConnect, RRT, PRM"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 int main(int argc, char** argv)

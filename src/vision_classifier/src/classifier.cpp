@@ -16,19 +16,11 @@ const double DEG = M_PI / 180.0;
 // (a box always has four vertices) does not make every small deviation infinitely unlikely
 const std::vector<double> MIN_STD{ 0.02, 0.02, 0.03, 0.01, 0.35, 0.02, 0.01 };
 
-double expectedArea(const workcell_description::ComponentType& ty)
-{
-  if (ty.shape == "cylinder")
-    return M_PI * ty.size[0] * ty.size[0] / 4.0;
-  if (ty.shape == "box")
-    return ty.size[0] * ty.size[1];
-  return std::sqrt(3.0) / 4.0 * ty.size[0] * ty.size[0];
-}
-
 /** @brief The pixel direction of the shape's reference axis (a box's long side, a triangle's vertex). */
-cv::Point2d direction(const std::vector<cv::Point>& contour, const std::string& shape)
+cv::Point2d direction(const std::vector<cv::Point>& contour, workcell_description::Shape shape)
 {
-  if (shape == "box")
+  using workcell_description::Shape;
+  if (shape == Shape::BOX)
   {
     const cv::RotatedRect r = cv::minAreaRect(contour);
     cv::Point2f p[4];
@@ -37,7 +29,7 @@ cv::Point2d direction(const std::vector<cv::Point>& contour, const std::string& 
     const cv::Point2f l = cv::norm(a) >= cv::norm(b) ? a : b;
     return cv::Point2d(l.x, l.y) / cv::norm(l);
   }
-  if (shape == "triangle")
+  if (shape == Shape::TRIANGLE)
   {
     std::vector<cv::Point2f> tri;
     std::vector<cv::Point> hull;
@@ -72,15 +64,24 @@ const std::vector<std::string>& Features::names()
   return n;
 }
 
-double symmetryPeriod(const std::string& shape)
+double symmetryPeriod(workcell_description::Shape shape)
 {
   return workcell_description::ComponentType::shapeSymmetry(shape);
 }
 
+double symmetryPeriod(const std::string& shape)
+{
+  workcell_description::Shape s;
+  return workcell_description::shapeFromName(shape, &s) ? symmetryPeriod(s) : 0.0;
+}
+
 double contourAngle(const std::vector<cv::Point>& contour, const std::string& shape)
 {
-  const cv::Point2d d = direction(contour, shape);
-  return wrap(std::atan2(-d.y, d.x) / DEG, symmetryPeriod(shape));
+  workcell_description::Shape s;
+  if (!workcell_description::shapeFromName(shape, &s))
+    return 0.0;  // a class that is no shape ("unknown") has no reference axis
+  const cv::Point2d d = direction(contour, s);
+  return wrap(std::atan2(-d.y, d.x) / DEG, symmetryPeriod(s));
 }
 
 Features Classifier::features(const std::vector<cv::Point>& c)
@@ -355,10 +356,10 @@ std::vector<ShapeDetection> Classifier::detect(const cv::Mat& image, const Camer
     const workcell_description::ComponentType* ty = nullptr;
     double best_err = 1e9;
     for (const auto& kv : types)
-      if (kv.first == d.type || kv.second.shape == d.type)
+      if (kv.first == d.type || workcell_description::shapeName(kv.second.shape) == d.type)
       {
         const double mpp = cam.metresPerPixel(kv.second.height());
-        const double err = std::abs(d.area_px * mpp * mpp / expectedArea(kv.second) - 1.0);
+        const double err = std::abs(d.area_px * mpp * mpp / kv.second.area() - 1.0);
         if (err < best_err)
         {
           best_err = err;
@@ -374,7 +375,7 @@ std::vector<ShapeDetection> Classifier::detect(const cv::Mat& image, const Camer
     }
     d.type = ty->name;
     const double mpp = cam.metresPerPixel(z);
-    const double ratio = d.area_px * mpp * mpp / expectedArea(*ty);
+    const double ratio = d.area_px * mpp * mpp / ty->area();
     if (std::abs(ratio - 1.0) > params_.size_tolerance)
     {
       d.type = "unknown";  // the right shape at the wrong size

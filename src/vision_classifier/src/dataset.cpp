@@ -91,7 +91,7 @@ std::vector<Sample> generate(const Renderer& renderer, const workcell_descriptio
         {
           Sample smp;
           smp.type = s.types[k];
-          smp.label = types.at(s.types[k]).shape;
+          smp.label = workcell_description::shapeName(types.at(s.types[k]).shape);
           smp.features = b.second;
           smp.x = o.x;
           smp.y = o.y;

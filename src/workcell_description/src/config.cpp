@@ -230,32 +230,153 @@ std::string resolve(const std::string& base_file, const std::string& name)
 }
 }  // namespace
 
+namespace
+{
+struct ShapeInfo
+{
+  Shape shape;
+  std::string name;
+};
+const std::vector<ShapeInfo>& shapes()
+{
+  static const std::vector<ShapeInfo> s{ { Shape::CYLINDER, "cylinder" }, { Shape::BOX, "box" },
+                                         { Shape::TRIANGLE, "triangle" } };
+  return s;
+}
+}  // namespace
+
+const std::string& shapeName(Shape shape)
+{
+  for (const auto& s : shapes())
+    if (s.shape == shape)
+      return s.name;
+  throw std::invalid_argument("shape " + std::to_string(static_cast<int>(shape)) + " has no name");
+}
+
+bool shapeFromName(const std::string& name, Shape* shape)
+{
+  for (const auto& s : shapes())
+    if (s.name == name)
+    {
+      *shape = s.shape;
+      return true;
+    }
+  return false;
+}
+
+std::string shapeNames()
+{
+  std::string out;
+  const auto& s = shapes();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == s.size() ? " or " : ", ") + s[i].name;
+  return out;
+}
+
+std::size_t ComponentType::sizeCount(Shape shape)
+{
+  switch (shape)
+  {
+    case Shape::BOX:
+      return 3;
+    case Shape::CYLINDER:
+    case Shape::TRIANGLE:
+      return 2;
+  }
+  return 0;
+}
+
 double ComponentType::footprint() const
 {
-  if (shape == "cylinder")
-    return size[0];
-  if (shape == "box")
-    return std::hypot(size[0], size[1]);
-  return 2.0 * size[0] / std::sqrt(3.0);
+  switch (shape)
+  {
+    case Shape::CYLINDER:
+      return size[0];
+    case Shape::BOX:
+      return std::hypot(size[0], size[1]);
+    case Shape::TRIANGLE:
+      return 2.0 * size[0] / std::sqrt(3.0);
+  }
+  return 0.0;
+}
+
+double ComponentType::area() const
+{
+  switch (shape)
+  {
+    case Shape::CYLINDER:
+      return M_PI * size[0] * size[0] / 4.0;
+    case Shape::BOX:
+      return size[0] * size[1];
+    case Shape::TRIANGLE:
+      return std::sqrt(3.0) / 4.0 * size[0] * size[0];
+  }
+  return 0.0;
 }
 
 std::vector<std::pair<double, double>> ComponentType::outline(int circle_points) const
 {
   std::vector<std::pair<double, double>> pts;
-  if (shape == "box")
-    return { { -size[0] / 2, -size[1] / 2 }, { size[0] / 2, -size[1] / 2 }, { size[0] / 2, size[1] / 2 },
-             { -size[0] / 2, size[1] / 2 } };
-  const bool circle = shape == "cylinder";
-  const int n = circle ? circle_points : 3;
-  const double r = circle ? size[0] / 2.0 : size[0] / std::sqrt(3.0);  // the triangle's circumradius
+  int n = 0;
+  double r = 0.0;
+  switch (shape)
+  {
+    case Shape::BOX:
+      return { { -size[0] / 2, -size[1] / 2 }, { size[0] / 2, -size[1] / 2 }, { size[0] / 2, size[1] / 2 },
+               { -size[0] / 2, size[1] / 2 } };
+    case Shape::CYLINDER:
+      n = circle_points;
+      r = size[0] / 2.0;
+      break;
+    case Shape::TRIANGLE:
+      n = 3;
+      r = size[0] / std::sqrt(3.0);  // the circumradius
+      break;
+  }
   for (int k = 0; k < n; ++k)
     pts.emplace_back(r * std::cos(k * 2.0 * M_PI / n), r * std::sin(k * 2.0 * M_PI / n));
   return pts;
 }
 
-double ComponentType::shapeSymmetry(const std::string& shape)
+void ComponentType::extentRange(double theta_deg, double direction_deg, double* lo, double* hi) const
 {
-  return shape == "box" ? 180.0 : shape == "triangle" ? 120.0 : 0.0;
+  if (shape == Shape::CYLINDER)
+  {
+    *lo = -size[0] / 2.0;
+    *hi = size[0] / 2.0;
+    return;
+  }
+  const double t = theta_deg * M_PI / 180.0, d = direction_deg * M_PI / 180.0;
+  const double c = std::cos(t), s = std::sin(t), dx = std::cos(d), dy = std::sin(d);
+  *lo = 1e9;
+  *hi = -1e9;
+  for (const auto& p : outline())
+  {
+    const double v = (c * p.first - s * p.second) * dx + (s * p.first + c * p.second) * dy;
+    *lo = std::min(*lo, v);
+    *hi = std::max(*hi, v);
+  }
+}
+
+double ComponentType::extentAcross(double theta_deg, double direction_deg) const
+{
+  double lo, hi;
+  extentRange(theta_deg, direction_deg, &lo, &hi);
+  return hi - lo;
+}
+
+double ComponentType::shapeSymmetry(Shape shape)
+{
+  switch (shape)
+  {
+    case Shape::BOX:
+      return 180.0;
+    case Shape::TRIANGLE:
+      return 120.0;
+    case Shape::CYLINDER:
+      return 0.0;
+  }
+  return 0.0;
 }
 
 bool Compartment::acceptsType(const std::string& type) const
@@ -350,14 +471,14 @@ ComponentTypes loadComponentTypes(const std::string& path)
     r.mapping(node, tkey);
     ComponentType t;
     t.name = name;
-    t.shape = r.string(node, "shape", tkey);
-    if (t.shape != "cylinder" && t.shape != "box" && t.shape != "triangle")
-      r.fail(tkey + ".shape", "unknown shape '" + t.shape + "' (expected cylinder, box or triangle)");
-    const std::size_t expected = t.shape == "box" ? 3 : 2;
+    const std::string shape = r.string(node, "shape", tkey);
+    if (!shapeFromName(shape, &t.shape))
+      r.fail(tkey + ".shape", "unknown shape '" + shape + "' (expected " + shapeNames() + ")");
+    const std::size_t expected = ComponentType::sizeCount(t.shape);
     const YAML::Node size = r.child(node, "size", tkey);
     const std::string skey = tkey + ".size";
     if (!size.IsSequence() || size.size() != expected)
-      r.fail(skey, "expected " + std::to_string(expected) + " numbers for a " + t.shape);
+      r.fail(skey, "expected " + std::to_string(expected) + " numbers for a " + shape);
     for (std::size_t i = 0; i < size.size(); ++i)
       t.size.push_back(r.checkNumber(size[i], skey + "[" + std::to_string(i) + "]", true));
     t.mttf = r.number(node, "mttf", tkey, true);

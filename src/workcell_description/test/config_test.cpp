@@ -21,7 +21,7 @@ TEST(Config, ShippedFilesLoad)
 {
   const ComponentTypes types = loadComponentTypes(CONFIG + "/component_types.yaml");
   ASSERT_EQ(types.size(), 3u);
-  EXPECT_EQ(types.at("cylinder").shape, "cylinder");
+  EXPECT_EQ(shapeName(types.at("cylinder").shape), "cylinder");
   EXPECT_DOUBLE_EQ(types.at("cylinder").replace_after, 480.0);
   EXPECT_EQ(types.at("cylinder").distribution, "weibull");
   EXPECT_DOUBLE_EQ(types.at("cylinder").weibull_shape, 2.0);
@@ -92,6 +92,50 @@ TEST(Config, EveryBadFileIsRefusedNamingFileKeyAndProblem)
       EXPECT_NE(std::string(e.what()).find(file), std::string::npos);
     }
   }
+}
+
+TEST(Shape, NamesRoundTripAndUnknownNamesAreNoShape)
+{
+  for (Shape s : { Shape::CYLINDER, Shape::BOX, Shape::TRIANGLE })
+  {
+    Shape back = Shape::CYLINDER;
+    ASSERT_TRUE(shapeFromName(shapeName(s), &back)) << shapeName(s);
+    EXPECT_EQ(back, s);
+  }
+  Shape s;
+  EXPECT_FALSE(shapeFromName("hexagon", &s));
+  EXPECT_FALSE(shapeFromName("Box", &s));
+  EXPECT_EQ(shapeNames(), "cylinder, box or triangle");
+}
+
+TEST(Shape, TheGeometryOfEachShapeLivesOnTheType)
+{
+  ComponentType c;
+  c.shape = Shape::CYLINDER;
+  c.size = { 0.03, 0.05 };
+  ComponentType b;
+  b.shape = Shape::BOX;
+  b.size = { 0.04, 0.02, 0.03 };
+  ComponentType t;
+  t.shape = Shape::TRIANGLE;
+  t.size = { 0.03, 0.02 };
+  EXPECT_NEAR(c.area(), M_PI * 0.03 * 0.03 / 4.0, 1e-12);
+  EXPECT_NEAR(b.area(), 0.04 * 0.02, 1e-12);
+  EXPECT_NEAR(t.area(), std::sqrt(3.0) / 4.0 * 0.03 * 0.03, 1e-12);
+  EXPECT_NEAR(b.footprint(), std::hypot(0.04, 0.02), 1e-12);
+  EXPECT_NEAR(c.extentAcross(37.0, 10.0), 0.03, 1e-12);         // any turn, any direction
+  EXPECT_NEAR(b.extentAcross(0.0, 0.0), 0.04, 1e-12);           // along x
+  EXPECT_NEAR(b.extentAcross(90.0, 0.0), 0.02, 1e-12);          // turned a quarter
+  EXPECT_NEAR(b.extentAcross(0.0, 90.0), 0.02, 1e-12);
+  double lo, hi;
+  t.extentRange(0.0, 0.0, &lo, &hi);                            // vertex along +x
+  EXPECT_NEAR(hi, 0.03 / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(lo, -0.03 / (2.0 * std::sqrt(3.0)), 1e-12);       // the opposite side, nearer the centroid
+  EXPECT_EQ(ComponentType::sizeCount(Shape::BOX), 3u);
+  EXPECT_EQ(ComponentType::sizeCount(Shape::TRIANGLE), 2u);
+  EXPECT_DOUBLE_EQ(b.symmetry(), 180.0);
+  EXPECT_DOUBLE_EQ(t.symmetry(), 120.0);
+  EXPECT_DOUBLE_EQ(c.symmetry(), 0.0);
 }
 
 TEST(Config, MissingFile)

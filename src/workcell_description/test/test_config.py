@@ -72,6 +72,16 @@ class TestShippedFiles(unittest.TestCase):
         self.assertAlmostEqual(types['box'].footprint, math.hypot(0.030, 0.024))
         self.assertAlmostEqual(types['triangle'].footprint, 2 * 0.034 / math.sqrt(3))
 
+    def test_shapes_are_an_enum_with_their_geometry_on_the_type(self):
+        types = config.load_component_types(os.path.join(CONFIG, 'component_types.yaml'))
+        self.assertIs(types['box'].shape, config.Shape.BOX)
+        self.assertEqual(config.SHAPES, ('cylinder', 'box', 'triangle'))
+        self.assertEqual([s.size_length for s in config.Shape], [2, 3, 2])
+        self.assertAlmostEqual(types['box'].area, 0.030 * 0.024)
+        self.assertAlmostEqual(types['cylinder'].area, math.pi * 0.030 ** 2 / 4)
+        self.assertEqual((types['cylinder'].symmetry, types['box'].symmetry, types['triangle'].symmetry),
+                         (0.0, 180.0, 120.0))
+
 
 class TestBadFiles(unittest.TestCase):
 

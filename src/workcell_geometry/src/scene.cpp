@@ -157,12 +157,12 @@ Scene::Scene(const ArmModel& arm, const workcell_description::ComponentTypes& ty
   for (const auto& kv : types)
   {
     const auto& ty = kv.second;
-    if (ty.shape == "cylinder")
+    if (ty.shape == workcell_description::Shape::CYLINDER)
       b.type_shapes[kv.first] =
           b.shape<btCylinderShapeZ>(btVector3(ty.size[0] / 2.0, ty.size[0] / 2.0, ty.size[1] / 2.0));
-    else if (ty.shape == "box")
+    else if (ty.shape == workcell_description::Shape::BOX)
       b.type_shapes[kv.first] = b.shape<btBoxShape>(btVector3(ty.size[0] / 2.0, ty.size[1] / 2.0, ty.size[2] / 2.0));
-    else
+    else  // any other outline, as a convex prism
     {
       auto* hull = b.shape<btConvexHullShape>();
       for (const auto& p : ty.outline())
@@ -251,43 +251,12 @@ bool Scene::objectPose(const std::string& id, Eigen::Isometry3d* pose) const
   return true;
 }
 
-void extentRange(const workcell_description::ComponentType& ty, double theta_deg, double direction_deg, double* lo,
-                 double* hi)
-{
-  if (ty.shape == "cylinder")
-  {
-    *lo = -ty.size[0] / 2.0;
-    *hi = ty.size[0] / 2.0;
-    return;
-  }
-  std::vector<Eigen::Vector2d> pts;
-  for (const auto& p : ty.outline())
-    pts.emplace_back(p.first, p.second);
-  const Eigen::Rotation2Dd rot(theta_deg * DEG);
-  const Eigen::Vector2d d(std::cos(direction_deg * DEG), std::sin(direction_deg * DEG));
-  *lo = 1e9;
-  *hi = -1e9;
-  for (const auto& p : pts)
-  {
-    const double v = (rot * p).dot(d);
-    *lo = std::min(*lo, v);
-    *hi = std::max(*hi, v);
-  }
-}
-
 std::map<std::string, double> symmetries(const workcell_description::ComponentTypes& types)
 {
   std::map<std::string, double> s;
   for (const auto& kv : types)
     s[kv.first] = kv.second.symmetry();
   return s;
-}
-
-double extentAcross(const workcell_description::ComponentType& ty, double theta_deg, double direction_deg)
-{
-  double lo, hi;
-  extentRange(ty, theta_deg, direction_deg, &lo, &hi);
-  return hi - lo;
 }
 
 double Scene::restHeight(const std::string& id, const Eigen::Isometry3d& from)

@@ -7,8 +7,6 @@
 
 namespace workcell_sim
 {
-using workcell_geometry::extentRange;
-
 namespace
 {
 const double DEG = M_PI / 180.0;
@@ -246,7 +244,7 @@ std::string Plant::graspCandidate(const LinkPoses& poses, double finger, double*
     if (overlap < params_.pad_overlap || std::abs(p.z()) > pad_half_z_)
       continue;
     double lo, hi;
-    extentRange(types_.at(o.type), o.theta, std::atan2(across.y(), across.x()) / DEG, &lo, &hi);
+    types_.at(o.type).extentRange(o.theta, std::atan2(across.y(), across.x()) / DEG, &lo, &hi);
     if (p.y() + hi > finger + 1e-4 || p.y() + lo < -finger - 1e-4)
       continue;  // not between the fingers
     const double score = std::abs(p.y()) + std::abs(p.z());

@@ -9,7 +9,7 @@ parameters change, never by re-sorting it whole. The paper's pairwise tests beco
   4. time       prefer older tasks
   5. arbitrary  the task id, a fixed tie-break, so that equal inputs give equal orders
 
-Under the `fifo` policy only status, time and id count (no priorities, no resources).
+The order itself is the policy's (policies.py): under `fifo` only status, time and id count.
 """
 import bisect
 import heapq
@@ -73,7 +73,10 @@ class Task(object):
 class Agenda(object):
     """The agenda manager's ordered collection of tasks, with a timer heap for time-based tests."""
 
-    def __init__(self, policy='csr'):
+    def __init__(self, policy=None):
+        if policy is None:
+            from csr_reasoner.policies import Csr  # policies.py builds its keys from this module's ranks
+            policy = Csr()
         self.policy = policy
         self._keys = []          # sorted keys, parallel to _tasks
         self._tasks = []
@@ -86,10 +89,7 @@ class Agenda(object):
         return next(self._ids)
 
     def key(self, task):
-        if self.policy == 'fifo':
-            return (STATUS_RANK[task.status], task.timestamp, task.id)
-        return (STATUS_RANK[task.status], PRIORITY_RANK[task.priority], -task.resource_measure,
-                task.timestamp, task.id)
+        return self.policy.agenda_key(task)
 
     def __len__(self):
         return len(self._tasks)

@@ -50,6 +50,45 @@ class SimClient(object):
         return ok
 
 
+class ExternalAgentParams(object):
+    """external_agent's parameters (private namespace), with their defaults."""
+
+    def __init__(self):
+        self.scenario_file = default_scenario()
+        self.seed = -1                 # < 0: the scenario's own random stream
+        self.period = 0.1              # s between looks at the world
+        self.adversarial_delay = 2.0   # s after a command before an adversarial agent acts on its object
+        self.start_delay = 0.0         # s before the first random or scripted event
+        self.start_time = -1.0         # < 0: when the agent first sees the world
+
+
+class ComponentFailuresParams(object):
+    """component_failures' parameters (private namespace), with their defaults."""
+
+    def __init__(self):
+        self.scenario_file = default_scenario()
+        self.seed = None               # None: the scenario's seed
+        self.period = 0.1              # s between checks for failures that came due
+
+
+class WorkcellMetricsParams(object):
+    """workcell_metrics' parameters (private namespace), with their defaults."""
+
+    def __init__(self):
+        here = config.package_config_dir()
+        self.component_types_file = os.path.join(here, 'component_types.yaml')
+        self.workcell_file = os.path.join(here, 'workcell.yaml')
+        self.csv_file = os.path.join(os.environ.get('ROS_HOME', os.path.expanduser('~/.ros')), 'workcell_metrics.csv')
+        self.period = 1.0              # s between /metrics messages
+
+
+def load_params(params):
+    """Fill every field of a parameter object from the private parameter of the same name."""
+    for name, default in vars(params).items():
+        setattr(params, name, rospy.get_param('~' + name, default))
+    return params
+
+
 def world_from(msg):
     return [WorldObject(o.id, o.type, o.x, o.y, o.compartment, o.failed, o.held) for o in msg.objects]
 
@@ -57,19 +96,14 @@ def world_from(msg):
 def external_agent_main():
     """external_agent: the scenario's scripted, random and adversarial events, and the spare supply."""
     rospy.init_node('external_agent')
-    scenario_file = rospy.get_param('~scenario_file', default_scenario())
-    seed = rospy.get_param('~seed', -1)
-    period = rospy.get_param('~period', 0.1)
-    adversarial_delay = rospy.get_param('~adversarial_delay', 2.0)
-    start_delay = rospy.get_param('~start_delay', 0.0)
-    start_time = rospy.get_param('~start_time', -1.0)   # < 0: when the agent first sees the world
+    p = load_params(ExternalAgentParams())
     try:
-        scenario = config.load_scenario(scenario_file)
+        scenario = config.load_scenario(p.scenario_file)
     except config.ConfigError as e:
         rospy.logfatal('external_agent: %s', e)
         raise SystemExit(1)
-    agent = ExternalAgent(scenario, seed=None if seed < 0 else seed, adversarial_delay=adversarial_delay,
-                          start_delay=start_delay, start_time=None if start_time < 0 else start_time)
+    agent = ExternalAgent(scenario, seed=None if p.seed < 0 else p.seed, adversarial_delay=p.adversarial_delay,
+                          start_delay=p.start_delay, start_time=None if p.start_time < 0 else p.start_time)
     sim = SimClient()
     lock = threading.Lock()
     state = {'world': None}
@@ -81,7 +115,7 @@ def external_agent_main():
     rospy.Subscriber('/tlrps/command', TaskCommand, on_command)
     rospy.loginfo('external_agent: scenario %s, %d scripted events, adversarial %s', scenario.name,
                   len(scenario.events), scenario.adversarial)
-    rate = rospy.Rate(1.0 / period)
+    rate = rospy.Rate(1.0 / p.period)
     while not rospy.is_shutdown():
         if state['world'] is not None:
             with lock:
@@ -97,13 +131,13 @@ def external_agent_main():
 def component_failures_main():
     """component_failures: each installed component fails at a time drawn from its type's distribution."""
     rospy.init_node('component_failures')
-    scenario_file = rospy.get_param('~scenario_file', default_scenario())
+    p = load_params(ComponentFailuresParams())
     try:
-        scenario = config.load_scenario(scenario_file)
+        scenario = config.load_scenario(p.scenario_file)
     except config.ConfigError as e:
         rospy.logfatal('component_failures: %s', e)
         raise SystemExit(1)
-    seed = rospy.get_param('~seed', scenario.seed)
+    seed = scenario.seed if p.seed is None else p.seed
     schedule = FailureSchedule(FailureSampler(scenario.component_types, seed))
     sim = SimClient()
     broken = set()
@@ -125,7 +159,7 @@ def component_failures_main():
         check()
     rospy.Subscriber('/sim/objects', SimState, on_objects, queue_size=1)
     # failure times come due between ground-truth messages too
-    rospy.Timer(rospy.Duration(rospy.get_param('~period', 0.1)), check)
+    rospy.Timer(rospy.Duration(p.period), check)
     rospy.loginfo('component_failures: seed %d', seed)
     rospy.spin()
 
@@ -133,14 +167,10 @@ def component_failures_main():
 def workcell_metrics_main():
     """workcell_metrics: the mission's numbers from the ground truth, on /metrics and as CSV at shutdown."""
     rospy.init_node('workcell_metrics')
-    here = config.package_config_dir()
-    types_file = rospy.get_param('~component_types_file', os.path.join(here, 'component_types.yaml'))
-    workcell_file = rospy.get_param('~workcell_file', os.path.join(here, 'workcell.yaml'))
-    csv_file = rospy.get_param('~csv_file', os.path.join(os.environ.get('ROS_HOME', os.path.expanduser('~/.ros')),
-                                                         'workcell_metrics.csv'))
-    period = rospy.get_param('~period', 1.0)
+    p = load_params(WorkcellMetricsParams())
+    csv_file = p.csv_file
     try:
-        workcell = config.load_workcell(workcell_file, config.load_component_types(types_file))
+        workcell = config.load_workcell(p.workcell_file, config.load_component_types(p.component_types_file))
     except config.ConfigError as e:
         rospy.logfatal('workcell_metrics: %s', e)
         raise SystemExit(1)
@@ -174,6 +204,6 @@ def workcell_metrics_main():
                       s['repairs'], s['routine_replacements'])
     rospy.Subscriber('/sim/objects', SimState, on_objects, queue_size=10)
     rospy.Subscriber('/csr/workcell', WorkcellState, on_belief, queue_size=1)
-    rospy.Timer(rospy.Duration(period), publish)
+    rospy.Timer(rospy.Duration(p.period), publish)
     rospy.on_shutdown(write)
     rospy.spin()

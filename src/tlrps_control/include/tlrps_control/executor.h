@@ -12,6 +12,11 @@
 // it was picked up, go to the home pose by a checked path, then report COLLISION naming the held
 // object and the object in the path. A grasp whose force switch does not close is FAILED_GRASP.
 //
+// The executor is a state machine (Phase): IDLE without a command; NEXT_STEP between the steps of its
+// queue; MOVING while a motion is sent piece by piece; GRIPPING while the fingers move. Each step kind
+// has a handler that starts it; a failure starts the recovery, whose outcome is reported once the
+// recovery's own steps are done.
+//
 // The executor never talks to the arm itself: tick() takes what the arm last said (ArmFeedback) and
 // returns the commands to send (ArmCommand), so the same code runs under the node, in the gtests
 // against the plant, and in benchmarks.
@@ -25,6 +30,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -93,9 +99,21 @@ public:
   {
     return mode_;
   }
+  /** @brief What the executor is doing. */
+  enum class Phase
+  {
+    IDLE,       // no command under way: submit() or goHome() starts one
+    NEXT_STEP,  // between steps: the next step of the queue starts (the report, when the queue is empty)
+    MOVING,     // a motion is under way, piece by piece, each piece checked again one step ahead
+    GRIPPING,   // the fingers are opening or closing
+  };
+  Phase phase() const
+  {
+    return phase_;
+  }
   bool busy() const
   {
-    return busy_;
+    return phase_ != Phase::IDLE;
   }
 
   /** @brief Move to the home pose by a checked path (as a robot homes at start), with no command and
@@ -158,6 +176,14 @@ private:
     ArmState target;
     std::vector<ArmState> line;
     double width = 0.0;
+    bool after_escape = false;  // PLAN: the arm already rose out of a contact it started in
+  };
+
+  /** @brief The next piece of the motion would collide: stop before it. */
+  struct Blocked
+  {
+    std::string blocker;  // the world model's object in the way ("" if none of its objects)
+    std::string detail;
   };
 
   TaskReport reject(const TaskCommand& cmd, const std::string& detail) const;
@@ -166,7 +192,30 @@ private:
   void queuePick();
   void queuePlace();
   void startRecovery(const TaskReport& report, bool back_out);
-  bool startStep(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out, std::vector<Change>* changes);
+  /** @brief Start the step at the front of the queue: MOVING or GRIPPING when it is under way,
+   *  NEXT_STEP when it is over at once (or failed and started the recovery). */
+  Phase startStep(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out, std::vector<Change>* changes);
+  // one handler per step kind: each returns the phase the step leaves the executor in
+  Phase startPlan(const Step& step, const ArmState& from, const ArmFeedback& fb, double now,
+                  std::vector<ArmCommand>* out);
+  Phase startLine(const Step& step, const ArmState& from, const ArmFeedback& fb, double now,
+                  std::vector<ArmCommand>* out);
+  Phase startGripper(const Step& step, const ArmFeedback& fb, double now, std::vector<ArmCommand>* out);
+  Phase onGrasped(const ArmFeedback& fb);
+  Phase onReleased(std::vector<Change>* changes);
+  Phase startPlace(const ArmFeedback& fb, std::vector<ArmCommand>* out);
+  Phase startReturn(const ArmFeedback& fb);
+  Phase startEscape(const ArmState& from, const ArmFeedback& fb, double now, std::vector<ArmCommand>* out);
+  /** @brief MOVING: follow the piece under way (re-check, next piece, resend, timeout). */
+  void tickMotion(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out);
+  /** @brief GRIPPING: wait for the gripper, or time out. */
+  void tickGripper(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out);
+  /** @brief The queue is empty: the report (DONE, or the recovery's outcome). True if it is for a command. */
+  bool finish(const ArmFeedback& fb, TaskReport* report);
+  bool recovering() const
+  {
+    return outcome_.has_value();
+  }
   bool startMotion(const ArmFeedback& fb, const std::vector<ArmState>& waypoints, const std::vector<double>& times,
                    double now, std::vector<ArmCommand>* out);
   void sendPiece(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out);
@@ -193,19 +242,15 @@ private:
   ArmState home_;
   std::string mode_;
 
-  bool busy_ = false;
+  Phase phase_ = Phase::IDLE;
+  bool homing_ = false;        // the motion under way is the executor's own (goHome): no report
   TaskCommand cmd_;
   std::string type_;
   std::string compartment_;    // PUT_IN: the target
   double place_x_ = 0.0, place_y_ = 0.0;
   HandPose pick_, place_;
   std::deque<Step> steps_;
-  bool step_active_ = false;
-  bool recovering_ = false;
-  TaskReport pending_;         // the outcome to report once the recovery is over
-  bool have_pending_ = false;
-  bool escaped_ = false;
-  bool internal_ = false;      // the motion under way is the executor's own (homing): no report
+  std::optional<TaskReport> outcome_;  // set while recovering: what to report once the recovery is over
   int return_tries_ = 0;       // fresh choices of where to put a held object down, in this recovery
   std::string release_note_;   // where the recovery is putting the held object, said once it is released
 
@@ -214,13 +259,10 @@ private:
   std::vector<std::vector<ArmState>> pieces_;  // each: start, end
   std::vector<double> durations_;
   std::size_t piece_ = 0;
-  bool stop_after_piece_ = false;
-  std::string ahead_blocker_;
-  std::string ahead_detail_;
+  std::optional<Blocked> ahead_;  // the piece after this one would collide: stop when this one ends
   ArmState piece_start_;
   std::uint32_t traj_base_ = 0;  // the arm's trajectory count that acknowledges the piece sent
   std::uint32_t grip_base_ = 0;  // the arm's gripper count that acknowledges the gripper command
-  bool waiting_gripper_ = false;
   double deadline_ = 0.0;
   double piece_sent_at_ = 0.0;
   int resent_ = 0;              // times the piece under way was sent again, unacknowledged

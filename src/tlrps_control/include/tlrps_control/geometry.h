@@ -12,8 +12,6 @@ using workcell_geometry::ArmJoint;
 using workcell_geometry::ArmModel;
 using workcell_geometry::ArmState;
 using workcell_geometry::Contact;
-using workcell_geometry::extentAcross;
-using workcell_geometry::extentRange;
 using workcell_geometry::IkResult;
 using workcell_geometry::Kinematics;
 using workcell_geometry::LinkPoses;

@@ -5,7 +5,18 @@
 
 #include "tlrps_control/collision_world.h"
 
+#include <functional>
+#include <memory>
 #include <string>
+
+namespace ompl
+{
+namespace base
+{
+class Planner;
+class SpaceInformation;
+}  // namespace base
+}  // namespace ompl
 #include <vector>
 
 namespace tlrps_control
@@ -13,17 +24,31 @@ namespace tlrps_control
 /** @brief Parameters of the planner, with their defaults. */
 struct PlannerParams
 {
-  std::string planner = "RRTConnect";  // RRTConnect | RRT | PRM
+  std::string planner = "RRTConnect";  // one of plannerNames(): RRTConnect | RRT | PRM; others are refused
   double timeout = 1.0;                // s of planning per query
   double resolution = 0.01;            // rad: the largest joint step between checked states
   bool simplify = true;
   unsigned int seed = 1;               // OMPL's random seed, so that runs repeat
 };
 
+/** @brief The names of the OMPL planners TLRPS can use (PlannerParams::planner). A new planner is one
+ *  entry of the table in planner.cpp. */
+std::vector<std::string> plannerNames();
+
 /** @brief A planned motion: waypoints, from the start, and when to reach each. */
 struct Plan
 {
+  /** @brief Why there is no plan: code branches on this, people read `why`. */
+  enum Failure
+  {
+    NONE,              // ok
+    START_IN_CONTACT,  // the start itself collides (`contact` says with what)
+    GOAL_IN_CONTACT,   // the goal itself collides (`contact`)
+    NO_PATH,           // OMPL found no collision-free path in time
+    PATH_IN_CONTACT,   // every path found touched something at the fine check resolution (`contact`)
+  };
   bool ok = false;
+  Failure failure = NONE;
   bool direct = false;          // the straight joint-space path was free
   std::vector<ArmState> waypoints;
   std::vector<double> times;    // s from the start, within the velocity limits
@@ -35,6 +60,7 @@ struct Plan
 class Planner
 {
 public:
+  /** @brief Throws std::invalid_argument, naming the known planners, for an unknown planner name. */
   Planner(CollisionWorld& world, const ArmModel& arm, const PlannerParams& params = PlannerParams());
 
   /** @brief A collision-free motion from start to goal (the fingers stay as in start). */
@@ -47,6 +73,7 @@ private:
   CollisionWorld& world_;
   ArmModel arm_;
   PlannerParams params_;
+  std::function<std::shared_ptr<ompl::base::Planner>(const std::shared_ptr<ompl::base::SpaceInformation>&)> make_;
 };
 
 }  // namespace tlrps_control

@@ -101,5 +101,6 @@ double contourAngle(const std::vector<cv::Point>& contour, const std::string& sh
 
 /** @brief Degrees after which the shape repeats: cylinder 0 (any), box 180, triangle 120. */
 double symmetryPeriod(const std::string& shape);
+double symmetryPeriod(workcell_description::Shape shape);
 
 }  // namespace vision_classifier

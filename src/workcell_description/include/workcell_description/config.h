@@ -40,17 +40,36 @@ private:
   std::string problem_;
 };
 
+/** @brief The shapes a component type can have. A new shape is added here, in the functions of
+ *  ComponentType that switch on it (config.cpp), in the Python loader's SHAPES (config.py), and in
+ *  the classifier's training data; nothing else names a shape. */
+enum class Shape
+{
+  CYLINDER,  // size: [diameter, height]
+  BOX,       // size: [x, y, z]
+  TRIANGLE,  // an equilateral prism, size: [side, height]
+};
+
+/** @brief "cylinder", "box" or "triangle": the shape's name in the description files. */
+const std::string& shapeName(Shape shape);
+/** @brief The shape of that name; false for an unknown name. */
+bool shapeFromName(const std::string& name, Shape* shape);
+/** @brief The known names, for error messages: "cylinder, box or triangle". */
+std::string shapeNames();
+
 /** @brief One component type: shape, size (m), MTTF (s), failure distribution, replace_after (s). */
 struct ComponentType
 {
   std::string name;
-  std::string shape;          // cylinder | box | triangle
+  Shape shape = Shape::CYLINDER;
   std::vector<double> size;   // cylinder: [diameter, height]; box: [x, y, z]; triangle: [side, height]
   double mttf = 0.0;
   std::string distribution;   // exponential | weibull
   double weibull_shape = 1.0;
   double replace_after = 0.0;
 
+  /** @brief How many numbers `size` holds for a shape. */
+  static std::size_t sizeCount(Shape shape);
   /** @brief Height of the component above its resting face. */
   double height() const
   {
@@ -58,15 +77,22 @@ struct ComponentType
   }
   /** @brief Diameter of the smallest circle holding the outline seen from above. */
   double footprint() const;
+  /** @brief Area of the outline seen from above (m^2). */
+  double area() const;
   /** @brief The outline seen from above, around the centre, counter-clockwise (m): the rectangle x by y,
    *  the triangle with a vertex along +x, a cylinder as a polygon of circle_points vertices. */
   std::vector<std::pair<double, double>> outline(int circle_points = 48) const;
+  /** @brief The outline, turned by theta_deg, as an interval along the table direction direction_deg
+   *  from its centre (a triangle's is not symmetric: its centroid is nearer a side than a vertex). */
+  void extentRange(double theta_deg, double direction_deg, double* lo, double* hi) const;
+  /** @brief Width of that interval: what the fingers must open to when they close along direction_deg. */
+  double extentAcross(double theta_deg, double direction_deg) const;
   /** @brief Degrees after which the outline repeats: box 180, triangle 120, cylinder 0 (any turn). */
   double symmetry() const
   {
     return shapeSymmetry(shape);
   }
-  static double shapeSymmetry(const std::string& shape);
+  static double shapeSymmetry(Shape shape);
 };
 
 using ComponentTypes = std::map<std::string, ComponentType>;

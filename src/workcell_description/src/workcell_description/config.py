@@ -4,14 +4,31 @@ Every problem raises ConfigError naming the file, the key (a dotted path) and th
 loader (include/workcell_description/config.h) validates the same things with the same words; both
 are tested against the files in test/bad_configs/ (cases.yaml lists what each must say).
 """
+import enum
 import math
 import os
 import re
 
 import yaml
 
-SHAPES = ('cylinder', 'box', 'triangle')
-SIZE_LENGTH = {'cylinder': 2, 'box': 3, 'triangle': 2}
+
+
+class Shape(enum.Enum):
+    """The shapes a component type can have, by their names in the description files. A new shape is
+    added here, in ComponentType's geometry below, in the C++ loader's Shape (config.h) and in the
+    classifier's training data."""
+
+    CYLINDER = 'cylinder'   # size: [diameter, height]
+    BOX = 'box'             # size: [x, y, z]
+    TRIANGLE = 'triangle'   # an equilateral prism, size: [side, height]
+
+    @property
+    def size_length(self):
+        """How many numbers a type's size holds."""
+        return 3 if self is Shape.BOX else 2
+
+
+SHAPES = tuple(s.value for s in Shape)
 DISTRIBUTIONS = ('exponential', 'weibull')
 ACTIONS = ('add', 'move', 'remove', 'break')
 AREAS = ('staging', 'scrap')
@@ -49,14 +66,28 @@ class ComponentType(object):
     @property
     def footprint(self):
         """Diameter of the smallest circle that holds the type's outline seen from above."""
-        if self.shape == 'cylinder':
+        if self.shape is Shape.CYLINDER:
             return self.size[0]
-        if self.shape == 'box':
+        if self.shape is Shape.BOX:
             return math.hypot(self.size[0], self.size[1])
         return 2.0 * self.size[0] / math.sqrt(3.0)
 
+    @property
+    def area(self):
+        """Area of the outline seen from above (m^2)."""
+        if self.shape is Shape.CYLINDER:
+            return math.pi * self.size[0] ** 2 / 4.0
+        if self.shape is Shape.BOX:
+            return self.size[0] * self.size[1]
+        return math.sqrt(3.0) / 4.0 * self.size[0] ** 2
+
+    @property
+    def symmetry(self):
+        """Degrees after which the outline repeats: box 180, triangle 120, cylinder 0 (any turn)."""
+        return {Shape.CYLINDER: 0.0, Shape.BOX: 180.0, Shape.TRIANGLE: 120.0}[self.shape]
+
     def __repr__(self):
-        return 'ComponentType(%r, %r, size=%r, mttf=%r)' % (self.name, self.shape, self.size, self.mttf)
+        return 'ComponentType(%r, %r, size=%r, mttf=%r)' % (self.name, self.shape.value, self.size, self.mttf)
 
 
 class Compartment(object):
@@ -306,12 +337,14 @@ def load_component_types(path):
         if not isinstance(name, str) or not TYPE_NAME.match(name) or name == 'workcell':
             r.fail(tkey, 'invalid type name (lower case letters, digits and _, not "workcell")')
         r.mapping(node, tkey)
-        shape = r.string(node, 'shape', tkey)
-        if shape not in SHAPES:
-            r.fail(tkey + '.shape', "unknown shape '%s' (expected cylinder, box or triangle)" % shape)
+        name_of_shape = r.string(node, 'shape', tkey)
+        if name_of_shape not in SHAPES:
+            r.fail(tkey + '.shape', "unknown shape '%s' (expected %s or %s)"
+                   % (name_of_shape, ', '.join(SHAPES[:-1]), SHAPES[-1]))
+        shape = Shape(name_of_shape)
         size_node, skey = r.child(node, 'size', tkey)
-        if not isinstance(size_node, list) or len(size_node) != SIZE_LENGTH[shape]:
-            r.fail(skey, 'expected %d numbers for a %s' % (SIZE_LENGTH[shape], shape))
+        if not isinstance(size_node, list) or len(size_node) != shape.size_length:
+            r.fail(skey, 'expected %d numbers for a %s' % (shape.size_length, shape.value))
         size = [r.check_number(v, '%s[%d]' % (skey, i), positive=True) for i, v in enumerate(size_node)]
         mttf = r.number(node, 'mttf', tkey, positive=True)
         failure, fkey = r.child(node, 'failure', tkey)

@@ -28,14 +28,6 @@ struct Contact
   }
 };
 
-/** @brief Width of a component type's outline, turned by theta_deg, measured along the table
- *  direction direction_deg: what the fingers must open to when they close along that direction. */
-double extentAcross(const workcell_description::ComponentType& type, double theta_deg, double direction_deg);
-/** @brief The same outline's extent along direction_deg as an interval from its centre (a triangle's is
- *  not symmetric: its centroid is nearer a side than the opposite vertex). */
-void extentRange(const workcell_description::ComponentType& type, double theta_deg, double direction_deg, double* lo,
-                 double* hi);
-
 /** @brief The symmetry of every type, for WorldModelParams::symmetry. */
 std::map<std::string, double> symmetries(const workcell_description::ComponentTypes& types);
 

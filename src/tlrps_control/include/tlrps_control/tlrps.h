@@ -1,0 +1,136 @@
+// TLRPS as a whole, without ROS (paper, section 3.1): the world model fed by the vision system's
+// workspace descriptions, the executor, and the update protocol with CSR.
+//
+// The update protocol: at start the arm goes home first (out of the camera's view), and the first
+// update waits until the world model has interpreted initial_frames frames with the arm home; it is
+// a full update (the workcell, every object as an Add, a Fail for each broken compartment). After it,
+// each tick sends the changes gathered since the last update (the world model's, the compartments'
+// health, the executor's own put-downs), or nothing when there are none. requestFull() (a new
+// subscriber: a restarted CSR) makes the next update full again.
+//
+// tlrps_node converts ROS and LCM messages to and from these types, publishes, and keeps the time.
+#pragma once
+
+#include "tlrps_control/executor.h"
+#include "tlrps_control/world_model.h"
+
+#include <workcell_lcm/workspace.h>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace tlrps_control
+{
+/** @brief Parameters of TLRPS's core, with their defaults. */
+struct TlrpsParams
+{
+  int initial_frames = 4;     // frames interpreted before the first (full) update
+  bool home_at_start = true;  // move the arm home before the first full update (false: replaying a
+                              // bag, where no arm answers)
+  ExecutorParams executor;
+  WorldModelParams world_model;
+};
+
+/** @brief Where TLRPS's core says what it does: info and error lines (the node logs them). */
+struct TlrpsLog
+{
+  std::function<void(const std::string&)> info = [](const std::string&) {};
+  std::function<void(const std::string&)> error = [](const std::string&) {};
+};
+
+/** @brief One update to CSR (workcell_msgs/WorldUpdate). */
+struct UpdateOut
+{
+  bool full = false;
+  std::uint32_t seq = 0;
+  std::int64_t stamp_utime = 0;  // the frame it describes; 0 before any frame (the node stamps it now)
+  std::vector<Change> changes;
+};
+
+class Tlrps
+{
+public:
+  /** @brief Throws std::runtime_error (or std::invalid_argument) for bad parameters. */
+  Tlrps(const ArmModel& arm, const workcell_description::ComponentTypes& types,
+        const workcell_description::Workcell& workcell, const TlrpsParams& params, const TlrpsLog& log = TlrpsLog());
+  Tlrps(const Tlrps&) = delete;
+  Tlrps& operator=(const Tlrps&) = delete;
+
+  /** @brief Interpret one frame of the vision system. Detections with a non-finite pose or of an
+   *  unknown type are left out, each with an error line. */
+  void frame(const workcell_lcm::Workspace& ws);
+  /** @brief The compartments' health flags (the workcell's telemetry). False, with the reason, when
+   *  the lists differ in length; unknown compartments are left out with an error line. */
+  bool health(const std::vector<std::string>& compartments, const std::vector<bool>& operating, std::string* why);
+  /** @brief The arm's joint state by name. False, with the reason, when it is malformed (nothing kept). */
+  bool joints(const std::vector<std::string>& names, const std::vector<double>& positions, std::string* why);
+  /** @brief The arm's status (moving, force switch, stop, command counts). */
+  void status(bool moving, bool force_switch, const std::string& stopped_by, std::uint32_t trajectories,
+              std::uint32_t gripper_commands);
+
+  /** @brief A task-level command. arm_connected: the arm subscribes to what TLRPS sends. True when it
+   *  ended at once (report filled), false when under way. */
+  bool command(const TaskCommand& cmd, bool arm_connected, double now, TaskReport* report);
+  /** @brief Who may command: "csr" or "user" (Executor::setMode). */
+  bool setControl(const std::string& mode, std::string* detail);
+  /** @brief The next update is full (a new subscriber resynchronises). */
+  void requestFull();
+
+  /** @brief One tick of the loop at time now (s): homing at start, the executor, the update to send.
+   *  Appends the commands for the arm to `out`; fills `update` when one is due (returns it in
+   *  update->seq > 0). True when a command ended: `report` is filled. */
+  bool tick(double now, bool arm_connected, std::vector<ArmCommand>* out, TaskReport* report, UpdateOut* update);
+
+  /** @brief Frames interpreted so far. */
+  unsigned long frames() const
+  {
+    return frames_;
+  }
+  bool homed() const
+  {
+    return homed_;
+  }
+  const WorldModel& model() const
+  {
+    return model_;
+  }
+  Executor& executor()
+  {
+    return exec_;
+  }
+  const ArmModel& arm() const
+  {
+    return arm_;
+  }
+  const workcell_description::ComponentTypes& types() const
+  {
+    return types_;
+  }
+
+private:
+  ArmFeedback feedback(bool arm_connected) const;
+
+  ArmModel arm_;
+  workcell_description::ComponentTypes types_;
+  workcell_description::Workcell workcell_;
+  TlrpsParams params_;
+  TlrpsLog log_;
+  WorldModel model_;
+  Executor exec_;
+
+  ArmFeedback feedback_;
+  bool have_joints_ = false, have_status_ = false;
+  std::vector<Change> pending_;  // changes since the last update
+  std::int64_t snapshot_utime_ = 0;
+  unsigned long frames_ = 0;
+  std::uint32_t seq_ = 0;
+  bool sent_full_ = false;
+  bool resync_ = false;
+  bool homing_started_ = false, homed_ = false;
+  unsigned long frames_at_home_ = 0;
+};
+
+}  // namespace tlrps_control

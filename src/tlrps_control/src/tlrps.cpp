@@ -1,0 +1,199 @@
+#include "tlrps_control/tlrps.h"
+
+#include <cmath>
+
+namespace tlrps_control
+{
+namespace
+{
+WorldModelParams withSymmetry(WorldModelParams p, const workcell_description::ComponentTypes& types)
+{
+  p.symmetry = symmetries(types);
+  return p;
+}
+}  // namespace
+
+Tlrps::Tlrps(const ArmModel& arm, const workcell_description::ComponentTypes& types,
+             const workcell_description::Workcell& workcell, const TlrpsParams& params, const TlrpsLog& log)
+  : arm_(arm)
+  , types_(types)
+  , workcell_(workcell)
+  , params_(params)
+  , log_(log)
+  , model_(withSymmetry(params.world_model, types_))
+  , exec_(arm_, types_, workcell_, model_, params.executor)
+{
+}
+
+void Tlrps::frame(const workcell_lcm::Workspace& ws)
+{
+  std::vector<Detection> dets;
+  for (const auto& d : ws.detections)
+  {
+    if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.theta))
+    {
+      log_.error("frame " + std::to_string(ws.frame) + ": a " + d.type + " detection has a non-finite pose; ignored");
+      continue;
+    }
+    if (d.type != "unknown" && !types_.count(d.type))
+    {
+      log_.error("frame " + std::to_string(ws.frame) + ": unknown component type '" + d.type + "'; ignored");
+      continue;
+    }
+    dets.push_back(d);
+  }
+  const auto changes = model_.update(dets, exec_.occluders(feedback_.state));
+  for (const auto& c : changes)
+  {
+    char buf[160];
+    if (c.kind == Change::ADD)
+    {
+      std::snprintf(buf, sizeof buf, "world model: %s added at (%.3f, %.3f)", c.object.c_str(), c.x, c.y);
+      log_.info(buf);
+    }
+    else if (c.kind == Change::DELETE)
+      log_.info("world model: " + c.object + " deleted (not seen for " +
+                std::to_string(params_.world_model.delete_frames) + " frames)");
+  }
+  pending_.insert(pending_.end(), changes.begin(), changes.end());
+  snapshot_utime_ = ws.utime;
+  ++frames_;
+}
+
+bool Tlrps::health(const std::vector<std::string>& compartments, const std::vector<bool>& operating, std::string* why)
+{
+  if (compartments.size() != operating.size())
+  {
+    *why = std::to_string(compartments.size()) + " compartments and " + std::to_string(operating.size()) + " flags";
+    return false;
+  }
+  std::map<std::string, bool> flags;
+  for (std::size_t i = 0; i < compartments.size(); ++i)
+  {
+    if (!workcell_.compartment(compartments[i]))
+    {
+      log_.error("/workcell/health names unknown compartment '" + compartments[i] + "'; ignored");
+      continue;
+    }
+    flags[compartments[i]] = operating[i];
+  }
+  const auto changes = model_.health(flags);
+  pending_.insert(pending_.end(), changes.begin(), changes.end());
+  for (const auto& c : changes)
+    log_.info("the component in " + c.object + " stopped operating");
+  return true;
+}
+
+bool Tlrps::joints(const std::vector<std::string>& names, const std::vector<double>& positions, std::string* why)
+{
+  if (names.size() != positions.size())
+  {
+    *why = std::to_string(names.size()) + " names and " + std::to_string(positions.size()) + " positions";
+    return false;
+  }
+  const auto& axes = arm_.axes();
+  int found = 0;
+  for (std::size_t i = 0; i < names.size(); ++i)
+  {
+    // a non-finite position ends the message where it is (what came before it is kept)
+    if (!std::isfinite(positions[i]))
+      return true;
+    for (std::size_t j = 0; j < axes.size(); ++j)
+      if (names[i] == axes[j].name)
+      {
+        feedback_.state.q[j] = positions[i];
+        ++found;
+      }
+    if (names[i] == arm_.finger().name)
+      feedback_.state.finger = positions[i];
+  }
+  have_joints_ = have_joints_ || found == static_cast<int>(axes.size());
+  return true;
+}
+
+void Tlrps::status(bool moving, bool force_switch, const std::string& stopped_by, std::uint32_t trajectories,
+                   std::uint32_t gripper_commands)
+{
+  feedback_.moving = moving;
+  feedback_.force_switch = force_switch;
+  feedback_.stopped_by = stopped_by;
+  feedback_.trajectories = trajectories;
+  feedback_.gripper_commands = gripper_commands;
+  have_status_ = true;
+}
+
+ArmFeedback Tlrps::feedback(bool arm_connected) const
+{
+  ArmFeedback fb = feedback_;
+  // the arm must hear us too: a message published before its subscription connects is lost
+  fb.valid = have_joints_ && have_status_ && arm_connected;
+  return fb;
+}
+
+bool Tlrps::command(const TaskCommand& cmd, bool arm_connected, double now, TaskReport* report)
+{
+  ArmFeedback fb = feedback(arm_connected);
+  fb.valid = fb.valid && homed_;
+  return exec_.submit(cmd, fb, now, report);
+}
+
+bool Tlrps::setControl(const std::string& mode, std::string* detail)
+{
+  return exec_.setMode(mode, detail);
+}
+
+void Tlrps::requestFull()
+{
+  resync_ = true;
+}
+
+bool Tlrps::tick(double now, bool arm_connected, std::vector<ArmCommand>* out, TaskReport* report, UpdateOut* update)
+{
+  const ArmFeedback fb = feedback(arm_connected);
+  // at start the arm goes home first, out of the camera's view: the first full update is of the
+  // scene as the camera sees it then
+  if (!params_.home_at_start && !homing_started_)
+    homing_started_ = true;  // nothing to wait for
+  else if (!homing_started_ && fb.valid && exec_.goHome(fb, now))
+  {
+    homing_started_ = true;
+    log_.info("the arm goes to its home pose");
+  }
+  if (homing_started_ && !homed_ && !exec_.busy())
+  {
+    homed_ = true;
+    frames_at_home_ = frames_;
+    log_.info("the arm is home");
+  }
+  std::vector<Change> own;
+  const bool ended = exec_.tick(fb, now, out, report, &own);
+  for (const auto& c : own)
+    if (!c.object.empty())
+      pending_.push_back(c);
+
+  update->seq = 0;
+  // the first update waits until the world model has seen the scene with the arm home
+  const bool ready = homed_ && frames_ >= frames_at_home_ + static_cast<unsigned long>(params_.initial_frames);
+  const bool full = !sent_full_ || resync_;
+  if (ready && (full || !pending_.empty()))
+  {
+    update->full = full;
+    update->seq = ++seq_;
+    update->stamp_utime = snapshot_utime_;
+    update->changes = full ? model_.full(workcell_.x, workcell_.y, workcell_.theta,
+                                         [this](double x, double y) {
+                                           const auto* c = workcell_.compartmentAt(x, y);
+                                           return c ? c->id : std::string();
+                                         }) :
+                             pending_;
+    if (full)
+      log_.info("full update " + std::to_string(seq_) + ": the workcell and " +
+                std::to_string(model_.objects().size()) + " objects");
+    sent_full_ = true;
+    resync_ = false;
+    pending_.clear();
+  }
+  return ended;
+}
+
+}  // namespace tlrps_control

@@ -1,0 +1,245 @@
+// TLRPS's core without ROS (Tlrps): the update protocol with CSR (homing first, the first update full
+// and only after the arm is home and the scene was seen, incremental updates only when something
+// changed, a full one again on request), and the refusal of malformed input, against the real plant.
+#include <gtest/gtest.h>
+
+#include <workcell_geometry/testing.h>
+#include <workcell_sim/plant.h>
+
+#include "tlrps_control/tlrps.h"
+
+#include <cmath>
+#include <limits>
+
+using namespace tlrps_control;
+
+namespace
+{
+struct Harness
+{
+  workcell_geometry::test::Description d;
+  workcell_sim::Plant plant{ d.arm, d.types, d.wc };
+  std::vector<std::string> errors, infos;
+  std::unique_ptr<Tlrps> tlrps;
+  std::vector<UpdateOut> updates;
+  std::vector<TaskReport> reports;
+  std::uint32_t trajectories = 0, gripper_commands = 0, frame = 0;
+  double t = 0.0;
+
+  explicit Harness(TlrpsParams p = TlrpsParams())
+  {
+    TlrpsLog log;
+    log.info = [this](const std::string& s) { infos.push_back(s); };
+    log.error = [this](const std::string& s) { errors.push_back(s); };
+    tlrps = std::make_unique<Tlrps>(d.arm, d.types, d.wc, p, log);
+  }
+
+  workcell_lcm::Workspace picture()
+  {
+    workcell_lcm::Workspace ws;
+    ws.frame = ++frame;
+    ws.utime = static_cast<std::int64_t>(t * 1e6);
+    for (const auto& kv : plant.objects())
+      if (!kv.second.held)
+        ws.detections.push_back(
+            workcell_lcm::Detection{ kv.second.type, kv.second.position.x(), kv.second.position.y(), kv.second.theta, 1.0 });
+    return ws;
+  }
+
+  void feedback()
+  {
+    std::vector<std::string> names;
+    std::vector<double> q;
+    const auto s = plant.arm();
+    for (std::size_t j = 0; j < d.arm.axes().size(); ++j)
+    {
+      names.push_back(d.arm.axes()[j].name);
+      q.push_back(s.q[j]);
+    }
+    names.push_back(d.arm.finger().name);
+    q.push_back(s.finger);
+    std::string why;
+    ASSERT_TRUE(tlrps->joints(names, q, &why)) << why;
+    tlrps->status(plant.moving() || plant.fingersMoving(), plant.forceSwitch(), plant.stoppedBy().object, trajectories,
+                  gripper_commands);
+  }
+
+  /** @brief The plant, the camera at 10 Hz (camera: false, none) and the loop at 100 Hz for `seconds`. */
+  void run(double seconds, bool camera = true)
+  {
+    const double end = t + seconds;
+    for (int k = 1; t < end; ++k)
+    {
+      plant.step(0.005);
+      t += 0.005;
+      if (camera && k % 20 == 0)
+        tlrps->frame(picture());
+      if (k % 2 == 0)
+      {
+        feedback();
+        std::vector<ArmCommand> out;
+        TaskReport r;
+        UpdateOut u;
+        if (tlrps->tick(t, true, &out, &r, &u))
+          reports.push_back(r);
+        if (u.seq > 0)
+          updates.push_back(u);
+        for (const auto& c : out)
+          if (c.kind == ArmCommand::GRIPPER)
+          {
+            ++gripper_commands;
+            plant.setGripper(c.opening);
+          }
+          else
+          {
+            ++trajectories;
+            if (c.kind == ArmCommand::STOP)
+              plant.stop();
+            else
+              plant.followTrajectory(c.points);
+          }
+      }
+    }
+  }
+
+  int count(Change::Kind kind, const UpdateOut& u) const
+  {
+    int n = 0;
+    for (const auto& c : u.changes)
+      n += c.kind == kind ? 1 : 0;
+    return n;
+  }
+};
+}  // namespace
+
+TEST(Tlrps, TheFirstUpdateIsFullAndComesOnlyOnceTheArmIsHomeAndTheSceneWasSeen)
+{
+  Harness h;
+  h.plant.addObject("box", 0.0, -0.20, 0.0);
+  h.plant.addObject("cylinder", 0.10, -0.22, 0.0);
+  ArmState away = h.plant.arm();
+  away.q[0] = 0.6;
+  h.plant.setArm(away);  // not at home: TLRPS homes it first
+  h.run(0.3);
+  EXPECT_FALSE(h.tlrps->homed());
+  EXPECT_TRUE(h.updates.empty()) << "no update while the arm is on its way home";
+  h.run(20.0);
+  ASSERT_TRUE(h.tlrps->homed());
+  ASSERT_FALSE(h.updates.empty());
+  const UpdateOut& first = h.updates.front();
+  EXPECT_TRUE(first.full);
+  EXPECT_EQ(first.seq, 1u);
+  ASSERT_FALSE(first.changes.empty());
+  EXPECT_EQ(first.changes.front().object, "workcell");
+  EXPECT_EQ(h.count(Change::ADD, first), 3) << "the workcell and the two objects";
+  EXPECT_GT(first.stamp_utime, 0) << "stamped with the frame it describes";
+  EXPECT_TRUE(h.reports.empty()) << "homing is the executor's own: nobody is told";
+}
+
+TEST(Tlrps, NoUpdateWithoutAChangeAndAFullOneOnRequest)
+{
+  TlrpsParams p;
+  p.home_at_start = false;
+  Harness h(p);
+  h.plant.addObject("box", 0.0, -0.20, 0.0);
+  h.run(2.0);
+  ASSERT_EQ(h.updates.size(), 1u) << "the full update, then nothing: nothing changed";
+  h.plant.addObject("cylinder", 0.10, -0.22, 0.0);
+  h.run(2.0);
+  ASSERT_EQ(h.updates.size(), 2u);
+  EXPECT_FALSE(h.updates[1].full);
+  ASSERT_EQ(h.updates[1].changes.size(), 1u);
+  EXPECT_EQ(h.updates[1].changes[0].kind, Change::ADD);
+  EXPECT_EQ(h.updates[1].changes[0].type, "cylinder");
+  h.tlrps->requestFull();
+  h.run(0.1);
+  ASSERT_EQ(h.updates.size(), 3u);
+  EXPECT_TRUE(h.updates[2].full);
+  EXPECT_EQ(h.count(Change::ADD, h.updates[2]), 3);
+  EXPECT_EQ(h.updates[2].seq, 3u) << "one sequence for full and incremental updates";
+}
+
+TEST(Tlrps, AFailOfACompartmentReachesTheNextUpdate)
+{
+  TlrpsParams p;
+  p.home_at_start = false;
+  Harness h(p);
+  const auto* cpt = h.d.wc.compartment("compartment-1-1");
+  ASSERT_NE(cpt, nullptr);
+  h.plant.addObject(cpt->accepts.front(), cpt->x, cpt->y, 0.0);
+  h.run(2.0);
+  std::string why;
+  ASSERT_TRUE(h.tlrps->health({ "compartment-1-1" }, { true }, &why)) << why;
+  ASSERT_TRUE(h.tlrps->health({ "compartment-1-1" }, { false }, &why)) << why;
+  const std::size_t before = h.updates.size();
+  h.run(0.1, false);
+  ASSERT_EQ(h.updates.size(), before + 1);
+  ASSERT_EQ(h.updates.back().changes.size(), 1u);
+  EXPECT_EQ(h.updates.back().changes[0].kind, Change::FAIL);
+}
+
+TEST(Tlrps, MalformedInputIsRefusedWithTheReasonAndChangesNothing)
+{
+  TlrpsParams p;
+  p.home_at_start = false;
+  Harness h(p);
+  h.plant.addObject("box", 0.0, -0.20, 0.0);
+  h.run(2.0);
+  const auto objects = h.tlrps->model().objects().size();
+
+  workcell_lcm::Workspace bad = h.picture();
+  bad.detections.push_back(workcell_lcm::Detection{ "box", std::numeric_limits<double>::quiet_NaN(), 0.1, 0.0, 1.0 });
+  bad.detections.push_back(workcell_lcm::Detection{ "hexagon", 0.05, -0.1, 0.0, 1.0 });
+  for (int k = 0; k < 10; ++k)
+    h.tlrps->frame(bad);
+  EXPECT_EQ(h.tlrps->model().objects().size(), objects);
+  ASSERT_GE(h.errors.size(), 2u);
+  EXPECT_NE(h.errors[0].find("non-finite"), std::string::npos) << h.errors[0];
+  EXPECT_NE(h.errors[1].find("unknown component type 'hexagon'"), std::string::npos) << h.errors[1];
+
+  std::string why;
+  EXPECT_FALSE(h.tlrps->health({ "compartment-1-1", "compartment-1-2" }, { true }, &why));
+  EXPECT_NE(why.find("2 compartments and 1 flags"), std::string::npos) << why;
+  EXPECT_TRUE(h.tlrps->health({ "compartment-9-9" }, { false }, &why));
+  EXPECT_NE(h.errors.back().find("unknown compartment 'compartment-9-9'"), std::string::npos) << h.errors.back();
+  EXPECT_FALSE(h.tlrps->joints({ "a", "b" }, { 0.0 }, &why));
+  EXPECT_NE(why.find("2 names and 1 positions"), std::string::npos) << why;
+
+  TaskReport r;
+  TaskCommand c;
+  c.id = 7;
+  c.source = "csr";
+  c.object = "box-99";
+  c.compartment = "compartment-1-1";
+  ASSERT_TRUE(h.tlrps->command(c, true, h.t, &r));
+  EXPECT_EQ(r.outcome, TaskReport::REJECTED);
+  EXPECT_EQ(r.command_id, 7u);
+  EXPECT_NE(r.detail.find("unknown object"), std::string::npos) << r.detail;
+  EXPECT_FALSE(h.tlrps->executor().busy());
+}
+
+TEST(Tlrps, ACommandBeforeTheArmIsHomeIsRefused)
+{
+  Harness h;  // homes at start; no tick has run yet
+  h.plant.addObject("box", 0.0, -0.20, 0.0);
+  h.tlrps->frame(h.picture());
+  h.feedback();
+  TaskReport r;
+  TaskCommand c;
+  c.id = 3;
+  c.source = "csr";
+  c.verb = TaskCommand::PUT_AT;
+  c.object = "box-1";
+  c.x = 0.1;
+  c.y = 0.1;
+  // the world model has not added it yet either way: what matters is that nothing moves
+  ASSERT_TRUE(h.tlrps->command(c, true, 0.0, &r));
+  EXPECT_EQ(r.outcome, TaskReport::REJECTED);
+  EXPECT_FALSE(h.tlrps->executor().busy());
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
