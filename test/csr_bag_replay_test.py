@@ -133,16 +133,19 @@ class TestCsrBagReplay(unittest.TestCase):
             while time.time() < deadline and len(rospy.get_published_topics()) == 0:
                 time.sleep(0.1)
             time.sleep(1.0)
-            subprocess.run(['rosbag', 'play', '--quiet', bag_path, '--topics', '/clock', '/tlrps/update',
-                            '/tlrps/report', '/tlrps/update:=/replay/update', '/tlrps/report:=/replay/report'],
-                           check=True, timeout=120, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            # --keep-alive: a player that exits at the bag's end can take its last, still queued
+            # message (here the last report) with it; it is stopped once the commands are in
+            player = start(['rosbag', 'play', '--quiet', '--keep-alive', bag_path, '--topics', '/clock',
+                            '/tlrps/update', '/tlrps/report', '/tlrps/update:=/replay/update',
+                            '/tlrps/report:=/replay/report'])
             got = []
-            deadline = time.time() + 10
+            deadline = time.time() + 120
             while len(got) < len(recorded) and time.time() < deadline:
                 try:
                     got.append(key(replayed.get(timeout=0.5)))
                 except queue.Empty:
                     pass
+            stop(player)
             self.assertEqual(got, recorded)
         finally:
             stop(csr)

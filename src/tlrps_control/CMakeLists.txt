@@ -26,7 +26,7 @@ add_library(tlrps_core src/world_model.cpp src/collision_world.cpp src/planner.c
   src/executor.cpp src/tlrps.cpp)
 target_include_directories(tlrps_core PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(tlrps_core ${workcell_geometry_LIBRARIES} ${workcell_description_LIBRARIES} ${OMPL_LIBRARIES})
-target_compile_options(tlrps_core PRIVATE -Wall -Wextra)
+target_compile_options(tlrps_core PRIVATE -Wall -Wextra -fvisibility-inlines-hidden)
 
 # tlrps_node: TLRPS itself (world model, executor, the CSR interface); reads vision on LCM or ROS.
 add_executable(tlrps_node src/tlrps_node.cpp src/markers.cpp)

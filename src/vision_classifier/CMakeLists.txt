@@ -25,7 +25,7 @@ set(DESCRIPTION_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../workcell_description)
 # The ROS-free core: camera model, renderer, classifier, data set.
 add_library(vision_core src/camera_model.cpp src/render.cpp src/classifier.cpp src/dataset.cpp)
 target_link_libraries(vision_core ${OpenCV_LIBS} yaml-cpp ${workcell_description_LIBRARIES})
-target_compile_options(vision_core PRIVATE -Wall -Wextra)
+target_compile_options(vision_core PRIVATE -Wall -Wextra -fvisibility-inlines-hidden)
 
 # train_classifier: the data set and the model under data/.
 add_executable(train_classifier src/train_classifier.cpp)

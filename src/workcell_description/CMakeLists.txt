@@ -20,7 +20,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_library(workcell_config src/config.cpp)
 target_include_directories(workcell_config PUBLIC include ${YAML_CPP_INCLUDE_DIRS})
 target_link_libraries(workcell_config ${YAML_CPP_LIBRARIES})
-target_compile_options(workcell_config PRIVATE -Wall -Wextra)
+target_compile_options(workcell_config PRIVATE -Wall -Wextra -fvisibility-inlines-hidden)
 
 catkin_install_python(PROGRAMS scripts/workcell_publisher DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS workcell_config

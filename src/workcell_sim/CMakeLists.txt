@@ -26,7 +26,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 add_library(workcell_plant src/plant.cpp)
 target_include_directories(workcell_plant PUBLIC include ${workcell_geometry_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(workcell_plant ${workcell_geometry_LIBRARIES} ${workcell_description_LIBRARIES})
-target_compile_options(workcell_plant PRIVATE -Wall -Wextra)
+target_compile_options(workcell_plant PRIVATE -Wall -Wextra -fvisibility-inlines-hidden)
 
 # arm_sim: the plant as a node (the hardware stand-in, on its own /clock).
 add_executable(arm_sim src/arm_sim_node.cpp)

@@ -9,5 +9,7 @@
   <node pkg="disturbance_agent" type="component_failures" name="component_failures" output="screen">
     <param name="scenario_file" value="$(arg scenario)"/>
   </node>
-  <node pkg="disturbance_agent" type="workcell_metrics" name="workcell_metrics" output="screen"/>
+  <node pkg="disturbance_agent" type="workcell_metrics" name="workcell_metrics" output="screen">
+    <param name="scenario_file" value="$(arg scenario)"/>
+  </node>
 </launch>

@@ -1,15 +1,18 @@
 <launch>
   <!-- TLRPS, headless: the world model, the executor and the CSR interface.
        vision: lcm (LCM channel VISION_WORKSPACE, the default) or ros (/vision/workspace).
-       control: who may command at start, csr or user. -->
+       control: who may command at start, csr or user.
+       scenario: given, its component types and workcell replace component_types and workcell. -->
   <arg name="vision" default="lcm"/>
   <arg name="control" default="csr"/>
+  <arg name="scenario" default=""/>
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
   <arg name="lcm_url" default=""/>   <!-- "" = LCM's default, udpm://239.255.76.67:7667?ttl=0 -->
   <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
   <node pkg="tlrps_control" type="tlrps_node" name="tlrps" output="screen" required="true">
     <param name="vision" value="$(arg vision)"/>
     <param name="control" value="$(arg control)"/>
+    <param name="scenario_file" value="$(arg scenario)"/>
     <param name="workcell_file" value="$(arg workcell)"/>
     <param name="component_types_file" value="$(arg component_types)"/>
     <param name="lcm_url" value="$(arg lcm_url)"/>

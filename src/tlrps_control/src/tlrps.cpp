@@ -54,6 +54,8 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
     else if (c.kind == Change::DELETE)
       log_.info("world model: " + c.object + " deleted (not seen for " +
                 std::to_string(params_.world_model.delete_frames) + " frames)");
+    else if (c.kind == Change::FAIL)
+      log_.info("the component in " + c.object + " stopped operating where it is");
   }
   pending_.insert(pending_.end(), changes.begin(), changes.end());
   snapshot_utime_ = ws.utime;
@@ -77,10 +79,10 @@ bool Tlrps::health(const std::vector<std::string>& compartments, const std::vect
     }
     flags[compartments[i]] = operating[i];
   }
-  const auto changes = model_.health(flags);
-  pending_.insert(pending_.end(), changes.begin(), changes.end());
-  for (const auto& c : changes)
-    log_.info("the component in " + c.object + " stopped operating");
+  model_.health(flags, [this](double x, double y) {
+    const auto* c = workcell_.compartmentAt(x, y);
+    return c ? c->id : std::string();
+  });
   return true;
 }
 

@@ -39,6 +39,7 @@ struct TlrpsNodeParams
   std::string urdf_file;
   std::string component_types_file;
   std::string workcell_file;
+  std::string scenario_file;                  // given: its component types and workcell replace the two files
   std::string vision = "lcm";                 // lcm: LCM channel; ros: /vision/workspace
   std::string lcm_url;                        // "" = LCM's default (udpm://239.255.76.67:7667?ttl=0)
   std::string lcm_channel = "VISION_WORKSPACE";
@@ -54,6 +55,8 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("urdf_file", p.urdf_file, desc + "/urdf/alpha1.urdf");
   pnh.param("component_types_file", p.component_types_file, desc + "/config/component_types.yaml");
   pnh.param("workcell_file", p.workcell_file, desc + "/config/workcell.yaml");
+  pnh.param("scenario_file", p.scenario_file, p.scenario_file);
+  workcell_description::useScenarioFiles(p.scenario_file, &p.component_types_file, &p.workcell_file);
   pnh.param("vision", p.vision, p.vision);
   pnh.param("lcm_url", p.lcm_url, p.lcm_url);
   pnh.param("lcm_channel", p.lcm_channel, p.lcm_channel);

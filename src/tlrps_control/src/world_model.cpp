@@ -157,6 +157,26 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
       next.push_back(Candidate{ d.type, d.x, d.y, d.theta, frames });
   }
   candidates_ = next;
+
+  // compartments that stopped operating: a Fail once their component is seen there again, none if
+  // it left (lifted out, taken away, moved)
+  for (auto it = suspects_.begin(); it != suspects_.end();)
+  {
+    const auto o = objects_.find(it->second.object);
+    if (o == objects_.end() || o->second.held || !compartment_at_ ||
+        compartment_at_(o->second.x, o->second.y) != it->first)
+    {
+      it = suspects_.erase(it);
+      continue;
+    }
+    if (matched_objects.count(o->first) && ++it->second.seen >= params_.fail_frames)
+    {
+      changes.push_back(Change{ Change::FAIL, it->first, "", 0.0, 0.0, 0.0 });
+      it = suspects_.erase(it);
+      continue;
+    }
+    ++it;
+  }
   if (!changes.empty())
     ++revision_;
   return changes;
@@ -175,6 +195,32 @@ std::vector<Change> WorldModel::health(const std::map<std::string, bool>& operat
   return changes;
 }
 
+std::vector<Change> WorldModel::health(const std::map<std::string, bool>& operating,
+                                       const CompartmentAt& compartment_at)
+{
+  compartment_at_ = compartment_at;
+  for (const auto& kv : operating)
+  {
+    const auto it = health_.find(kv.first);
+    const bool was = it != health_.end() && it->second;
+    health_[kv.first] = kv.second;
+    if (kv.second)
+    {
+      suspects_.erase(kv.first);
+      continue;
+    }
+    if (!was)
+      continue;
+    for (const auto& o : objects_)
+      if (!o.second.held && compartment_at(o.second.x, o.second.y) == kv.first)
+      {
+        suspects_[kv.first] = Suspect{ o.first, 0 };
+        break;
+      }
+  }
+  return {};
+}
+
 std::vector<Change> WorldModel::full(double wx, double wy, double wtheta, const CompartmentAt& compartment_at) const
 {
   std::vector<Change> changes{ Change{ Change::ADD, "workcell", "workcell", wx, wy, wtheta } };
@@ -182,11 +228,11 @@ std::vector<Change> WorldModel::full(double wx, double wy, double wtheta, const 
   for (const auto& kv : objects_)
   {
     changes.push_back(Change{ Change::ADD, kv.first, kv.second.type, kv.second.x, kv.second.y, kv.second.theta });
-    if (compartment_at)
+    if (compartment_at && !kv.second.held)  // a held object left its compartment
       holding.insert(compartment_at(kv.second.x, kv.second.y));
   }
   for (const auto& kv : health_)
-    if (!kv.second && holding.count(kv.first))
+    if (!kv.second && holding.count(kv.first) && !suspects_.count(kv.first))  // a suspect is no Fail yet
       changes.push_back(Change{ Change::FAIL, kv.first, "", 0.0, 0.0, 0.0 });
   return changes;
 }

@@ -159,23 +159,108 @@ TEST(Tlrps, NoUpdateWithoutAChangeAndAFullOneOnRequest)
   EXPECT_EQ(h.updates[2].seq, 3u) << "one sequence for full and incremental updates";
 }
 
-TEST(Tlrps, AFailOfACompartmentReachesTheNextUpdate)
+namespace
+{
+/** @brief The plant's health flags into TLRPS, as arm_sim's /workcell/health does. */
+void sendHealth(Harness& h)
+{
+  std::vector<std::string> ids;
+  std::vector<bool> ok;
+  for (const auto& kv : h.plant.health())
+  {
+    ids.push_back(kv.first);
+    ok.push_back(kv.second);
+  }
+  std::string why;
+  ASSERT_TRUE(h.tlrps->health(ids, ok, &why)) << why;
+}
+
+int fails(const Harness& h, std::size_t from)
+{
+  int n = 0;
+  for (std::size_t i = from; i < h.updates.size(); ++i)
+    for (const auto& c : h.updates[i].changes)
+      n += c.kind == Change::FAIL && !h.updates[i].full ? 1 : 0;
+  return n;
+}
+}  // namespace
+
+TEST(Tlrps, AComponentThatBreaksWhereItIsIsAFailOnceTheCameraSeesItStillThere)
 {
   TlrpsParams p;
   p.home_at_start = false;
   Harness h(p);
   const auto* cpt = h.d.wc.compartment("compartment-1-1");
   ASSERT_NE(cpt, nullptr);
-  h.plant.addObject(cpt->accepts.front(), cpt->x, cpt->y, 0.0);
+  const std::string id = h.plant.addObject(cpt->accepts.front(), cpt->x, cpt->y, 0.0);
   h.run(2.0);
-  std::string why;
-  ASSERT_TRUE(h.tlrps->health({ "compartment-1-1" }, { true }, &why)) << why;
-  ASSERT_TRUE(h.tlrps->health({ "compartment-1-1" }, { false }, &why)) << why;
+  sendHealth(h);
   const std::size_t before = h.updates.size();
+  h.plant.breakObject(id);
+  sendHealth(h);
   h.run(0.1, false);
-  ASSERT_EQ(h.updates.size(), before + 1);
-  ASSERT_EQ(h.updates.back().changes.size(), 1u);
-  EXPECT_EQ(h.updates.back().changes[0].kind, Change::FAIL);
+  EXPECT_EQ(fails(h, before), 0) << "no Fail before the camera has seen the component still there";
+  h.run(1.0);
+  ASSERT_EQ(fails(h, before), 1);
+  EXPECT_EQ(h.updates.back().changes.back().object, "compartment-1-1");
+  // a new subscriber learns of it from the full update
+  h.tlrps->requestFull();
+  h.run(0.1, false);
+  ASSERT_TRUE(h.updates.back().full);
+  EXPECT_EQ(h.count(Change::FAIL, h.updates.back()), 1);
+}
+
+TEST(Tlrps, AWorkingComponentTakenAwayIsADeleteAndNoFail)
+{
+  TlrpsParams p;
+  p.home_at_start = false;
+  Harness h(p);
+  const auto* cpt = h.d.wc.compartment("compartment-1-1");
+  const std::string id = h.plant.addObject(cpt->accepts.front(), cpt->x, cpt->y, 0.0);
+  h.run(2.0);
+  sendHealth(h);
+  const std::size_t before = h.updates.size();
+  h.plant.removeObject(id);  // a person takes it away: the compartment stops operating
+  sendHealth(h);
+  h.run(3.0);
+  EXPECT_EQ(fails(h, before), 0);
+  int deletes = 0;
+  for (std::size_t i = before; i < h.updates.size(); ++i)
+    deletes += h.count(Change::DELETE, h.updates[i]);
+  EXPECT_EQ(deletes, 1);
+  h.tlrps->requestFull();
+  h.run(0.1, false);
+  EXPECT_EQ(h.count(Change::FAIL, h.updates.back()), 0) << "nor in the full update";
+}
+
+TEST(Tlrps, AComponentTheArmLiftsOutIsNoFail)
+{
+  Harness h;  // homes at start, as the node does
+  const auto* cpt = h.d.wc.compartment("compartment-1-1");
+  h.plant.addObject(cpt->accepts.front(), cpt->x, cpt->y, 0.0);
+  h.run(20.0);
+  ASSERT_TRUE(h.tlrps->homed());
+  sendHealth(h);
+  const std::size_t before = h.updates.size();
+  ASSERT_EQ(h.tlrps->model().objects().size(), 1u);
+  TaskCommand c;
+  c.id = 1;
+  c.source = "csr";
+  c.verb = TaskCommand::PUT_AT;
+  c.object = h.tlrps->model().objects().begin()->first;
+  c.x = 0.05;
+  c.y = 0.20;
+  TaskReport r;
+  ASSERT_FALSE(h.tlrps->command(c, true, h.t, &r)) << r.detail;
+  for (int k = 0; k < 600 && h.reports.empty(); ++k)
+  {
+    h.run(0.1);
+    sendHealth(h);  // the flag drops as the arm lifts the component out
+  }
+  ASSERT_EQ(h.reports.size(), 1u);
+  EXPECT_EQ(h.reports[0].outcome, TaskReport::DONE) << h.reports[0].detail;
+  h.run(2.0);
+  EXPECT_EQ(fails(h, before), 0);
 }
 
 TEST(Tlrps, MalformedInputIsRefusedWithTheReasonAndChangesNothing)

@@ -5,9 +5,11 @@
        LCM VISION_WORKSPACE and /vision/workspace. -->
   <arg name="lcm_url" default=""/>   <!-- "" = LCM's default, udpm://239.255.76.67:7667?ttl=0 -->
   <arg name="model_file" default="$(find vision_classifier)/data/model.yaml"/>
+  <arg name="scenario" default=""/>  <!-- given: its component types replace component_types -->
   <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
   <node pkg="vision_classifier" type="classifier_node" name="classifier" output="screen">
     <param name="model_file" value="$(arg model_file)"/>
+    <param name="scenario_file" value="$(arg scenario)"/>
     <param name="component_types_file" value="$(arg component_types)"/>
     <param name="lcm_url" value="$(arg lcm_url)"/>
   </node>

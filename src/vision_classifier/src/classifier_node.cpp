@@ -27,6 +27,7 @@ struct ClassifierParams
 {
   std::string model_file;
   std::string component_types_file;
+  std::string scenario_file;  // given: its component types replace component_types_file
   std::string table_frame = "table";
   std::string lcm_url;  // "" = LCM's default
   std::string lcm_channel = "VISION_WORKSPACE";
@@ -39,6 +40,8 @@ ClassifierParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("model_file", p.model_file, ros::package::getPath("vision_classifier") + "/data/model.yaml");
   pnh.param("component_types_file", p.component_types_file,
             ros::package::getPath("workcell_description") + "/config/component_types.yaml");
+  pnh.param("scenario_file", p.scenario_file, p.scenario_file);
+  workcell_description::useScenarioFiles(p.scenario_file, &p.component_types_file, nullptr);
   pnh.param("table_frame", p.table_frame, p.table_frame);
   pnh.param("lcm_url", p.lcm_url, p.lcm_url);
   pnh.param("lcm_channel", p.lcm_channel, p.lcm_channel);

@@ -3,7 +3,9 @@
        the external agents, component failures and the ground-truth metrics, on the plant's /clock.
        vision: camera (camera_sim + classifier_node, the default) or truth (truth_vision: the ground
                truth as the workspace description, perception without errors)
-       policy: csr | fifo | none (CSR's agenda policy, see csr_reasoner/README.md) -->
+       policy: csr | reactive | fifo (CSR's agenda policy, see csr_reasoner/README.md)
+       scenario: every node reads it (or its component types and workcell): the plant, vision, TLRPS,
+               CSR, the agents and the metrics -->
   <arg name="scenario" default="$(find workcell_description)/config/scenarios/default.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="hold" default="3.0"/>
@@ -19,18 +21,24 @@
   </include>
   <!-- the arm's tf and the static frames (the camera's pose among them) -->
   <include file="$(find workcell_description)/launch/description.launch"/>
-  <include if="$(eval vision == 'camera')" file="$(find workcell_sim)/launch/camera_sim.launch"/>
+  <include if="$(eval vision == 'camera')" file="$(find workcell_sim)/launch/camera_sim.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
+  </include>
   <include if="$(eval vision == 'camera')" file="$(find vision_classifier)/launch/vision.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
     <arg name="lcm_url" value="$(arg lcm_url)"/>
   </include>
   <include if="$(eval vision == 'truth')" file="$(find workcell_sim)/launch/truth_vision.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
     <arg name="lcm_url" value="$(arg lcm_url)"/>
   </include>
   <include file="$(find tlrps_control)/launch/tlrps.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
     <arg name="lcm_url" value="$(arg lcm_url)"/>
   </include>
   <include file="$(find csr_reasoner)/launch/csr.launch">
     <arg name="policy" value="$(arg policy)"/>
+    <arg name="scenario" value="$(arg scenario)"/>
   </include>
   <include file="$(find disturbance_agent)/launch/disturbances.launch">
     <arg name="scenario" value="$(arg scenario)"/>

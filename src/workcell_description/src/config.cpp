@@ -810,4 +810,14 @@ Scenario loadScenario(const std::string& path)
   return sc;
 }
 
+void useScenarioFiles(const std::string& scenario_file, std::string* component_types_file, std::string* workcell_file)
+{
+  if (scenario_file.empty())
+    return;
+  const Scenario sc = loadScenario(scenario_file);
+  *component_types_file = sc.component_types_file;
+  if (workcell_file)
+    *workcell_file = sc.workcell_file;
+}
+
 }  // namespace workcell_description

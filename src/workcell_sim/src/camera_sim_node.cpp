@@ -24,6 +24,7 @@ using namespace vision_classifier;
 struct CameraSimParams
 {
   std::string camera_file, component_types_file, workcell_file, urdf_file;
+  std::string scenario_file;  // given: its component types and workcell replace the two files
   std::string frame_id = "camera";
   std::string table_frame = "table";
   double rate = 0.0;  // Hz of ROS time; 0 = camera.yaml's rate
@@ -38,6 +39,8 @@ CameraSimParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("camera_file", p.camera_file, desc + "/config/camera.yaml");
   pnh.param("component_types_file", p.component_types_file, desc + "/config/component_types.yaml");
   pnh.param("workcell_file", p.workcell_file, desc + "/config/workcell.yaml");
+  pnh.param("scenario_file", p.scenario_file, p.scenario_file);
+  workcell_description::useScenarioFiles(p.scenario_file, &p.component_types_file, &p.workcell_file);
   pnh.param("urdf_file", p.urdf_file, desc + "/urdf/alpha1.urdf");
   pnh.param("frame_id", p.frame_id, p.frame_id);
   pnh.param("table_frame", p.table_frame, p.table_frame);

@@ -24,6 +24,7 @@ namespace
 struct TruthVisionParams
 {
   std::string component_types_file;
+  std::string scenario_file;        // given: its component types replace component_types_file
   double rate = 10.0;               // Hz of ROS time, like the camera
   double position_noise = 0.0;      // m, standard deviation of x and y
   double theta_noise = 0.0;         // degrees, standard deviation
@@ -37,6 +38,8 @@ TruthVisionParams loadParams(const ros::NodeHandle& pnh)
   TruthVisionParams p;
   pnh.param("component_types_file", p.component_types_file,
             ros::package::getPath("workcell_description") + "/config/component_types.yaml");
+  pnh.param("scenario_file", p.scenario_file, p.scenario_file);
+  workcell_description::useScenarioFiles(p.scenario_file, &p.component_types_file, nullptr);
   pnh.param("rate", p.rate, p.rate);
   pnh.param("position_noise", p.position_noise, p.position_noise);
   pnh.param("theta_noise", p.theta_noise, p.theta_noise);
@@ -115,9 +118,9 @@ int main(int argc, char** argv)
 {
   ros::init(argc, argv, "truth_vision");
   ros::NodeHandle nh, pnh("~");
-  const TruthVisionParams p = loadParams(pnh);
   try
   {
+    const TruthVisionParams p = loadParams(pnh);
     if (!(p.rate > 0.0))
       throw std::runtime_error("rate must be positive");
     TruthVision node(nh, p, workcell_description::loadComponentTypes(p.component_types_file));

@@ -24,6 +24,7 @@ class NodeParams(object):
         here = config.package_config_dir()
         self.component_types = os.path.join(here, 'component_types.yaml')
         self.workcell = os.path.join(here, 'workcell.yaml')
+        self.scenario_file = ''   # given: its component types and workcell replace the two files
         self.policy = 'csr'
         self.command_timeout = 60.0
         self.cycle_period = 0.5
@@ -32,10 +33,16 @@ class NodeParams(object):
     @classmethod
     def from_ros(cls):
         p = cls()
-        for name in ('component_types', 'workcell', 'policy', 'command_timeout', 'cycle_period',
+        for name in ('component_types', 'workcell', 'scenario_file', 'policy', 'command_timeout', 'cycle_period',
                      'grasp_retry_timeout'):
             setattr(p, name, rospy.get_param('~' + name, getattr(p, name)))
         return p
+
+    def use_scenario(self):
+        """Every node of a run reads the scenario's files: they replace component_types and workcell."""
+        if self.scenario_file:
+            sc = config.load_scenario(self.scenario_file)
+            self.component_types, self.workcell = sc.component_types_file, sc.workcell_file
 
 
 def change_from_msg(c):
@@ -166,6 +173,7 @@ def main():
     rospy.init_node('csr')
     params = NodeParams.from_ros()
     try:
+        params.use_scenario()
         CsrNode(params)
     except (config.ConfigError, ValueError) as e:
         rospy.logfatal('csr_node: %s', e)

@@ -78,6 +78,7 @@ class WorkcellMetricsParams(object):
         here = config.package_config_dir()
         self.component_types_file = os.path.join(here, 'component_types.yaml')
         self.workcell_file = os.path.join(here, 'workcell.yaml')
+        self.scenario_file = ''        # given: its component types and workcell replace the two files
         self.csv_file = os.path.join(os.environ.get('ROS_HOME', os.path.expanduser('~/.ros')), 'workcell_metrics.csv')
         self.period = 1.0              # s between /metrics messages
 
@@ -170,6 +171,9 @@ def workcell_metrics_main():
     p = load_params(WorkcellMetricsParams())
     csv_file = p.csv_file
     try:
+        if p.scenario_file:
+            sc = config.load_scenario(p.scenario_file)
+            p.component_types_file, p.workcell_file = sc.component_types_file, sc.workcell_file
         workcell = config.load_workcell(p.workcell_file, config.load_component_types(p.component_types_file))
     except config.ConfigError as e:
         rospy.logfatal('workcell_metrics: %s', e)

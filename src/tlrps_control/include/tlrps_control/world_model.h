@@ -6,7 +6,13 @@
 // associated object that moved more than the Move threshold yields a Move. A detection nobody
 // explains becomes an object (a new id, <type>-<k>, never reused) after add_frames consecutive frames;
 // an object nobody sees is deleted after delete_frames frames, unless it is hidden (under the arm, or
-// held); nothing is added where the arm is (partly hidden, or carried in the hand). A compartment whose health goes from operating to not yields a Fail.
+// held); nothing is added where the arm is (partly hidden, or carried in the hand).
+//
+// A Fail is a component that stopped working where it is: when a compartment's health goes from
+// operating to not, and the world model still places a component there (not in the hand), the Fail
+// follows once the camera has seen it there in fail_frames more frames. A component the arm lifts
+// out, or one a person takes away or moves out, also clears the flag: it is a Move or a Delete, never
+// a Fail. (Without the workcell's geometry, health() cannot tell, and the Fail is immediate.)
 #pragma once
 
 #include <workcell_lcm/workspace.h>
@@ -64,6 +70,8 @@ struct WorldModelParams
                                  // where it is counts as seen)
   double min_confidence = 0.5;   // detections below are ignored ("unknown" always is)
   double min_separation = 0.015; // m: a detection of another type this near a known object is that object
+  int fail_frames = 3;           // frames that must still see a component in its compartment after the
+                                 // compartment stopped operating, before that is a Fail
   // per type: degrees after which its outline repeats (box 180, triangle 120, cylinder 0 = any);
   // a type not listed repeats only after a full turn
   std::map<std::string, double> symmetry;
@@ -86,12 +94,18 @@ public:
    *  Returns the changes (empty when nothing changed). */
   std::vector<Change> update(const std::vector<Detection>& detections, const std::vector<Occluder>& occluders);
 
-  /** @brief Compartment health (id -> operating): a Fail for each that went from operating to not. */
-  std::vector<Change> health(const std::map<std::string, bool>& operating);
-
   /** @brief The compartment holding a table point ("" for none): the workcell's geometry, which the
    *  world model does not know. */
   using CompartmentAt = std::function<std::string(double x, double y)>;
+
+  /** @brief Compartment health (id -> operating) without the workcell's geometry: a Fail at once for
+   *  each compartment that went from operating to not. */
+  std::vector<Change> health(const std::map<std::string, bool>& operating);
+  /** @brief Compartment health with the workcell's geometry: a compartment that went from operating to
+   *  not and still holds a component (not the held one) is a suspect; update() gives its Fail once
+   *  the component has been seen there in fail_frames frames, and drops the suspect if the component
+   *  leaves, is held or is deleted, or the compartment operates again. Returns no change itself. */
+  std::vector<Change> health(const std::map<std::string, bool>& operating, const CompartmentAt& compartment_at);
 
   /** @brief The full update: the workcell, every object as an Add, then a Fail for each compartment that
    *  is not operating and holds an object (so that a subscriber starting afresh knows what is broken). */
@@ -130,7 +144,14 @@ private:
   std::map<std::string, WorldObject> objects_;
   std::map<std::string, int> counters_;
   std::vector<Candidate> candidates_;
+  struct Suspect
+  {
+    std::string object;  // the component in the compartment when it stopped operating
+    int seen = 0;        // frames that saw it there since
+  };
   std::map<std::string, bool> health_;
+  std::map<std::string, Suspect> suspects_;  // compartment -> its component, not yet a Fail
+  CompartmentAt compartment_at_;
   unsigned long revision_ = 0;
 };
 

@@ -218,4 +218,9 @@ Workcell loadWorkcell(const std::string& path, const ComponentTypes& types);
 /** @brief Load and validate a scenario and the two files it names. Throws ConfigError. */
 Scenario loadScenario(const std::string& path);
 
+/** @brief A node's description files: given a scenario (scenario_file not ""), the component types and
+ *  the workcell it names replace the ones given, so that every node of a run reads the same ones
+ *  (workcell_file may be null for a node that needs only the types). Throws ConfigError. */
+void useScenarioFiles(const std::string& scenario_file, std::string* component_types_file, std::string* workcell_file);
+
 }  // namespace workcell_description
