@@ -10,6 +10,7 @@ install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_reasoner.py)
+  catkin_add_nosetests(test/test_properties.py)
   find_package(rostest REQUIRED)
   add_rostest(test/csr_node.test)
 endif()

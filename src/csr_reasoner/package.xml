@@ -10,6 +10,8 @@
   <depend>workcell_msgs</depend>
   <depend>workcell_description</depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-nose</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
 </package>

@@ -220,6 +220,152 @@ class TestFailures(unittest.TestCase):
             Params(policy='greedy')
 
 
+class TestSeams(unittest.TestCase):
+    """Where CSR meets TLRPS (issue #10): reservations never leak, two routine replacements due at
+    once keep both compartments operating, a Fail of a component being taken out is no failure."""
+
+    def two_due(self):
+        """compartment-1-1 and compartment-2-3 installed at t = 0 with a spare each: both due at 480."""
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21), add('cylinder-4', 0.10, 0.21)])
+        rr = dict((t.compartment, t) for t in h.csr.agenda if t.kind == ag.ROUTINE_REPLACE)
+        self.assertEqual(rr['compartment-1-1'].due, rr['compartment-2-3'].due)
+        self.assertTrue(rr['compartment-1-1'].new_component and rr['compartment-2-3'].new_component)
+        return h
+
+    def test_two_routine_replacements_due_together_and_a_spare_gone(self):
+        h = self.two_due()
+        cmd = h.tick(480.0)
+        self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-1'))
+        first_spare = h.cpt('compartment-1-1').reserved
+        second_spare = h.cpt('compartment-2-3').reserved
+        self.assertEqual(sorted([first_spare, second_spare]), ['cylinder-3', 'cylinder-4'])
+        # the first compartment's spare vanishes during its deinstall
+        self.assertIsNone(h.update(485.0, [m.Change(m.DELETE, first_spare)]))
+        cmd = h.report(490.0, cmd)
+        # the empty compartment takes the second's spare; the second keeps its working component
+        self.assertEqual((cmd.verb, cmd.object, cmd.compartment), (m.PUT_IN, second_spare, 'compartment-1-1'))
+        cmd = h.report(500.0, cmd)
+        self.assertIsNone(cmd, 'cylinder-2 must not be deinstalled: no spare is left for it')
+        self.assertEqual(h.cpt('compartment-1-1').component, second_spare)
+        self.assertEqual(h.cpt('compartment-2-3').component, 'cylinder-2')
+        self.assertEqual(h.comp('cylinder-2').status, 'operating')
+        self.assertEqual(h.cpt('compartment-2-3').reserved, '')
+        rr = [t for t in h.csr.agenda if t.kind == ag.ROUTINE_REPLACE and t.compartment == 'compartment-2-3']
+        self.assertEqual(len(rr), 1, 'compartment-2-3 keeps a routine-replace, waiting for a spare')
+        self.assertEqual(rr[0].new_component, '')
+        # a new spare: compartment-2-3 is replaced after all
+        cmd = h.update(510.0, [add('cylinder-5', 0.05, 0.21)])
+        self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-2'))
+        self.assertEqual(h.errors, [])
+
+    def test_a_working_component_is_not_deinstalled_once_its_spare_is_gone(self):
+        h = self.two_due()
+        cmd = h.tick(480.0)
+        second_spare = h.cpt('compartment-2-3').reserved
+        h.update(481.0, [m.Change(m.DELETE, second_spare)])   # before the second deinstall is issued
+        cmd = h.report(490.0, cmd)                          # cylinder-1 out: install the first spare
+        self.assertEqual((cmd.verb, cmd.compartment), (m.PUT_IN, 'compartment-1-1'))
+        self.assertIsNone(h.report(500.0, cmd))
+        self.assertEqual(h.comp('cylinder-2').status, 'operating')
+        self.assertTrue(any('no spare is left for compartment-2-3' in line for line in h.lines), h.lines)
+
+    def test_a_dropped_deinstall_releases_its_spare_and_the_compartment_gets_its_task_back(self):
+        for outcome in (m.REJECTED, m.UNREACHABLE_OBJECT):
+            h = Harness()
+            h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+            cmd = h.tick(480.0)
+            self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-1'))
+            self.assertEqual(h.cpt('compartment-1-1').reserved, 'cylinder-3')
+            h.report(490.0, cmd, outcome)
+            self.assertEqual(h.cpt('compartment-1-1').reserved, '', outcome)
+            rr = [t for t in h.csr.agenda if t.compartment == 'compartment-1-1']
+            self.assertEqual([t.kind for t in rr], [ag.ROUTINE_REPLACE], outcome)
+            # the spare is offered again: compartment-2-3's routine-replace, due and waiting for one, takes it
+            self.assertEqual(h.cpt('compartment-2-3').reserved, 'cylinder-3', outcome)
+            self.assertEqual(h.comp('cylinder-3').reserved_for, 'compartment-2-3', outcome)
+            self.assertGreaterEqual(rr[0].due, 490.0 + h.csr.params.retry_period)
+
+    def test_a_dropped_repair_comes_back_after_the_retry_period(self):
+        h = Harness()
+        h.initial()
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        self.assertEqual(cmd.object, 'cylinder-1')
+        self.assertIsNone(h.report(110.0, cmd, m.REJECTED))
+        self.assertTrue(any(t.kind == ag.IMMEDIATE_REPAIR or t.kind == ag.DEINSTALL_COMPONENT
+                            for t in h.csr.agenda if t.compartment == 'compartment-1-1'))
+        self.assertIsNone(h.tick(110.0 + h.csr.params.retry_period - 1.0))
+        cmd = h.tick(110.0 + h.csr.params.retry_period + 1.0)
+        self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-1'))
+
+    def test_a_fail_of_a_component_in_the_hand_or_being_deinstalled_is_no_failure(self):
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.tick(480.0)          # the routine deinstall of cylinder-1
+        self.assertEqual(h.comp('cylinder-1').status, 'held')
+        h.update(484.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        self.assertFalse(any(t.kind == ag.IMMEDIATE_REPAIR for t in h.csr.agenda))
+        self.assertEqual(h.cpt('compartment-1-1').reserved, 'cylinder-3')
+        cmd = h.report(490.0, cmd)
+        self.assertEqual((cmd.verb, cmd.object, cmd.compartment), (m.PUT_IN, 'cylinder-3', 'compartment-1-1'))
+        self.assertNotEqual(h.comp('cylinder-1').status, 'failed')
+
+
+def full_scene(*extra):
+    """TLRPS's full update of the scene Harness.initial() made, with extra changes."""
+    return ([m.Change(m.ADD, 'workcell', 'workcell', WORKCELL.x, WORKCELL.y, 0.0),
+             add_in('cylinder-1', 'compartment-1-1'), add_in('cylinder-2', 'compartment-2-3')]
+            + [add_in(c, cid) for c, cid in FILLERS] + list(extra))
+
+
+class TestControlAndHold(unittest.TestCase):
+
+    def test_while_a_user_controls_tlrps_csr_issues_nothing_and_carries_on_after_a_full_update(self):
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        h.csr.set_control('user')
+        self.assertIsNone(h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')]))
+        self.assertTrue(any(t.kind == ag.DEINSTALL_COMPONENT and t.component == 'cylinder-1' for t in h.csr.agenda),
+                        'the repair is on the agenda, not issued')
+        self.assertIsNone(h.tick(200.0))
+        h.csr.set_control('csr')
+        self.assertIsNone(h.tick(201.0), 'nothing before the full update')
+        cmd = h.update(202.0, full_scene(add('cylinder-3', 0.05, 0.21)), full=True)
+        self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-1'))
+
+    def test_a_command_refused_for_a_passing_cause_goes_again(self):
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        self.assertIsNone(h.report(101.0, cmd, m.REJECTED, rejection=m.REJECTED_BUSY))
+        again = h.tick(101.0 + h.csr.params.busy_retry + 0.1)
+        self.assertEqual((again.verb, again.object), (cmd.verb, cmd.object))
+        self.assertFalse(h.comp('cylinder-1').refused)
+        # refused because a user took control: nothing until control is back
+        self.assertIsNone(h.report(110.0, again, m.REJECTED, rejection=m.REJECTED_NOT_IN_CONTROL))
+        self.assertFalse(h.csr.in_control)
+        self.assertIsNone(h.tick(200.0))
+        h.csr.set_control('csr')
+        third = h.update(201.0, full_scene(add('cylinder-3', 0.05, 0.21)), full=True)
+        self.assertEqual((third.verb, third.object), (cmd.verb, cmd.object))
+
+    def test_with_the_object_held_after_a_collision_csr_puts_it_down_and_carries_on(self):
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        self.assertEqual(cmd.object, 'cylinder-1')
+        # TLRPS (~recovery:=hold) keeps cylinder-1 in the hand after a COLLISION
+        down = h.report(110.0, cmd, m.COLLISION, object_in_path='box-9', held='cylinder-1')
+        self.assertEqual((down.verb, down.object), (m.PUT_DOWN, 'cylinder-1'))
+        self.assertTrue(WORKCELL.areas['scrap'].contains(down.x, down.y), 'a failed component goes to scrap')
+        nxt = h.report(120.0, down)
+        self.assertEqual((nxt.verb, nxt.object, nxt.compartment), (m.PUT_IN, 'cylinder-3', 'compartment-1-1'))
+        h.report(130.0, nxt)
+        self.assertEqual(h.cpt('compartment-1-1').component, 'cylinder-3')
+        self.assertEqual(h.comp('cylinder-1').location, 'table')
+        self.assertEqual(h.errors, [])
+
+
 class TestExceptions(unittest.TestCase):
 
     def repair(self):

@@ -140,11 +140,13 @@ std::vector<Occluder> Executor::occluders(const ArmState& s) const
   return occ;
 }
 
-TaskReport Executor::reject(const TaskCommand& cmd, const std::string& detail) const
+TaskReport Executor::reject(const TaskCommand& cmd, const std::string& detail, TaskReport::Rejection why) const
 {
   TaskReport r;
   r.command_id = cmd.id;
   r.outcome = TaskReport::REJECTED;
+  r.rejection = why;
+  r.held = held_;
   r.object = cmd.object;
   r.x = cmd.x;
   r.y = cmd.y;
@@ -155,6 +157,7 @@ TaskReport Executor::reject(const TaskCommand& cmd, const std::string& detail) c
 TaskReport Executor::result(TaskReport::Outcome outcome, const std::string& detail) const
 {
   TaskReport r;
+  r.held = held_;
   r.command_id = cmd_.id;
   r.outcome = outcome;
   r.object = cmd_.object;
@@ -166,18 +169,20 @@ TaskReport Executor::result(TaskReport::Outcome outcome, const std::string& deta
 
 bool Executor::validate(const TaskCommand& cmd, TaskReport* report) const
 {
-  auto no = [&](const std::string& d) {
-    *report = reject(cmd, d);
+  auto no = [&](const std::string& d, TaskReport::Rejection why = TaskReport::WRONG) {
+    *report = reject(cmd, d, why);
     return false;
   };
   if (busy() && homing_)
-    return no("busy: the arm is on its way to the home pose; send the command once it is there");
+    return no("busy: the arm is on its way to the home pose; send the command once it is there", TaskReport::BUSY);
   if (busy())
     return no("busy with command " + std::to_string(cmd_.id) + " (" + verbName(cmd_.verb) + " " + cmd_.object +
-              "): send the next command after its report");
+                  "): send the next command after its report",
+              TaskReport::BUSY);
   if (cmd.source != mode_)
     return no("TLRPS is under " + mode_ + " control and refuses commands from '" + cmd.source +
-              "' (switch with /tlrps/set_control)");
+                  "' (switch with /tlrps/set_control)",
+              TaskReport::NOT_IN_CONTROL);
   if (cmd.verb != TaskCommand::PUT_IN && cmd.verb != TaskCommand::PUT_AT && cmd.verb != TaskCommand::PUT_DOWN)
     return no("unknown verb " + std::to_string(cmd.verb) + ": use PUT_IN (0), PUT_AT (1) or PUT_DOWN (2)");
   if (cmd.verb == TaskCommand::PUT_DOWN)
@@ -256,7 +261,8 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
     return true;
   if (!fb.valid)
   {
-    *report = reject(cmd, "no joint state or arm status has arrived yet: is the arm (arm_sim) running?");
+    *report = reject(cmd, "no joint state or arm status has arrived yet: is the arm (arm_sim) running?",
+                     TaskReport::NOT_READY);
     return true;
   }
   cmd_ = cmd;
@@ -843,6 +849,7 @@ bool Executor::finish(const ArmFeedback& fb, TaskReport* report)
   }
   if (!held_.empty())
     report->detail += "; the hand still holds " + held_ + " (put-down puts it on the table)";
+  report->held = held_;
   phase_ = Phase::IDLE;
   outcome_.reset();
   pieces_.clear();

@@ -141,7 +141,12 @@ bool Tlrps::command(const TaskCommand& cmd, bool arm_connected, double now, Task
 
 bool Tlrps::setControl(const std::string& mode, std::string* detail)
 {
-  return exec_.setMode(mode, detail);
+  const std::string before = exec_.mode();
+  if (!exec_.setMode(mode, detail))
+    return false;
+  if (before != mode)
+    resync_ = true;  // the source taking control over learns the world as it is now: a full update
+  return true;
 }
 
 void Tlrps::requestFull()

@@ -7,6 +7,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64.h>
+#include <std_msgs/String.h>
 #include <trajectory_msgs/JointTrajectory.h>
 #include <visualization_msgs/MarkerArray.h>
 #include <workcell_msgs/ArmStatus.h>
@@ -122,6 +123,8 @@ workcell_msgs::TaskReport toMsg(const TaskReport& r)
   m.x = r.x;
   m.y = r.y;
   m.detail = r.detail;
+  m.rejection = static_cast<std::uint8_t>(r.rejection);
+  m.held = r.held;
   return m;
 }
 
@@ -173,6 +176,9 @@ public:
     traj_pub_ = nh.advertise<trajectory_msgs::JointTrajectory>("/arm/trajectory", 10);
     gripper_pub_ = nh.advertise<std_msgs::Float64>("/arm/gripper", 10);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("/tlrps/markers", 2);
+    // who commands TLRPS, latched: CSR issues nothing while a user is in control
+    control_pub_ = nh.advertise<std_msgs::String>("/tlrps/control", 1, true);
+    publishControl();
     command_sub_ = nh.subscribe("/tlrps/command", 10, &TlrpsNode::onCommand, this);
     health_sub_ = nh.subscribe("/workcell/health", 10, &TlrpsNode::onHealth, this);
     joints_sub_ = nh.subscribe("/joint_states", 10, &TlrpsNode::onJoints, this);
@@ -270,10 +276,20 @@ private:
     std::lock_guard<std::mutex> lock(mutex_);
     res.ok = tlrps_.setControl(req.mode, &res.detail);
     if (res.ok)
+    {
       ROS_INFO("tlrps: %s", res.detail.c_str());
+      publishControl();
+    }
     else
       ROS_ERROR("tlrps: set_control refused: %s", res.detail.c_str());
     return true;
+  }
+
+  void publishControl()
+  {
+    std_msgs::String m;
+    m.data = tlrps_.control();
+    control_pub_.publish(m);
   }
 
   void report(const TaskReport& r)
@@ -339,7 +355,7 @@ private:
   std::mutex mutex_;  // the LCM thread and the ROS callbacks
   Tlrps tlrps_;
   unsigned long malformed_ = 0;
-  ros::Publisher update_pub_, report_pub_, traj_pub_, gripper_pub_, marker_pub_;
+  ros::Publisher update_pub_, report_pub_, traj_pub_, gripper_pub_, marker_pub_, control_pub_;
   ros::Subscriber command_sub_, health_sub_, joints_sub_, status_sub_, vision_sub_;
   ros::ServiceServer control_srv_;
   ros::Timer timer_, marker_timer_;

@@ -3,7 +3,8 @@
        the external agents, component failures and the ground-truth metrics, on the plant's /clock.
        vision: camera (camera_sim + classifier_node, the default) or truth (truth_vision: the ground
                truth as the workspace description, perception without errors)
-       policy: csr | reactive | fifo (CSR's agenda policy, see csr_reasoner/README.md)
+       policy: csr | reactive | fifo (CSR's agenda policy, see csr_reasoner/README.md), or none: no CSR
+               (nothing is repaired; or a test starts its own csr_node)
        scenario: every node reads it (or its component types and workcell): the plant, vision, TLRPS,
                CSR, the agents and the metrics -->
   <arg name="scenario" default="$(find workcell_description)/config/scenarios/default.yaml"/>
@@ -36,7 +37,7 @@
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="lcm_url" value="$(arg lcm_url)"/>
   </include>
-  <include file="$(find csr_reasoner)/launch/csr.launch">
+  <include unless="$(eval policy == 'none')" file="$(find csr_reasoner)/launch/csr.launch">
     <arg name="policy" value="$(arg policy)"/>
     <arg name="scenario" value="$(arg scenario)"/>
   </include>

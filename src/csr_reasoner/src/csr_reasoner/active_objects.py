@@ -21,6 +21,8 @@ class ActiveObjects(object):
         self.revision += 1
         self.now = max(self.now, update.stamp)
         self._heard_from_tlrps()
+        if update.full:
+            self.awaiting_full = None
         mentioned = set()
         for change in update.changes:
             if self._dispatch(change, update.full):
@@ -146,6 +148,9 @@ class ActiveObjects(object):
                     self._find_resource(task)
                 elif task is not self.active and not task.abstract:
                     self._drop(task, '%s is gone' % comp.id)
+        for task in self._primitives(comp.id):   # a move out of the way, say, held by nobody
+            if task is not self.active and self.agenda.get(task.id) is not None:
+                self._drop(task, '%s is gone' % comp.id)
         if was != TABLE:
             comp.location = TABLE
             self._leaves(self.compartments[was], comp)
@@ -161,6 +166,13 @@ class ActiveObjects(object):
         if comp is None or cpt is None or cpt.component != comp.id:
             self.error('update: Fail of %s, which is not a component installed in a compartment; ignored' % obj)
             return False
+        deinstall = [t for t in self._primitives(comp.id) if t.kind == ag.DEINSTALL_COMPONENT]
+        if comp.status == HELD or deinstall:
+            # the arm has it, or is about to take it out: its compartment stops operating because of
+            # that (TLRPS's flag), not because the component failed
+            self.info('Fail of %s in %s while it is %s: no repair' % (
+                comp.id, cpt.id, 'in the hand' if comp.status == HELD else 'being deinstalled'))
+            return True
         if comp.status != FAILED:
             comp.status = FAILED
             comp.failed = True
@@ -168,8 +180,9 @@ class ActiveObjects(object):
             self._repair(cpt, comp)
         return True
 
-    def _repair(self, cpt, comp):
-        """The compartment of a failed component generates an immediate-repair (taking over a routine spare)."""
+    def _repair(self, cpt, comp, not_before=None):
+        """The compartment of a failed component generates an immediate-repair (taking over a routine
+        spare, or the spare the compartment already has reserved). not_before: a retry waits."""
         spare = ''
         old = self.agenda.get(cpt.task)
         if old is not None:
@@ -178,9 +191,10 @@ class ActiveObjects(object):
                 self._release(old, advertise=False, keep=True)
             self._finish(old)
         repair = self._new_task(ag.IMMEDIATE_REPAIR, ag.ASAP, cpt, comp.id)
+        repair.blocked_until = not_before
         if spare:
             self._allocate(repair, self.components[spare])
-        else:
+        elif not cpt.reserved:
             self._find_resource(repair)
         repair.status = ag.EXECUTABLE     # its test: the failed component is there to be removed
         self._to_act.add(repair.id)
@@ -272,6 +286,7 @@ class ActiveObjects(object):
             install = self._new_primitive(ag.INSTALL_COMPONENT, cpt.reserved_priority or ag.ASAP, None,
                                           spare.id, cpt.id, timestamp=cpt.reserved_timestamp)
             spare.task = install.id
+            spare.reserved_for = ''
             cpt.reserved = ''
             self._reindex(spare)
             self.info('%s is empty: install its reserved %s' % (cpt.id, spare.id))

@@ -54,6 +54,7 @@ class Task(object):
         self.blocked_until = None   # primitive: not issued before this time (retries)
         self.waiting_for_update = False  # FAILED_GRASP: wait until an update mentions the object
         self.retries = 0
+        self.after = None           # move-component: the task the moved component goes back to
         self._key = None
 
     @property

@@ -7,12 +7,15 @@ AgendaManager is one part of the Reasoner (reasoner.py), which holds the state i
 policy (policies.py) decides whether tasks keep their priorities and whether a task may usurp.
 """
 from csr_reasoner import agenda as ag
+from csr_reasoner.objects import FAILED, NEW, OPERATING, TABLE
 
 
 class AgendaManager(object):
     """The agenda manager's operations on the Reasoner's agenda and resources."""
 
     def _reserve(self, cpt, spare_id, priority, timestamp):
+        if cpt.reserved and cpt.reserved != spare_id:
+            self._unreserve(cpt)     # one reservation a compartment: the old spare is offered again
         cpt.reserved = spare_id
         cpt.reserved_priority = priority
         cpt.reserved_timestamp = timestamp
@@ -76,11 +79,13 @@ class AgendaManager(object):
         if cpt is not None and cpt.task == task.id:
             cpt.task = 0
 
-    def _drop(self, task, why):
+    def _drop(self, task, why, retry=True):
+        """The task ends unfinished: it releases what it holds, and the compartment it served is
+        served anew (retry: not before retry_period, so that a refusal does not loop)."""
         self.info('drop %r: %s' % (task, why))
         comp = self.components.get(task.component)
         if comp is not None and comp.task == task.id:
-            comp.task = 0
+            comp.task = self._handed_back(task, comp)
             self._reindex(comp)
         self._finish(task)
         if task.kind == ag.INSTALL_COMPONENT:
@@ -96,6 +101,37 @@ class AgendaManager(object):
         sup = self.agenda.get(task.supertask) if task.supertask else None
         if sup is not None and task.kind == ag.MOVE_COMPONENT:
             self._unblock(sup)
+        if task.kind == ag.DEINSTALL_COMPONENT:
+            self._serve_again(task.compartment, task.component, retry)
+        elif task.needs_resource and task.new_component:
+            self._release(task)
+
+    def _handed_back(self, task, comp):
+        """The task that holds the component once `task` lets it go: the one it was moved out of
+        the way for (COLLISION), if that is still on the agenda, else none."""
+        after = self.agenda.get(task.after) if task.after else None
+        return after.id if after is not None and after.component == comp.id else 0
+
+    def _serve_again(self, cpt_id, comp_id, retry):
+        """A compartment whose deinstall was dropped: its reservation is offered again, and a component
+        still installed there gets its immediate-repair (failed) or routine-replace (working) back."""
+        cpt = self.compartments.get(cpt_id)
+        comp = self.components.get(comp_id)
+        if cpt is None or comp is None or not comp.present or cpt.component != comp.id:
+            return   # the component left: the compartment is empty and installs its reserved spare
+        if cpt.reserved:
+            self._unreserve(cpt)
+        if self.agenda.get(cpt.task) is not None:
+            return
+        not_before = self.now + self.params.retry_period if retry else self.now
+        if comp.status == FAILED:
+            self.info('%s: immediate-repair of %s again, not before %.0f s' % (cpt.id, comp.id, not_before))
+            self._repair(cpt, comp, not_before=not_before)
+        elif self.policy.routine_replace:
+            self.info('%s: routine-replace of %s again, due at %.0f s' % (cpt.id, comp.id, not_before))
+            rr = self._new_task(ag.ROUTINE_REPLACE, ag.NORMAL, cpt, comp.id, due=not_before)
+            self._find_resource(rr)
+            self._index(rr)
 
     def _index(self, task):
         """Put a pending resource-needing task in the waiting or the holders index."""
@@ -166,13 +202,46 @@ class AgendaManager(object):
                 if victim is None or self.agenda.before(victim, holder):
                     victim = holder
         if victim is None:
-            return False
+            return self._usurp_reservation(task, cpt)
         spare = self.components[victim.new_component]
         self.info('%r usurps %s from %r' % (task, spare.id, victim))
         self._release(victim, advertise=False)
         self._index(victim)
         self._allocate(task, spare)
         return True
+
+    def _usurp_reservation(self, task, cpt):
+        """A compartment whose routine-replace has acted but whose deinstall is not issued yet still
+        works with its old component: a more important task takes its reserved spare, the deinstall is
+        dropped and the routine-replace waits for another spare. (Two routine replacements due together,
+        the first one's spare gone: the first compartment, empty, takes the second one's.)"""
+        rank = ag.PRIORITY_RANK[task.priority]
+        for other in self.compartments.values():
+            spare = self.components.get(other.reserved)
+            if (other is cpt or spare is None or not cpt.accepts_type(spare.type) or not self._usable(spare)
+                    or ag.PRIORITY_RANK.get(other.reserved_priority, 2) <= rank):
+                continue
+            comp = self.components.get(other.component)
+            if comp is None or comp.status != OPERATING:
+                continue
+            deinstalls = [t for t in self._primitives(comp.id)
+                          if t.kind == ag.DEINSTALL_COMPONENT and t.status != ag.ACTIVE]
+            if not deinstalls:
+                continue
+            self.info('%r usurps %s, reserved for %s, whose deinstall is not issued yet' % (task, spare.id, other.id))
+            other.reserved = ''
+            spare.reserved_for = ''
+            self._reindex(spare)
+            self._allocate(task, spare)   # first: the routine-replace made again must not find it free
+            for d in deinstalls:
+                self._drop(d, '%s keeps %s: its spare went to %s' % (other.id, comp.id, cpt.id), retry=False)
+            return True
+        return False
+
+    def _usable(self, spare):
+        """A reserved spare that can still be installed: present, new and on the table."""
+        return (spare.present and spare.status == NEW and spare.location == TABLE and not spare.refused
+                and not spare.failed and not spare.worn)
 
     def _advertise(self, comp):
         """advertise-available-resource: offer to the most important pending task whose compartment accepts it."""
@@ -212,7 +281,9 @@ class AgendaManager(object):
             if task.new_component:
                 self._reserve(cpt, task.new_component, task.priority, task.timestamp)
                 task.new_component = ''
-            self._new_primitive(ag.DEINSTALL_COMPONENT, task.priority, task, task.component, cpt.id)
+            deinstall = self._new_primitive(ag.DEINSTALL_COMPONENT, task.priority, task, task.component, cpt.id)
+            if task.blocked_until is not None and task.blocked_until > self.now:
+                deinstall.blocked_until = task.blocked_until   # a retry after a dropped deinstall
             self.info('immediate-repair of %s: deinstall it to the scrap area%s' % (
                 cpt.id, ', %s reserved' % cpt.reserved if cpt.reserved else ', no spare yet'))
         elif task.kind == ag.AWAIT_COMPONENT:

@@ -31,10 +31,20 @@ class TlrpsExceptions(object):
         self.active = None
         self.issued_at = None
         self.silent = False
+        self.in_hand = report.held if report.held in self.components else ''
+        if report.held and not self.in_hand:
+            self.error('report %d: the hand holds %s, which CSR does not know' % (report.command_id, report.held))
         comp = self.components.get(task.component)
         if comp is not None and comp.status == HELD:
             comp.status = comp.before_held
         name = m.OUTCOME_NAMES[report.outcome]
+        gone = comp is None or not comp.present
+        orphan = (task.kind == ag.MOVE_COMPONENT and task.supertask and self.agenda.get(task.supertask) is None
+                  and not task.after)
+        if report.outcome != m.DONE and (gone or orphan):
+            # nothing to retry: the component left the domain, or the task this move cleared the way for
+            self._drop(task, '%s, and %s' % (name, 'its component is gone' if gone else 'its supertask is gone'))
+            return
         if report.outcome == m.DONE:
             self.info('%r done' % task)
             self._done(task, comp)
@@ -69,6 +79,15 @@ class TlrpsExceptions(object):
                 self.info('%s: (%.3f, %.3f) is not used again; %r will choose another spot' % (
                     name, report.x, report.y, task))
                 self.agenda.set_status(task, ag.EXECUTABLE)
+        elif report.rejection in m.TRANSIENT_REJECTIONS:
+            # a passing cause, not a wrong command: the task stays and goes again once it is gone
+            if report.rejection == m.REJECTED_NOT_IN_CONTROL:
+                self.set_control('user')
+                task.blocked_until = None
+            else:
+                task.blocked_until = self.now + self.params.busy_retry
+            self.info('REJECTED %r for a passing cause (%s): it goes again' % (task, report.detail or 'no detail'))
+            self.agenda.set_status(task, ag.EXECUTABLE)
         else:
             if comp is not None:
                 comp.refused = True
@@ -79,7 +98,7 @@ class TlrpsExceptions(object):
     def _done(self, task, comp):
         self._finish(task)
         if comp is not None:
-            comp.task = 0
+            comp.task = self._handed_back(task, comp)
             comp.grasp_failures = 0
         if task.kind == ag.INSTALL_COMPONENT:
             cpt = self.compartments[task.compartment]
@@ -89,6 +108,9 @@ class TlrpsExceptions(object):
                 self._leaves(self.compartments[comp.location], comp)
             self._arrives_in(cpt, comp)
         elif task.kind in (ag.DEINSTALL_COMPONENT, ag.MOVE_COMPONENT):
+            after = self.agenda.get(task.after) if task.after else None
+            if after is not None and after.kind == ag.DEINSTALL_COMPONENT and after.component == comp.id:
+                comp.worn = not comp.failed   # the put-down of a component being deinstalled ends its deinstall
             comp.x, comp.y = task.x, task.y
             self.occupancy.place(comp)
             was = comp.location
@@ -108,19 +130,32 @@ class TlrpsExceptions(object):
                 self._unblock(sup)
 
     def _collision(self, task, report):
+        held = self.components.get(self.in_hand) if self.in_hand else None
+        if held is not None and held.present:
+            # the paper's TLRPS (~recovery:=hold) keeps the object in the hand: put it down first (now),
+            # then the task goes on from where the object then is
+            self.info('COLLISION with %s in the hand: put it down (now), then %r goes on' % (held.id, task))
+            move = self._new_primitive(ag.MOVE_COMPONENT, ag.NOW, task, held.id)
+            move.after = task.id if task.component == held.id else None
+            held.task = move.id
+            self._reindex(held)
+            self.agenda.set_status(task, ag.EXECUTABLE)
+            task.blocked_until = float('inf')   # until the put-down is done
+            return
         blocker = self.components.get(report.object_in_path)
         if (blocker is not None and blocker.present and blocker.status != HELD and blocker.location == TABLE
                 and blocker.id != task.component):
             self.info('COLLISION: %s blocks %r: move it to a free staging spot (now), then retry' % (
                 blocker.id, task))
             move = self._new_primitive(ag.MOVE_COMPONENT, ag.NOW, task, blocker.id)
-            if blocker.task:
-                holder = self.agenda.get(blocker.task)
-                if holder is not None and holder.needs_resource:
-                    self._release(holder, advertise=False)
-                    self._find_resource(holder)
-            blocker.task = move.id
+            holder = self.agenda.get(blocker.task) if blocker.task else None
+            blocker.task = move.id   # first: the holder must not find the same spare again
             self._reindex(blocker)
+            if holder is not None and holder.needs_resource and holder.new_component == blocker.id:
+                holder.new_component = ''
+                self._find_resource(holder)
+            elif holder is not None:
+                move.after = holder.id   # an install or move of its own: it goes on once this is done
             self.agenda.set_status(task, ag.EXECUTABLE)
             task.blocked_until = float('inf')   # until the move is done
             return

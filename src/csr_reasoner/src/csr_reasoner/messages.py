@@ -12,6 +12,9 @@ DONE, FAILED_GRASP, COLLISION, UNREACHABLE_OBJECT, UNREACHABLE_LOCATION, REJECTE
 OUTCOME_NAMES = {DONE: 'DONE', FAILED_GRASP: 'FAILED_GRASP', COLLISION: 'COLLISION',
                  UNREACHABLE_OBJECT: 'UNREACHABLE_OBJECT', UNREACHABLE_LOCATION: 'UNREACHABLE_LOCATION',
                  REJECTED: 'REJECTED'}
+# REJECTED only, why (TaskReport.REJECTED_*): the last three are passing causes, to retry
+REJECTED_WRONG, REJECTED_BUSY, REJECTED_NOT_IN_CONTROL, REJECTED_NOT_READY = range(4)
+TRANSIENT_REJECTIONS = (REJECTED_BUSY, REJECTED_NOT_IN_CONTROL, REJECTED_NOT_READY)
 
 
 class Change(object):
@@ -46,8 +49,11 @@ class Update(object):
 class Report(object):
     """TLRPS's answer to one command."""
 
-    def __init__(self, command_id, outcome, obj='', object_in_path='', x=0.0, y=0.0, detail='', stamp=None):
+    def __init__(self, command_id, outcome, obj='', object_in_path='', x=0.0, y=0.0, detail='', stamp=None,
+                 rejection=REJECTED_WRONG, held=''):
         self.stamp = stamp
+        self.rejection = rejection   # REJECTED only: why
+        self.held = held             # what TLRPS's hand holds now ("" for nothing)
         self.command_id = command_id
         self.outcome = outcome
         self.object = obj

@@ -36,20 +36,22 @@ from csr_reasoner.active_objects import ActiveObjects
 from csr_reasoner.agenda_manager import AgendaManager
 from csr_reasoner.exceptions import TlrpsExceptions
 from csr_reasoner.index import KeyIndex
-from csr_reasoner.objects import HELD, Occupancy, Spots
+from csr_reasoner.objects import HELD, OPERATING, Occupancy, Spots
 
 
 class Params(object):
     """The reasoner's parameters (the node fills them from ~ parameters)."""
 
     def __init__(self, policy='csr', command_timeout=60.0, grasp_retry_timeout=20.0, max_grasp_failures=3,
-                 retry_period=30.0, max_retries=3):
+                 retry_period=30.0, max_retries=3, busy_retry=2.0, resync_timeout=10.0):
         self.policy = policies.policy(policy)   # ValueError for an unknown name
         self.command_timeout = command_timeout          # s without a report before CSR warns
         self.grasp_retry_timeout = grasp_retry_timeout  # s after FAILED_GRASP before a retry without news
         self.max_grasp_failures = max_grasp_failures    # then the object is unreachable until it moves
         self.retry_period = retry_period                # s before retrying after a COLLISION it cannot clear
         self.max_retries = max_retries
+        self.busy_retry = busy_retry                    # s before a command refused as busy or not ready is sent again
+        self.resync_timeout = resync_timeout            # s to wait for the full update once control is back
 
 
 def _log_nothing(msg):
@@ -84,6 +86,9 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         self.reissue = False
         self._seq = 0
         self._grasp_waits = set()     # tasks waiting for an update that mentions their object
+        self.in_control = True        # TLRPS takes CSR's commands (/tlrps/control)
+        self.awaiting_full = None     # since when control came back, until TLRPS's full update
+        self.in_hand = ''             # what TLRPS's hand holds after the last report
         self._prims = {}              # compartment or component id -> ids of primitive tasks on it
         clearance = max(t.footprint for t in types.values()) + 0.01
         self.clearance = clearance
@@ -118,16 +123,62 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
             ready.sort(key=lambda t: t._key)
             self._to_act.update(t.id for t in ready[1:])
             self._act(ready[0])
+        if not self.in_control:
+            return None               # a user commands TLRPS: keep the agenda, issue nothing
         if self.active is not None:
             return self._check_timeout()
+        if self.awaiting_full is not None:
+            if self.now - self.awaiting_full < self.params.resync_timeout:
+                return None           # control came back: first the world as TLRPS sees it now
+            self.warn('no full update %.0f s after control came back; carrying on' % self.params.resync_timeout)
+            self.awaiting_full = None
+        while True:
+            task = self._next_executable()
+            if task is None:
+                return None
+            self.revision += 1
+            if not self._spare_left(task):
+                continue
+            return self._issue(task)
+
+    def _next_executable(self):
+        """The most important primitive task that may be issued now, or None."""
         for task in self.agenda.head():
             if task.status != ag.EXECUTABLE:
                 break
             if task.abstract or (task.blocked_until is not None and task.blocked_until > self.now):
                 continue
-            self.revision += 1
-            return self._issue(task)
+            return task
         return None
+
+    def _spare_left(self, task):
+        """A working component is never deinstalled when no spare is left for it: a routine deinstall
+        whose reserved spare is gone is dropped, and the routine-replace waits for another spare."""
+        comp = self.components.get(task.component)
+        if task.kind != ag.DEINSTALL_COMPONENT or comp is None or comp.status != OPERATING:
+            return True
+        cpt = self.compartments.get(task.compartment)
+        spare = self.components.get(cpt.reserved) if cpt is not None else None
+        if spare is not None and self._usable(spare):
+            return True
+        self._drop(task, 'no spare is left for %s: %s keeps working' % (task.compartment, comp.id), retry=False)
+        return False
+
+    def set_control(self, mode):
+        """Who commands TLRPS (/tlrps/control, "csr" or "user"). While it is not CSR, CSR keeps its
+        agenda and issues nothing; once control is back it waits for TLRPS's full update (TLRPS sends
+        one when control changes hands), then carries on."""
+        ours = mode == 'csr'
+        if ours == self.in_control:
+            return
+        self.revision += 1
+        self.in_control = ours
+        if ours:
+            self.awaiting_full = self.now
+            self.info('TLRPS takes CSR\'s commands again: resynchronise from its full update, then carry on')
+        else:
+            self.awaiting_full = None
+            self.info('TLRPS is under %s control: CSR keeps its agenda and issues nothing' % mode)
 
     def _check_timeout(self):
         task = self.active
@@ -173,6 +224,8 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         self.issued_at = self.now
         if task.kind == ag.INSTALL_COMPONENT:
             cmd = m.Command(cid, m.PUT_IN, task.component, compartment=task.compartment)
+        elif task.kind == ag.MOVE_COMPONENT and task.component == self.in_hand:
+            cmd = m.Command(cid, m.PUT_DOWN, task.component, x=task.x, y=task.y)   # paper 2.2.1: put-down
         else:
             cmd = m.Command(cid, m.PUT_AT, task.component, x=task.x, y=task.y)
         self.info('issue %d: %r for %r' % (cid, cmd, task))

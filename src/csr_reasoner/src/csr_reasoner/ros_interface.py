@@ -8,6 +8,7 @@ import threading
 import warnings
 
 import rospy
+from std_msgs.msg import String
 from workcell_msgs.msg import (Agenda, AgendaTask, CompartmentState, ComponentState, TaskCommand, TaskReport,
                                WorkcellState, WorldUpdate)
 
@@ -117,6 +118,8 @@ class CsrNode(object):
         # tcp_nodelay: an update or report is small and should not wait for Nagle's algorithm
         rospy.Subscriber('/tlrps/update', WorldUpdate, self.on_update, queue_size=100, tcp_nodelay=True)
         rospy.Subscriber('/tlrps/report', TaskReport, self.on_report, queue_size=100, tcp_nodelay=True)
+        # who commands TLRPS (latched): while a user does, CSR keeps its agenda and issues nothing
+        rospy.Subscriber('/tlrps/control', String, self.on_control, queue_size=10)
         self.timer = rospy.Timer(rospy.Duration(params.cycle_period), self.on_timer)
         self.writer = threading.Thread(target=self.write_output, name='csr_output', daemon=True)
         self.writer.start()
@@ -132,9 +135,14 @@ class CsrNode(object):
 
     def on_report(self, msg):
         report = m.Report(msg.command_id, msg.outcome, msg.object, msg.object_in_path, msg.x, msg.y, msg.detail,
-                          stamp=rospy.Time.now().to_sec())
+                          stamp=rospy.Time.now().to_sec(), rejection=msg.rejection, held=msg.held)
         with self.lock:
             self.reasoner.process_report(report)
+            self.cycle()
+
+    def on_control(self, msg):
+        with self.lock:
+            self.reasoner.set_control(msg.data)
             self.cycle()
 
     def on_timer(self, _event):

@@ -186,7 +186,8 @@ private:
     std::string detail;
   };
 
-  TaskReport reject(const TaskCommand& cmd, const std::string& detail) const;
+  TaskReport reject(const TaskCommand& cmd, const std::string& detail,
+                    TaskReport::Rejection why = TaskReport::WRONG) const;
   TaskReport result(TaskReport::Outcome outcome, const std::string& detail) const;
   bool validate(const TaskCommand& cmd, TaskReport* report) const;
   void queuePick();

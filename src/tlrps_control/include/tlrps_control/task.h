@@ -38,6 +38,14 @@ struct TaskReport
     UNREACHABLE_LOCATION = 4,
     REJECTED = 5,
   };
+  /** @brief REJECTED only: why (workcell_msgs/TaskReport's REJECTED_*): a passing cause or a wrong command. */
+  enum Rejection
+  {
+    WRONG = 0,
+    BUSY = 1,
+    NOT_IN_CONTROL = 2,
+    NOT_READY = 3,
+  };
   std::uint32_t command_id = 0;
   Outcome outcome = DONE;
   std::string object;
@@ -45,6 +53,8 @@ struct TaskReport
   double x = 0.0;
   double y = 0.0;
   std::string detail;
+  Rejection rejection = WRONG;
+  std::string held;  // what the hand holds once the command has ended ("" for nothing)
 };
 
 /** @brief "put-in", "put-at", "put-down" (or "verb <n>" for an unknown one). */

@@ -74,8 +74,13 @@ public:
   /** @brief A task-level command. arm_connected: the arm subscribes to what TLRPS sends. True when it
    *  ended at once (report filled), false when under way. */
   bool command(const TaskCommand& cmd, bool arm_connected, double now, TaskReport* report);
-  /** @brief Who may command: "csr" or "user" (Executor::setMode). */
+  /** @brief Who may command: "csr" or "user" (Executor::setMode). A change makes the next update full,
+   *  so that the source taking control over resynchronises. */
   bool setControl(const std::string& mode, std::string* detail);
+  const std::string& control() const
+  {
+    return exec_.mode();
+  }
   /** @brief The next update is full (a new subscriber resynchronises). */
   void requestFull();
 
