@@ -63,7 +63,7 @@ class TestCsrBagReplay(unittest.TestCase):
         sub = rospy.Subscriber('/tlrps/command', TaskCommand, commands.put)
         upd = rospy.Publisher('/tlrps/update', WorldUpdate, queue_size=10)
         rep = rospy.Publisher('/tlrps/report', TaskReport, queue_size=10)
-        csr = start(['rosrun', 'csr_reasoner', 'csr_node', '__name:=csr_recorded'])
+        csr = start(['rosrun', 'csr_reasoner', 'csr_node', '__name:=csr_recorded', '_tlrps_node:=/csr_bag_replay'])
         recorder = start(['rosbag', 'record', '-O', bag_path, '__name:=csr_recorder'] + TOPICS)
         wait_connected([sub, upd, rep])
         time.sleep(1.5)    # let the recorder subscribe to everything
@@ -125,7 +125,7 @@ class TestCsrBagReplay(unittest.TestCase):
         # a fresh node on its own topics; the bag's /clock drives it
         replayed = queue.Queue()
         sub = rospy.Subscriber('/replay/command', TaskCommand, replayed.put)
-        csr = start(['rosrun', 'csr_reasoner', 'csr_node', '__name:=csr_replay', '/tlrps/update:=/replay/update',
+        csr = start(['rosrun', 'csr_reasoner', 'csr_node', '__name:=csr_replay', '_tlrps_node:=/csr_bag_replay', '/tlrps/update:=/replay/update',
                      '/tlrps/report:=/replay/report', '/tlrps/command:=/replay/command'])
         try:
             wait_connected([sub])

@@ -24,4 +24,5 @@
   <test_depend>roscpp</test_depend>
   <test_depend>liblcm-dev</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>std_msgs</test_depend>
 </package>

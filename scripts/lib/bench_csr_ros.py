@@ -37,7 +37,7 @@ def main(out):
         deadline = time.time() + 20
         while not rosgraph.is_master_online() and time.time() < deadline:
             time.sleep(0.1)
-        procs.append(subprocess.Popen(['rosrun', 'csr_reasoner', 'csr_node', '__name:=csr', '_cycle_period:=1.0'],
+        procs.append(subprocess.Popen(['rosrun', 'csr_reasoner', 'csr_node', '__name:=csr', '_cycle_period:=1.0', '_tlrps_node:=/bench_tlrps_stand_in'],
                                       env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         return run(out)
     finally:

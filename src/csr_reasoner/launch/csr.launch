@@ -1,12 +1,14 @@
 <launch>
   <!-- The Component Space Reasoner, headless. -->
   <arg name="policy" default="csr"/>
-  <arg name="scenario" default=""/>  <!-- given: its component types and workcell replace the two below -->
+  <arg name="scenario" default=""/>
+  <arg name="tlrps_node" default="/tlrps"/>  <!-- the node that must have subscribed before a command goes -->  <!-- given: its component types and workcell replace the two below -->
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
   <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
   <node pkg="csr_reasoner" type="csr_node" name="csr" output="screen">
     <param name="policy" value="$(arg policy)"/>
     <param name="scenario_file" value="$(arg scenario)"/>
+    <param name="tlrps_node" value="$(arg tlrps_node)"/>
     <param name="workcell" value="$(arg workcell)"/>
     <param name="component_types" value="$(arg component_types)"/>
     <param name="command_timeout" value="60.0"/>

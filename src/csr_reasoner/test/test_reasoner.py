@@ -366,6 +366,22 @@ class TestControlAndHold(unittest.TestCase):
         self.assertEqual(h.errors, [])
 
 
+class TestNoPingPong(unittest.TestCase):
+
+    def test_two_objects_in_each_others_way_are_not_moved_round_each_other(self):
+        h = Harness()
+        cmd = h.initial(cylinders=[('cylinder-1', 'compartment-1-1')], extra=[add('cylinder-2', 0.05, 0.21),
+                                                                              add('box-9', 0.07, 0.21)])
+        self.assertEqual((cmd.object, cmd.compartment), ('cylinder-2', 'compartment-2-3'))
+        move = h.report(10.0, cmd, m.COLLISION, object_in_path='box-9')
+        self.assertEqual((move.verb, move.object), (m.PUT_AT, 'box-9'))
+        # box-9 cannot go because cylinder-2 is in its way: no move of cylinder-2 for it
+        nxt = h.report(20.0, move, m.COLLISION, object_in_path='cylinder-2')
+        self.assertFalse(nxt is not None and nxt.object == 'cylinder-2' and nxt.verb == m.PUT_AT)
+        moves = [t for t in h.csr.agenda if t.kind == ag.MOVE_COMPONENT]
+        self.assertEqual(len(moves), 1, moves)
+
+
 class TestExceptions(unittest.TestCase):
 
     def repair(self):

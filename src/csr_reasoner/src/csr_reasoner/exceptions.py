@@ -144,7 +144,7 @@ class TlrpsExceptions(object):
             return
         blocker = self.components.get(report.object_in_path)
         if (blocker is not None and blocker.present and blocker.status != HELD and blocker.location == TABLE
-                and blocker.id != task.component):
+                and blocker.id != task.component and not self._clears_way_for(task, blocker.id)):
             self.info('COLLISION: %s blocks %r: move it to a free staging spot (now), then retry' % (
                 blocker.id, task))
             move = self._new_primitive(ag.MOVE_COMPONENT, ag.NOW, task, blocker.id)
@@ -168,6 +168,16 @@ class TlrpsExceptions(object):
             report.object_in_path or '(unknown)', task, self.params.retry_period))
         self.agenda.set_status(task, ag.EXECUTABLE)
         task.blocked_until = self.now + self.params.retry_period
+
+    def _clears_way_for(self, task, component):
+        """True if task is a move out of the way of a task on `component` (so moving `component` away
+        in turn would only move the two round each other): then it retries later instead."""
+        sup = self.agenda.get(task.supertask) if task.kind == ag.MOVE_COMPONENT and task.supertask else None
+        while sup is not None:
+            if sup.component == component:
+                return True
+            sup = self.agenda.get(sup.supertask) if sup.kind == ag.MOVE_COMPONENT and sup.supertask else None
+        return False
 
     def _heard_from_tlrps(self):
         if self.silent and self.active is not None:

@@ -30,12 +30,13 @@ class NodeParams(object):
         self.command_timeout = 60.0
         self.cycle_period = 0.5
         self.grasp_retry_timeout = 20.0
+        self.tlrps_node = '/tlrps'    # the node that must hear a command before it is sent
 
     @classmethod
     def from_ros(cls):
         p = cls()
         for name in ('component_types', 'workcell', 'scenario_file', 'policy', 'command_timeout', 'cycle_period',
-                     'grasp_retry_timeout'):
+                     'grasp_retry_timeout', 'tlrps_node'):
             setattr(p, name, rospy.get_param('~' + name, getattr(p, name)))
         return p
 
@@ -108,6 +109,8 @@ class CsrNode(object):
                                  logerr=lambda line: self.pending_logs.append((rospy.logerr, line)))
         self.lock = threading.Lock()
         self.published = -1          # the reasoner's revision last published
+        self.unsent = None           # a command decided before TLRPS was connected
+        self.tlrps_node = rospy.resolve_name(params.tlrps_node)
         with warnings.catch_warnings():
             # synchronous on purpose (queue_size=None): one small command per task goes out on the
             # wire before the node does anything else, instead of waiting for a writer thread's turn
@@ -154,7 +157,12 @@ class CsrNode(object):
         now = rospy.Time.now()
         cmd = self.reasoner.cycle(now.to_sec())
         if cmd is not None:
-            self.cmd_pub.publish(command_to_msg(cmd, now))
+            self.unsent = cmd
+        if self.unsent is not None and self.tlrps_connected():
+            # a message published before TLRPS's subscription connects is lost (a restarted csr_node
+            # hears TLRPS's full update before TLRPS hears it): the command waits for the connection
+            self.cmd_pub.publish(command_to_msg(self.unsent, now))
+            self.unsent = None
         state = None
         if self.reasoner.revision != self.published:
             # whole-state messages (latched) only when something may have changed
@@ -163,6 +171,11 @@ class CsrNode(object):
         if self.pending_logs or state:
             self.output.put((self.pending_logs, state))
             self.pending_logs = []
+
+    def tlrps_connected(self):
+        """TLRPS itself subscribes to our /tlrps/command (others, a recorder or an agent, may too)."""
+        conns = getattr(self.cmd_pub.impl, 'connections', None) or []
+        return any(getattr(c, 'endpoint_id', '') == self.tlrps_node for c in conns)
 
     def write_output(self):
         """The writer thread: log lines and state messages, in the order the cycles made them."""
