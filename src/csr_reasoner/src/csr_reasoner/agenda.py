@@ -32,7 +32,8 @@ NEEDS_RESOURCE = (ROUTINE_REPLACE, IMMEDIATE_REPAIR, AWAIT_COMPONENT)
 
 
 class Task(object):
-    """A task with the paper's properties. Abstract kinds have a test; every kind has an act (in reasoner)."""
+    """A task with the paper's properties. Abstract kinds have a test; every kind has an act (both in
+    agenda_manager.AgendaManager; a primitive's act is the command reasoner.Reasoner issues)."""
 
     def __init__(self, tid, kind, priority, timestamp, compartment='', component='', x=0.0, y=0.0,
                  supertask=None, resource_measure=0.0, due=None):

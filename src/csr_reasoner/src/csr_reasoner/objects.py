@@ -1,7 +1,9 @@
-"""CSR's active objects (paper, section 3.2.1): the workcell, its compartments, the components.
+"""The state of CSR's active objects (paper, section 3.2.1): the compartments and the components,
+and the tabletop's occupancy and free spots.
 
-Each object answers the messages that updates are translated into (on_add, on_move, on_delete,
-on_fail) and asks the agenda manager (the Reasoner) to generate or remove tasks. No ROS here.
+The messages that updates are translated into (on_add, on_move, on_delete, on_fail) are answered in
+active_objects.ActiveObjects, which asks the agenda manager (agenda_manager.AgendaManager) to
+generate or remove tasks. No ROS here.
 """
 import heapq
 import math
