@@ -365,6 +365,28 @@ class TestControlAndHold(unittest.TestCase):
         self.assertEqual(h.comp('cylinder-1').location, 'table')
         self.assertEqual(h.errors, [])
 
+    def test_a_put_down_that_collides_too_is_tried_again_later_not_at_once(self):
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        down = h.report(110.0, cmd, m.COLLISION, object_in_path='box-9', held='cylinder-1')
+        self.assertEqual(down.verb, m.PUT_DOWN)
+        # TLRPS cannot put it down either: CSR does not loop on put-downs
+        self.assertIsNone(h.report(111.0, down, m.COLLISION, object_in_path='triangle-1', held='cylinder-1'))
+        self.assertIsNone(h.tick(111.0 + h.csr.params.retry_period - 1.0))
+        again = h.tick(111.0 + h.csr.params.retry_period + 1.0)
+        self.assertEqual((again.verb, again.object), (m.PUT_DOWN, 'cylinder-1'))
+        # every attempt collides for 300 s: attempts come once a retry_period, not one after another
+        commands, t = 1, 200.0
+        for _ in range(300):
+            t += 1.0
+            if again is not None:
+                again = h.report(t, again, m.COLLISION, object_in_path='triangle-1', held='cylinder-1')
+            else:
+                again = h.tick(t)
+            commands += again is not None
+        self.assertLessEqual(commands, 2 * (300 / h.csr.params.retry_period + 1), 'at most two a retry period')
+
 
 class TestNoPingPong(unittest.TestCase):
 

@@ -131,9 +131,17 @@ class TlrpsExceptions(object):
 
     def _collision(self, task, report):
         held = self.components.get(self.in_hand) if self.in_hand else None
+        if held is not None and held.present and task.kind == ag.MOVE_COMPONENT and task.component == held.id:
+            # the put-down itself (or a move of the held object) collided: not another one at once
+            self._retry_later(task, report)
+            return
         if held is not None and held.present:
             # the paper's TLRPS (~recovery:=hold) keeps the object in the hand: put it down first (now),
             # then the task goes on from where the object then is
+            task.retries += 1
+            if task.retries > self.params.max_retries:
+                self._drop(task, 'COLLISION with %s in the hand, %d times' % (held.id, task.retries))
+                return
             self.info('COLLISION with %s in the hand: put it down (now), then %r goes on' % (held.id, task))
             move = self._new_primitive(ag.MOVE_COMPONENT, ag.NOW, task, held.id)
             move.after = task.id if task.component == held.id else None
@@ -159,6 +167,10 @@ class TlrpsExceptions(object):
             self.agenda.set_status(task, ag.EXECUTABLE)
             task.blocked_until = float('inf')   # until the move is done
             return
+        self._retry_later(task, report)
+
+    def _retry_later(self, task, report):
+        """A COLLISION CSR cannot clear: the task goes again after retry_period, max_retries times."""
         task.retries += 1
         if task.retries > self.params.max_retries:
             self._drop(task, 'COLLISION with %s, which CSR cannot move, %d times' % (report.object_in_path or '?',
