@@ -86,8 +86,8 @@ class ActiveObjects(object):
         if self.workcell_seen:
             return
         self.workcell_seen = True
-        for cfg in self.cfg.compartments:
-            self.compartments[cfg.id] = Compartment(cfg)
+        for k, cfg in enumerate(self.cfg.compartments):
+            self.compartments[cfg.id] = Compartment(cfg, self._reserving, k)
         self.info('workcell: %d compartments' % len(self.compartments))
         for cpt in self.compartments.values():
             cpt.empty_since = self.now

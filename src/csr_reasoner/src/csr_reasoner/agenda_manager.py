@@ -216,7 +216,8 @@ class AgendaManager(object):
         dropped and the routine-replace waits for another spare. (Two routine replacements due together,
         the first one's spare gone: the first compartment, empty, takes the second one's.)"""
         rank = ag.PRIORITY_RANK[task.priority]
-        for other in self.compartments.values():
+        for cid in sorted(self._reserving, key=self._reserving.get):   # only the reserving ones, in workcell order
+            other = self.compartments[cid]
             spare = self.components.get(other.reserved)
             if (other is cpt or spare is None or not cpt.accepts_type(spare.type) or not self._usable(spare)
                     or ag.PRIORITY_RANK.get(other.reserved_priority, 2) <= rank):

@@ -56,17 +56,32 @@ class Component(object):
 class Compartment(object):
     """A compartment: its label, installed component, reserved component and the time it became empty."""
 
-    def __init__(self, cfg):
+    def __init__(self, cfg, reserving=None, order=0):
+        self._reserving = reserving if reserving is not None else {}   # id -> order of every reserving compartment
+        self.order = order            # row-major place in the workcell
+        self._reserved = ''
         self.id = cfg.id
         self.x = cfg.x
         self.y = cfg.y
         self.accepts = tuple(cfg.accepts)
         self.component = ''           # installed component id
-        self.reserved = ''            # spare reserved for it by routine-replace / immediate-repair
+        self.reserved = ''            # spare reserved for it by routine-replace / immediate-repair (indexed)
         self.reserved_priority = None
         self.reserved_timestamp = None
         self.empty_since = None       # time it became empty; None while filled
         self.task = 0                 # the abstract task serving it (routine-replace, repair, await)
+
+    @property
+    def reserved(self):
+        return self._reserved
+
+    @reserved.setter
+    def reserved(self, spare_id):
+        self._reserved = spare_id
+        if spare_id:
+            self._reserving[self.id] = self.order
+        else:
+            self._reserving.pop(self.id, None)
 
     def accepts_type(self, type_name):
         return type_name in self.accepts

@@ -76,6 +76,7 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         self.spares = {}             # type -> OrderedDict of available component ids (arrival order)
         self.components = OrderedDict()
         self.compartments = OrderedDict()
+        self._reserving = {}          # compartment id -> workcell order, of those with a reserved spare
         self.workcell_seen = False
         self.now = 0.0
         self.active = None           # the primitive task in flight
