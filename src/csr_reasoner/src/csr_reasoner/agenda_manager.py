@@ -7,7 +7,7 @@ AgendaManager is one part of the Reasoner (reasoner.py), which holds the state i
 policy (policies.py) decides whether tasks keep their priorities and whether a task may usurp.
 """
 from csr_reasoner import agenda as ag
-from csr_reasoner.objects import FAILED, NEW, OPERATING, TABLE
+from csr_reasoner.objects import FAILED, OPERATING
 
 
 class AgendaManager(object):
@@ -219,7 +219,7 @@ class AgendaManager(object):
         for cid in sorted(self._reserving, key=self._reserving.get):   # only the reserving ones, in workcell order
             other = self.compartments[cid]
             spare = self.components.get(other.reserved)
-            if (other is cpt or spare is None or not cpt.accepts_type(spare.type) or not self._usable(spare)
+            if (other is cpt or spare is None or not cpt.accepts_type(spare.type) or not spare.usable
                     or ag.PRIORITY_RANK.get(other.reserved_priority, 2) <= rank):
                 continue
             comp = self.components.get(other.component)
@@ -238,11 +238,6 @@ class AgendaManager(object):
                 self._drop(d, '%s keeps %s: its spare went to %s' % (other.id, comp.id, cpt.id), retry=False)
             return True
         return False
-
-    def _usable(self, spare):
-        """A reserved spare that can still be installed: present, new and on the table."""
-        return (spare.present and spare.status == NEW and spare.location == TABLE and not spare.refused
-                and not spare.failed and not spare.worn)
 
     def _advertise(self, comp):
         """advertise-available-resource: offer to the most important pending task whose compartment accepts it."""

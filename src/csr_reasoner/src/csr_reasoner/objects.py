@@ -36,10 +36,15 @@ class Component(object):
         self.seq = 0                  # arrival order: spares are offered oldest first
 
     @property
-    def available(self):
-        """Offered as a resource: a new component on the table, not held, not refused, not allocated."""
+    def usable(self):
+        """Can be installed: a new component on the table, not held, refused, failed or worn."""
         return (self.present and self.status == NEW and self.location == TABLE and not self.refused
-                and not self.failed and not self.worn and self.task == 0 and not self.reserved_for)
+                and not self.failed and not self.worn)
+
+    @property
+    def available(self):
+        """Offered as a resource: usable, and neither allocated to a task nor reserved."""
+        return self.usable and self.task == 0 and not self.reserved_for
 
     def moved(self, x, y, theta):
         """New pose; if it moved far, its grasp failures, refusal and unreachability are forgotten."""

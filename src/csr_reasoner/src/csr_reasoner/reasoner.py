@@ -160,7 +160,7 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
             return True
         cpt = self.compartments.get(task.compartment)
         spare = self.components.get(cpt.reserved) if cpt is not None else None
-        if spare is not None and self._usable(spare):
+        if spare is not None and spare.usable:
             return True
         self._drop(task, 'no spare is left for %s: %s keeps working' % (task.compartment, comp.id), retry=False)
         return False
