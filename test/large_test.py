@@ -1,17 +1,14 @@
 #!/usr/bin/python3
 """large.yaml end to end: the 10 x 10 breadboard of small parts reaches every node of the run (the
-plant, truth_vision, TLRPS, CSR, the agents); TLRPS and CSR know its 100 compartments and the parts,
-CSR commands and TLRPS answers every command with one report, none REJECTED.
-
-Not asserted, because it does not hold yet: that a spare gets installed. At the breadboard's 19 mm
-pitch the Alpha I's fingers fit around no part (TLRPS reports COLLISION, "in the way of every hand
-pose"), so nothing is repaired on it; the outcomes are printed."""
+plant, truth_vision, TLRPS, CSR, the agents); TLRPS and CSR know its 100 compartments and the parts;
+CSR repairs failed compartments on it (the fingers close high up the slim parts, above the 5 mm
+sockets); every command has one report, none REJECTED, and no component is lost track of."""
 import time
 import unittest
 
 import rospy
 import rostest
-from workcell_msgs.msg import TaskCommand, TaskReport, WorkcellHealth, WorkcellState
+from workcell_msgs.msg import TaskCommand, TaskReport, WorkcellHealth, WorkcellMetrics, WorkcellState
 
 
 class TestLarge(unittest.TestCase):
@@ -38,18 +35,24 @@ class TestLarge(unittest.TestCase):
         self.assertEqual(len(state['belief'].compartments), 100, 'CSR knows the 100 compartments')
         self.assertGreaterEqual(len(state['belief'].components), 100, 'CSR knows the parts TLRPS sees')
         self.assertTrue(set(c.type for c in state['belief'].components) <= {'pin', 'chip', 'wedge'})
-        deadline = time.time() + 60.0
-        while time.time() < deadline and len(state['reports']) < 5:
+        rospy.Subscriber('/metrics', WorkcellMetrics, lambda m: state.__setitem__('metrics', m))
+        state['metrics'] = None
+        deadline = time.time() + 200.0
+        while time.time() < deadline and (state['metrics'] is None or state['metrics'].repairs < 3):
             time.sleep(0.5)
         time.sleep(2.0)
         outcomes = {}
         for r in state['reports']:
             outcomes[r.outcome] = outcomes.get(r.outcome, 0) + 1
-        print('commands %d, reports by outcome %s, operating %d of 100' % (len(commands), outcomes, operating()))
-        self.assertGreater(len(commands), 0, 'CSR commands on the large breadboard')
+        m = state['metrics']
+        print('commands %d, reports by outcome %s, operating %d of 100, %s' % (len(commands), outcomes, operating(), m))
+        self.assertIsNotNone(m, 'the metrics node publishes')
+        self.assertGreaterEqual(m.repairs, 3, 'failed compartments of the breadboard are repaired')
+        self.assertEqual(m.lost_track, 0, 'no component lost track of')
         self.assertLessEqual(abs(len(state['reports']) - len(commands)), 1, 'one report per command')
         self.assertNotIn(TaskReport.REJECTED, outcomes, [r.detail for r in state['reports']
                                                         if r.outcome == TaskReport.REJECTED][:5])
+
 
 if __name__ == '__main__':
     rostest.rosrun('workcell_integration', 'large', TestLarge)

@@ -295,18 +295,29 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
   pick_ = HandPose();
   if (!carry)
   {
-    pick_ = pick_place_.pick(cmd_.object, type_);
-    if (!pick_.ok)
+    // the grasp and the release are chosen together: a grasp is taken only if the object can be
+    // released where it is to go with it (a shallow compartment wants a grasp high up the object)
+    HandPose first_place;
+    pick_ = pick_place_.pick(cmd_.object, type_, [&](const HandPose& grasp) {
+      const Eigen::Isometry3d held =
+          world_.scene().linkPoses(grasp.at).at(pick_place_.handLink()).inverse() * grasp.object;
+      place_ = pick_place_.place(cmd_.object, type_, held, grasp.held_width, place_x_, place_y_, compartment_,
+                                 grasp.opening_deg);
+      if (!place_.ok && first_place.why.empty())
+        first_place = place_;
+      return place_.ok;
+    });
+    if (!pick_.ok && pick_.declined)
+      place_ = first_place;  // the object can be grasped, but not released there: say why not
+    else if (!pick_.ok)
     {
       *report = result(pick_.failure, cmd_.object + ": " + pick_.why);
       report->object_in_path = pick_.blocker;
       return true;
     }
-    in_hand = world_.scene().linkPoses(pick_.at).at(pick_place_.handLink()).inverse() * pick_.object;
-    width = pick_.held_width;
-    prefer = pick_.opening_deg;
   }
-  place_ = pick_place_.place(cmd_.object, type_, in_hand, width, place_x_, place_y_, compartment_, prefer);
+  else
+    place_ = pick_place_.place(cmd_.object, type_, in_hand, width, place_x_, place_y_, compartment_, prefer);
   if (!place_.ok)
   {
     *report = result(place_.failure, cmd_.object + ": " + place_.why);
@@ -564,7 +575,11 @@ Executor::Phase Executor::startPlan(const Step& step, const ArmState& from, cons
     const auto outcome = !blocker.empty()                  ? TaskReport::COLLISION :
                          held_.empty() && !recovering() ? TaskReport::UNREACHABLE_OBJECT :
                                                              TaskReport::UNREACHABLE_LOCATION;
-    fail(fb, outcome, blocker, cmd_.object + ": " + plan.why, out, false);
+    const Eigen::Vector3d a = ik_.tool(from).translation(), b = ik_.tool(goal).translation();
+    fail(fb, outcome, blocker,
+         cmd_.object + ": " + plan.why + " (the tool from " + at(a.x(), a.y()) + " at " + num(a.z()) + " m to " +
+             at(b.x(), b.y()) + " at " + num(b.z()) + " m)",
+         out, false);
     return Phase::NEXT_STEP;
   }
   return startMotion(fb, plan.waypoints, plan.times, now, out) ? Phase::MOVING : Phase::NEXT_STEP;
@@ -716,17 +731,20 @@ Executor::Phase Executor::startReturn(const ArmFeedback& fb)
 Executor::Phase Executor::startEscape(const ArmState& from, const ArmFeedback& fb, double now,
                                       std::vector<ArmCommand>* out)
 {
-  // straight up from where the hand is, unchecked: it leaves what it touches below it. Nothing to
-  // do if it touches nothing, or if the hand does not point down (it is not among things then)
+  // straight up from where the hand is, to the approach height: out of what it touches (unchecked: it
+  // leaves what it touches below it), or, touching nothing, out from among the objects by the way
+  // the hand came down, where a planner finds no way in a crowded bin (checked). Nothing to do if the
+  // hand does not point down (it is not among things then) or is at the approach height already
   syncWorld();
   const Eigen::Isometry3d tool = ik_.tool(from);
-  if (world_.valid(from, nullptr, grasped_) || tool.linear().col(0).z() > -0.9)
+  const bool touching = !world_.valid(from, nullptr, grasped_);
+  const double z = tool.translation().z(), top = params_.pick_place.approach_height;
+  if (tool.linear().col(0).z() > -0.9 || (!touching && z > top - 0.005))
     return Phase::NEXT_STEP;
   const double roll = std::atan2(tool.linear()(1, 1), tool.linear()(0, 1)) / DEG;
-  const auto up = pick_place_.line(tool.translation().x(), tool.translation().y(), tool.translation().z(),
-                                   std::max(tool.translation().z(), params_.pick_place.approach_height), roll,
-                                   from.finger);
-  if (up.empty())
+  const auto up =
+      pick_place_.line(tool.translation().x(), tool.translation().y(), z, std::max(z, top), roll, from.finger);
+  if (up.empty() && touching)
   {
     fail(fb, TaskReport::COLLISION, "", cmd_.object + ": the arm is in contact and cannot rise out of it", out,
          false);
@@ -734,6 +752,10 @@ Executor::Phase Executor::startEscape(const ArmState& from, const ArmFeedback& f
   }
   std::vector<ArmState> wp{ from };
   wp.insert(wp.end(), up.begin(), up.end());
+  if (!touching)
+    for (std::size_t i = 1; i < wp.size(); ++i)
+      if (!world_.motionValid(wp[i - 1], wp[i], params_.check_resolution, nullptr, nullptr, grasped_))
+        return Phase::NEXT_STEP;  // the way up is not free: the planner finds another
   return startMotion(fb, wp, planner_.timeParameterise(wp), now, out) ? Phase::MOVING : Phase::NEXT_STEP;
 }
 

@@ -112,7 +112,8 @@ HandPose PickPlace::fail(const Failures& f, TaskReport::Outcome unreachable, con
   return h;
 }
 
-HandPose PickPlace::pick(const std::string& id, const std::string& type)
+HandPose PickPlace::pick(const std::string& id, const std::string& type,
+                         const std::function<bool(const HandPose&)>& accept)
 {
   Eigen::Isometry3d obj;
   const auto ty = types_.find(type);
@@ -126,7 +127,6 @@ HandPose PickPlace::pick(const std::string& id, const std::string& type)
   const double x = obj.translation().x(), y = obj.translation().y();
   const double theta = yawOf(obj);
   const double top = obj.translation().z() + ty->second.height() / 2.0;
-  const double z_at = top - params_.grasp_below_top;
   const double z_above = std::max(params_.approach_height, top + 0.045);
   const bool in_bin = workcell_.compartmentAt(x, y) != nullptr;
 
@@ -151,48 +151,65 @@ HandPose PickPlace::pick(const std::string& id, const std::string& type)
                           [](const auto& a, const auto& b) { return axisDiff(std::get<2>(a), std::get<2>(b)) < 0.5; }),
               order.end());
 
+  // grasp heights, deepest first: where walls or neighbours keep the finger tips out of a shallow
+  // compartment (the small parts of a breadboard), the fingers close higher up the object
+  std::vector<double> depths{ params_.grasp_below_top };
+  for (double g = params_.grasp_below_top - 0.003; g >= params_.grasp_below_top_min - 1e-9; g -= 0.003)
+    depths.push_back(g);
+
   Failures f;
+  bool declined = false;
   if (order.empty())
     f.ik_why = "it is wider than the gripper opens";
-  for (const auto& cand : order)
+  for (const double g : depths)
   {
-    const double d = std::get<2>(cand), e = std::get<3>(cand);
-    // the tool point goes over the middle of the outline across the fingers, not the centroid
-    double lo, hi;
-    ty->second.extentRange(theta, d, &lo, &hi);
-    const double gx = x + 0.5 * (lo + hi) * std::cos(d * DEG), gy = y + 0.5 * (lo + hi) * std::sin(d * DEG);
-    for (double w = std::min(e + 2.0 * params_.finger_clearance, max_width); w >= e + 2.0 * params_.min_clearance - 1e-9;
-         w -= 0.002)
+    for (const auto& cand : order)
     {
-      const IkResult r = ik_.topDown(gx, gy, z_at, d, w / 2.0);
-      if (!r.ok)
+      const double z_at = top - g;
+      const double d = std::get<2>(cand), e = std::get<3>(cand);
+      // the tool point goes over the middle of the outline across the fingers, not the centroid
+      double lo, hi;
+      ty->second.extentRange(theta, d, &lo, &hi);
+      const double gx = x + 0.5 * (lo + hi) * std::cos(d * DEG), gy = y + 0.5 * (lo + hi) * std::sin(d * DEG);
+      for (double w = std::min(e + 2.0 * params_.finger_clearance, max_width); w >= e + 2.0 * params_.min_clearance - 1e-9;
+           w -= 0.002)
       {
-        f.ik_why = r.why;
-        break;  // the width does not change the reach
+        const IkResult r = ik_.topDown(gx, gy, z_at, d, w / 2.0);
+        if (!r.ok)
+        {
+          f.ik_why = r.why;
+          break;  // the width does not change the reach
+        }
+        f.reached = true;
+        Contact c;
+        if (!world_.valid(r.state, &c, id))
+        {
+          note(f, c);
+          continue;  // narrower may clear a wall or a neighbour
+        }
+        const std::vector<ArmState> down = line(gx, gy, z_above, z_at, d, w / 2.0);
+        if (down.empty())
+        {
+          f.ik_why = "the approach from above at " + std::to_string(z_above) + " m is out of reach";
+          f.reached = false;
+          break;
+        }
+        if (!lineFree(down, id, &c))
+        {
+          note(f, c);
+          continue;
+        }
+        const HandPose h = found(d, w, e, down, obj);
+        if (!accept || accept(h))
+          return h;
+        declined = true;
+        break;  // another width holds the object the same way: try another direction or height
       }
-      f.reached = true;
-      Contact c;
-      if (!world_.valid(r.state, &c, id))
-      {
-        note(f, c);
-        continue;  // narrower may clear a wall or a neighbour
-      }
-      const std::vector<ArmState> down = line(gx, gy, z_above, z_at, d, w / 2.0);
-      if (down.empty())
-      {
-        f.ik_why = "the approach from above at " + std::to_string(z_above) + " m is out of reach";
-        f.reached = false;
-        break;
-      }
-      if (!lineFree(down, id, &c))
-      {
-        note(f, c);
-        continue;
-      }
-      return found(d, w, e, down, obj);
     }
   }
-  return fail(f, TaskReport::UNREACHABLE_OBJECT, "grasp " + id);
+  HandPose none = fail(f, TaskReport::UNREACHABLE_OBJECT, "grasp " + id);
+  none.declined = declined;
+  return none;
 }
 
 HandPose PickPlace::place(const std::string& id, const std::string& type, const Eigen::Isometry3d& in_hand,
@@ -267,21 +284,30 @@ HandPose PickPlace::place(const std::string& id, const std::string& type, const 
       note(f, c);
       continue;
     }
-    // open the fingers around the released object: as wide as the clearance asks, narrower where walls are
+    // open the fingers around the released object: as wide as the clearance asks, narrower where walls
+    // or neighbours are, and then one step narrower still if that is free too, so that a neighbour
+    // seen a little elsewhere by the next picture is not touched on the way up
     world_.scene().setObject(id, type, released);
+    std::vector<double> free_widths;
+    bool narrowed = false;
     for (double w = std::min(held_width + 2.0 * params_.finger_clearance, max_width);
-         w >= held_width + 2.0 * params_.min_clearance - 1e-9; w -= 0.002)
+         w >= held_width + 2.0 * params_.min_clearance - 1e-9 && free_widths.size() < 2; w -= 0.002)
     {
-      ArmState open = down.back();
-      open.finger = w / 2.0;
-      if (!world_.valid(open, &c, id))
+      std::vector<ArmState> up(down.rbegin(), down.rend());
+      for (auto& s : up)
+        s.finger = w / 2.0;
+      if (!world_.valid(up.front(), &c, id) || !lineFree(up, "", &c))
       {
         note(f, c);
+        narrowed = true;
         continue;
       }
-      chosen = found(d, w, held_width, down, released);
-      break;
+      free_widths.push_back(w);
+      if (!narrowed)
+        break;  // nothing is near: the widest
     }
+    if (!free_widths.empty())
+      chosen = found(d, free_widths.back(), held_width, down, released);
     if (chosen.ok)
       break;
   }

@@ -74,6 +74,7 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("timeout_margin", e.timeout_margin, e.timeout_margin);
   pnh.param("approach_height", e.pick_place.approach_height, e.pick_place.approach_height);
   pnh.param("grasp_below_top", e.pick_place.grasp_below_top, e.pick_place.grasp_below_top);
+  pnh.param("grasp_below_top_min", e.pick_place.grasp_below_top_min, e.pick_place.grasp_below_top_min);
   pnh.param("release_gap", e.pick_place.release_gap, e.pick_place.release_gap);
   pnh.param("finger_clearance", e.pick_place.finger_clearance, e.pick_place.finger_clearance);
   pnh.param("planner", e.planner.planner, e.planner.planner);

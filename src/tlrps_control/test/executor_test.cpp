@@ -1,6 +1,7 @@
 // The executor's decisions on a scripted world, no master: the real plant is the arm, a perfect
 // overhead "camera" (the plant's objects, minus what the arm hides) feeds the real world model, and
 // the test scripts what happens to the world while a command runs.
+#include <map>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,7 +30,7 @@ PlantParams anywhere()
 
 struct Cell
 {
-  workcell_geometry::test::Description d;
+  workcell_geometry::test::Description d{ "" };
   Plant plant{ d.arm, d.types, d.wc, anywhere() };
   WorldModel model;
   std::unique_ptr<Executor> exec;
@@ -43,7 +44,7 @@ struct Cell
   int stops = 0;
   int drop_trajectories = 0;  // the next n trajectories are lost on the way (the arm never hears of them)
 
-  explicit Cell(const ExecutorParams& params = ExecutorParams())
+  explicit Cell(const ExecutorParams& params = ExecutorParams(), const std::string& scenario = "") : d(scenario)
   {
     exec = std::make_unique<Executor>(d.arm, d.types, d.wc, model, params);
     plant.setArm(exec->home());
@@ -543,6 +544,65 @@ TEST(Executor, AGraspBlockedByNeighboursNamesOne)
     named = named || r.object_in_path == c.modelId(a);
   EXPECT_TRUE(named) << r.object_in_path << ": " << r.detail;
   EXPECT_EQ(c.trajectories, 0u) << "found before any motion";
+}
+
+TEST(Executor, OnTheLargeBreadboardSparesGoInAndFailedPartsComeOut)
+{
+  // large.yaml: 100 compartments at a 19 mm pitch, 5 mm sockets, slim parts 32 to 34 mm tall; the
+  // fingers close high up a part, and never go down beside it into its compartment
+  Cell c(ExecutorParams(), "large");
+  c.camera_noise = 0.0005;  // as truth_vision's default
+  const auto s = workcell_description::loadScenario(workcell_geometry::test::DIR + "/config/scenarios/large.yaml");
+  std::map<std::string, std::string> in;  // compartment -> plant id
+  std::vector<std::string> spares;
+  for (const auto& o : s.initial_objects)
+  {
+    const auto* cpt = c.d.wc.compartment(o.compartment);
+    const std::string p = cpt ? c.plant.addObject(o.type, cpt->x, cpt->y, 0.0) : c.plant.addObject(o.type, o.x, o.y, o.theta);
+    if (cpt)
+      in[o.compartment] = p;
+    else
+      spares.push_back(p);
+  }
+  c.run(1.0);
+  int done = 0, tried = 0;
+  // every empty compartment gets a spare of a type it accepts
+  for (const auto& cpt : c.d.wc.compartments)
+  {
+    if (in.count(cpt.id))
+      continue;
+    auto sp = std::find_if(spares.begin(), spares.end(), [&](const std::string& p) {
+      return cpt.acceptsType(c.plant.objects().at(p).type);
+    });
+    if (sp == spares.end())
+      continue;
+    ++tried;
+    const TaskReport r = c.command(TaskCommand::PUT_IN, c.modelId(*sp), cpt.id);
+    EXPECT_EQ(r.outcome, TaskReport::DONE) << cpt.id << ": " << r.detail;
+    if (r.outcome == TaskReport::DONE)
+    {
+      ++done;
+      EXPECT_EQ(c.plant.objects().at(*sp).compartment, cpt.id);
+    }
+    spares.erase(sp);
+    c.run(0.5);
+  }
+  EXPECT_EQ(done, tried);
+  EXPECT_GE(tried, 8);
+  // and installed parts come out again, to the scrap area
+  int k = 0;
+  for (const char* id : { "compartment-1-1", "compartment-5-5", "compartment-10-10", "compartment-4-7" })
+  {
+    if (!in.count(id))
+      continue;
+    const auto& scrap = c.d.wc.areas.at("scrap");
+    const TaskReport r = c.command(TaskCommand::PUT_AT, c.modelId(in[id]), "", scrap.x - 0.03 + 0.03 * (k % 2),
+                                   scrap.y - 0.02 + 0.03 * (k / 2));
+    ++k;
+    EXPECT_EQ(r.outcome, TaskReport::DONE) << id << ": " << r.detail;
+    c.run(0.5);
+  }
+  EXPECT_EQ(k, 4);
 }
 
 int main(int argc, char** argv)

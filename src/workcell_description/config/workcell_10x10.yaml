@@ -6,7 +6,7 @@ workcell:
   cols: 10
   pose: {x: 0.22, y: 0.0, theta: 0.0}
   pitch: {x: 0.019, y: 0.019}
-  compartment_size: {x: 0.017, y: 0.017, depth: 0.012}
+  compartment_size: {x: 0.017, y: 0.017, depth: 0.005}
   compartments:
     compartment-1-1: [pin]
     compartment-1-2: [pin, chip]

@@ -15,6 +15,7 @@
 #include "tlrps_control/task.h"
 
 #include <string>
+#include <functional>
 #include <vector>
 
 namespace tlrps_control
@@ -24,6 +25,7 @@ struct PickPlaceParams
 {
   double approach_height = 0.085;  // tool point above the table for approach, lift and transit
   double grasp_below_top = 0.015;  // tool point (pad centre) below the object's top when grasping
+  double grasp_below_top_min = 0.006;  // the shallowest grasp, tried when the deeper ones touch walls
   double release_gap = 0.002;      // the held object's bottom above its support when released
   double finger_clearance = 0.005; // each side, between an open finger and the object
   double min_clearance = 0.0015;   // each side: narrower than this the fingers would graze the object
@@ -38,6 +40,7 @@ struct HandPose
   TaskReport::Outcome failure = TaskReport::DONE;  // UNREACHABLE_* or COLLISION when not ok
   std::string why;
   std::string blocker;        // COLLISION: the object in the way
+  bool declined = false;      // pick: free grasps exist, but `accept` took none of them
   double opening_deg = 0.0;   // table direction the fingers close along
   double width = 0.0;         // full opening before the grasp, or after the release
   double held_width = 0.0;    // full opening while holding (the object's width across the fingers)
@@ -54,8 +57,11 @@ public:
             const workcell_description::Workcell& workcell, CollisionWorld& world,
             const PickPlaceParams& params = PickPlaceParams());
 
-  /** @brief How to grasp the object `id` (in the collision world, synced) from above. */
-  HandPose pick(const std::string& id, const std::string& type);
+  /** @brief How to grasp the object `id` (in the collision world, synced) from above: the deepest,
+   *  narrowest free grasp, or, given `accept`, the first free grasp that `accept` takes (the executor
+   *  takes only a grasp with which the object can be released where it is to go). */
+  HandPose pick(const std::string& id, const std::string& type,
+                const std::function<bool(const HandPose&)>& accept = nullptr);
 
   /** @brief How to release the object held as `in_hand` (its pose in the hand frame, held at
    *  held_width across the fingers) with its centre over (x y); a compartment's walls and floor bound

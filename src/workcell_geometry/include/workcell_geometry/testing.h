@@ -22,6 +22,18 @@ struct Description
   workcell_description::Workcell wc = workcell_description::loadWorkcell(DIR + "/config/workcell.yaml", types);
   Kinematics ik{ arm, Eigen::Isometry3d::Identity() };
 
+  Description() = default;
+  /** @brief The component types and the workcell of a scenario of workcell_description's config
+   *  (e.g. "large" for config/scenarios/large.yaml; "" for the defaults). */
+  explicit Description(const std::string& scenario)
+  {
+    if (scenario.empty())
+      return;
+    const auto s = workcell_description::loadScenario(DIR + "/config/scenarios/" + scenario + ".yaml");
+    types = s.component_types;
+    wc = s.workcell;
+  }
+
   /** @brief The grasp point at (x y z), the hand down, fingers opening along `opening` degrees. */
   ArmState at(double x, double y, double z, double finger = 0.0, double opening = 90.0) const
   {
