@@ -25,4 +25,5 @@
   <test_depend>liblcm-dev</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>std_msgs</test_depend>
+  <test_depend>visualization_msgs</test_depend>
 </package>

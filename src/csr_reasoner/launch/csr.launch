@@ -1,8 +1,8 @@
 <launch>
   <!-- The Component Space Reasoner, headless. -->
   <arg name="policy" default="csr"/>
-  <arg name="scenario" default=""/>
-  <arg name="tlrps_node" default="/tlrps"/>  <!-- the node that must have subscribed before a command goes -->  <!-- given: its component types and workcell replace the two below -->
+  <arg name="scenario" default=""/>  <!-- given: its component types and workcell replace the two below -->
+  <arg name="tlrps_node" default="/tlrps"/>  <!-- the node that must have subscribed before a command goes -->
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
   <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
   <node pkg="csr_reasoner" type="csr_node" name="csr" output="screen">

@@ -473,6 +473,48 @@ class TestExceptions(unittest.TestCase):
         self.assertNotEqual(again.id, cmd.id)
         self.assertIsNone(h.tick(161.0))
 
+    def test_a_late_report_clears_the_reissue_and_the_next_command_goes_once(self):
+        h = Harness(command_timeout=30.0)
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        self.assertIsNone(h.tick(140.0))             # silent: warned
+        nxt = h.report(145.0, cmd)                   # but the report comes, late: the deinstall is done
+        self.assertEqual(nxt.object, 'cylinder-3')   # the install goes
+        self.assertIsNone(h.update(146.0, []))       # an update is no reason to issue it again
+        self.assertIsNone(h.tick(147.0))
+        self.assertIsNone(h.report(160.0, nxt))
+        self.assertEqual(h.csr.compartments['compartment-1-1'].component, 'cylinder-3')
+
+    def test_a_reissue_refused_as_busy_waits_for_the_first_command(self):
+        h = Harness(command_timeout=30.0)
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        self.assertIsNone(h.tick(140.0))
+        again = h.update(141.0, [])                  # TLRPS answers: the command goes again
+        self.assertEqual((again.object, again.verb), (cmd.object, cmd.verb))
+        # TLRPS is still at the first (a long motion): the second is refused as busy, nothing goes again
+        self.assertIsNone(h.report(141.5, again, m.REJECTED, rejection=m.REJECTED_BUSY))
+        self.assertIsNone(h.tick(150.0))
+        self.assertIsNone(h.update(151.0, []))
+        nxt = h.report(155.0, cmd)                   # the first ends: the task is done
+        self.assertEqual(nxt.object, 'cylinder-3')
+        self.assertEqual(h.errors, [])
+
+    def test_a_reissue_that_is_carried_out_ends_the_task_and_the_first_report_is_ignored(self):
+        h = Harness(command_timeout=30.0)
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        self.assertIsNone(h.tick(140.0))
+        again = h.update(141.0, [])                  # the first was lost: the second is carried out
+        nxt = h.report(150.0, again)
+        self.assertEqual(nxt.object, 'cylinder-3')
+        self.assertIsNone(h.report(151.0, cmd, m.REJECTED, rejection=m.REJECTED_BUSY))  # stale: ignored
+        self.assertTrue(any('superseded' in line for line in h.lines))
+        self.assertEqual(h.errors, [])
+        done = h.report(160.0, nxt)
+        self.assertIsNone(done)
+        self.assertEqual(h.csr.compartments['compartment-1-1'].component, 'cylinder-3')
+
 
 class TestBadInput(unittest.TestCase):
 

@@ -2,9 +2,12 @@
   <!-- TLRPS, headless: the world model, the executor and the CSR interface.
        vision: lcm (LCM channel VISION_WORKSPACE, the default) or ros (/vision/workspace).
        control: who may command at start, csr or user.
+       recovery: after a COLLISION with an object in the hand, return (put it back, or down nearby) or
+               hold (keep it, as the paper's TLRPS does, for CSR's put-down to follow).
        scenario: given, its component types and workcell replace component_types and workcell. -->
   <arg name="vision" default="lcm"/>
   <arg name="control" default="csr"/>
+  <arg name="recovery" default="return"/>
   <arg name="scenario" default=""/>
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
   <arg name="lcm_url" default=""/>   <!-- "" = LCM's default, udpm://239.255.76.67:7667?ttl=0 -->
@@ -12,6 +15,7 @@
   <node pkg="tlrps_control" type="tlrps_node" name="tlrps" output="screen" required="true">
     <param name="vision" value="$(arg vision)"/>
     <param name="control" value="$(arg control)"/>
+    <param name="recovery" value="$(arg recovery)"/>
     <param name="scenario_file" value="$(arg scenario)"/>
     <param name="workcell_file" value="$(arg workcell)"/>
     <param name="component_types_file" value="$(arg component_types)"/>

@@ -5,6 +5,11 @@
                truth as the workspace description, perception without errors)
        policy: csr | reactive | fifo (CSR's agenda policy, see csr_reasoner/README.md), or none: no CSR
                (nothing is repaired; or a test starts its own csr_node)
+       recovery: return | hold (TLRPS after a COLLISION with an object in the hand, see tlrps_control)
+       seed: the run's random streams (agents, spare arrivals, failures, sensor noise); -1, the default,
+               takes the scenario's seed
+       record: true writes a bag (bag:=PATH, default ROS_HOME/workcell.bag) of /clock, the interface
+               topics, the vision mirror, CSR's agenda and belief and the ground truth
        scenario: every node reads it (or its component types and workcell): the plant, vision, TLRPS,
                CSR, the agents and the metrics -->
   <arg name="scenario" default="$(find workcell_description)/config/scenarios/default.yaml"/>
@@ -12,6 +17,12 @@
   <arg name="hold" default="3.0"/>
   <arg name="policy" default="csr"/>
   <arg name="vision" default="camera"/>
+  <arg name="recovery" default="return"/>
+  <arg name="seed" default="-1"/>
+  <arg name="record" default="false"/>
+  <arg name="bag" default="workcell.bag"/>
+  <!-- the sensors' noise streams: the run's seed, or 1 as before when the scenario's own is used -->
+  <arg name="sensor_seed" value="$(eval 1 if int(seed) &lt; 0 else int(seed))"/>
   <!-- LCM multicast reaches every process on the machine, whatever its ROS master: give each
        simultaneous run its own group or port (e.g. udpm://239.255.76.67:7701?ttl=0) -->
   <arg name="lcm_url" default=""/>
@@ -24,6 +35,7 @@
   <include file="$(find workcell_description)/launch/description.launch"/>
   <include if="$(eval vision == 'camera')" file="$(find workcell_sim)/launch/camera_sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="seed" value="$(arg sensor_seed)"/>
   </include>
   <include if="$(eval vision == 'camera')" file="$(find vision_classifier)/launch/vision.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -31,10 +43,12 @@
   </include>
   <include if="$(eval vision == 'truth')" file="$(find workcell_sim)/launch/truth_vision.launch">
     <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="seed" value="$(arg sensor_seed)"/>
     <arg name="lcm_url" value="$(arg lcm_url)"/>
   </include>
   <include file="$(find tlrps_control)/launch/tlrps.launch">
     <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="recovery" value="$(arg recovery)"/>
     <arg name="lcm_url" value="$(arg lcm_url)"/>
   </include>
   <include unless="$(eval policy == 'none')" file="$(find csr_reasoner)/launch/csr.launch">
@@ -43,5 +57,9 @@
   </include>
   <include file="$(find disturbance_agent)/launch/disturbances.launch">
     <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="seed" value="$(arg seed)"/>
   </include>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder" output="log"
+        args="-O $(arg bag) /clock /tlrps/update /tlrps/command /tlrps/report /tlrps/control /vision/workspace
+              /csr/agenda /csr/workcell /sim/objects /sim/events /workcell/health /metrics"/>
 </launch>

@@ -9,3 +9,4 @@ uint32 routine_replacements    # compartments operating again after a working co
 float64 mean_time_to_repair    # s from a failure to the compartment operating again (0 until one is repaired)
 uint32 spares_used             # components installed that were not installed at the start
 uint32 lost_track              # objects of the ground truth that CSR's belief does not account for
+uint32 operating              # compartments holding an operating, accepted component now

@@ -20,6 +20,25 @@ class TlrpsExceptions(object):
             self.now = max(self.now, report.stamp)
         self._heard_from_tlrps()
         task = self.commands.pop(report.command_id, None)
+        if task is not None and report.outcome == m.REJECTED and report.rejection == m.REJECTED_BUSY:
+            first = [k for k, v in self.superseded.items() if v == report.command_id]
+            if first and self.commands.get(first[0]) is task:
+                # the reissue was refused because TLRPS is still at the first command: wait for that one
+                del self.superseded[first[0]]
+                task.command_id = first[0]
+                self.active, self.issued_at, self.silent, self.reissue = task, self.now, False, False
+                self.info('TLRPS is still at command %d (%r): its report is awaited' % (first[0], task))
+                return
+        # a report of a command that was reissued, or of its reissue: the other is no longer awaited
+        for a, b in list(self.superseded.items()):
+            if report.command_id in (a, b):
+                del self.superseded[a]
+                self.commands.pop(b if report.command_id == a else a, None)
+                self._ignore_late.add(b if report.command_id == a else a)
+        if task is None and report.command_id in self._ignore_late:
+            self._ignore_late.discard(report.command_id)
+            self.info('late report of command %d, superseded; ignored' % report.command_id)
+            return
         if task is None:
             self.error('report for unknown command %d (%s, %s); ignored' % (
                 report.command_id, m.OUTCOME_NAMES.get(report.outcome, report.outcome), report.object))
@@ -31,6 +50,7 @@ class TlrpsExceptions(object):
         self.active = None
         self.issued_at = None
         self.silent = False
+        self.reissue = False   # TLRPS answered the command itself
         self.in_hand = report.held if report.held in self.components else ''
         if report.held and not self.in_hand:
             self.error('report %d: the hand holds %s, which CSR does not know' % (report.command_id, report.held))

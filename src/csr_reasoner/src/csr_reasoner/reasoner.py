@@ -85,6 +85,8 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         self.issued_at = None
         self.silent = False          # no report within command_timeout
         self.reissue = False
+        self.superseded = {}         # command id -> the id reissued for it: a late report of either ends it
+        self._ignore_late = set()    # ids of those whose partner's report ended the task
         self._seq = 0
         self._grasp_waits = set()     # tasks waiting for an update that mentions their object
         self.in_control = True        # TLRPS takes CSR's commands (/tlrps/control)
@@ -186,9 +188,13 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         if self.reissue:
             self.reissue = False
             self.silent = False
-            self.commands = dict((k, v) for k, v in self.commands.items() if v is not task)
+            old = task.command_id
             self.warn('TLRPS answers again: reissue %r' % task)
-            return self._command(task)
+            cmd = self._command(task)
+            # the first command may still be under way (a long motion): its report still ends the task,
+            # and a REJECTED "busy" of the second says so
+            self.superseded[old] = cmd.id
+            return cmd
         if not self.silent and self.now - self.issued_at > self.params.command_timeout:
             self.silent = True
             self.warn('no report for command %d (%r) after %.0f s; it will be reissued once TLRPS answers' % (

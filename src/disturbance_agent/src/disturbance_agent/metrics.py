@@ -9,7 +9,7 @@ import csv
 import math
 
 FIELDS = ('elapsed', 'availability', 'failures', 'repairs', 'routine_replacements', 'mean_time_to_repair',
-          'spares_used', 'lost_track')
+          'spares_used', 'lost_track', 'operating')
 
 
 class TruthObject(object):
@@ -107,6 +107,7 @@ class Metrics(object):
             'mean_time_to_repair': sum(self.repair_times) / len(self.repair_times) if self.repair_times else 0.0,
             'spares_used': self.spares_used,
             'lost_track': self.lost,
+            'operating': int(round(self._fraction_up() * len(self.compartments))) if self.state else 0,
         }
 
     def write_csv(self, path, every=1.0):

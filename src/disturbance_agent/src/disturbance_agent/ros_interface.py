@@ -67,7 +67,7 @@ class ComponentFailuresParams(object):
 
     def __init__(self):
         self.scenario_file = default_scenario()
-        self.seed = None               # None: the scenario's seed
+        self.seed = -1                 # < 0: the scenario's seed
         self.period = 0.1              # s between checks for failures that came due
 
 
@@ -138,7 +138,7 @@ def component_failures_main():
     except config.ConfigError as e:
         rospy.logfatal('component_failures: %s', e)
         raise SystemExit(1)
-    seed = scenario.seed if p.seed is None else p.seed
+    seed = scenario.seed if p.seed < 0 else p.seed
     schedule = FailureSchedule(FailureSampler(scenario.component_types, seed))
     sim = SimClient()
     broken = set()

@@ -1,0 +1,37 @@
+#!/usr/bin/python3
+"""Part of scripts/demo: the summary of a run that workcell_run.py left in a folder."""
+import json
+import os
+import sys
+
+
+def main(out):
+    with open(os.path.join(out, 'result.json')) as f:
+        r = json.load(f)
+    m = r['metrics']
+    if not m:
+        print('demo: the metrics node wrote no time series (%s)' % os.path.join(out, 'ros_home'))
+        return 1
+    print('==> demo: metrics from the ground truth over the first %.0f s' % m['elapsed'])
+    print('  availability %.3f, failures %d, repairs %d, routine replacements %d, spares used %d, '
+          'mean time to repair %.1f s, components lost track of %d' % (
+              m['availability'], m['failures'], m['repairs'], m['routine_replacements'], m['spares_used'],
+              m['mean_time_to_repair'], m['lost_track']))
+    print('  %d commands; reports %s; real-time factor reached %.1f' % (
+        r['commands'], ', '.join('%s %d' % kv for kv in sorted(r['reports'].items())) or 'none',
+        r['real_time_factor'] or 0.0))
+    c = r['churn']
+    print('  ids: %d Delete-then-Add of an object that never left, %d REJECTED "unknown object"' % (
+        c['delete_then_add'], c['rejected_unknown_object']))
+    print('==> demo: in %s:' % out)
+    for name, what in (('run.bag', 'the bag of the run (rosbag info / rosbag play)'),
+                       ('metrics.csv', 'the ground-truth metrics, one row a second'),
+                       ('timeline.txt', 'the timeline above'), ('plot.png', 'operating compartments over time'),
+                       ('result.json', 'the numbers above'), ('nodes.log', "the nodes' output")):
+        if os.path.exists(os.path.join(out, name)):
+            print('  %-13s %s' % (name, what))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv[1]))

@@ -1,0 +1,364 @@
+#!/usr/bin/python3
+"""One run of the whole workcell (workcell_description/launch/workcell.launch: the plant, vision, TLRPS,
+CSR, the external agents, the failures and the ground-truth metrics), headless, under a ROS master and
+an LCM port of its own, so that several can run at once. It watches the run from outside, as a user
+would, and writes into --out:
+
+  nodes.log      what the nodes said
+  timeline.txt   the disturbances, every Fail TLRPS reported, every command and its report, each TLRPS
+                 id shown with the ground-truth object it is (matched by type and position)
+  metrics.csv    the ground-truth metrics' time series (workcell_metrics)
+  result.json    the settings, the final metrics, commands and reports by outcome, exceptions by kind,
+                 the ids' churn and the real-time factor reached
+  run.bag        with --bag: the interface topics, the vision mirror, CSR's belief, the ground truth, /clock
+  plot.png       with --plot: operating compartments over time, failures and repairs marked
+
+Exit status: 0 when the run reached --seconds; 3 when a node died (its error is printed); 1 otherwise.
+Used by scripts/demo, scripts/evaluate and scripts/churn."""
+import argparse
+import collections
+import csv
+import json
+import math
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+VERBS = {0: 'put-in', 1: 'put-at', 2: 'put-down'}
+OUTCOMES = ('DONE', 'FAILED_GRASP', 'COLLISION', 'UNREACHABLE_OBJECT', 'UNREACHABLE_LOCATION', 'REJECTED')
+MATCH = 0.025   # m: a TLRPS object is the ground-truth object of its type nearest it, if this near
+REDETECT = 60.0  # s: an Add this soon after a false Delete, of the same ground-truth object, is churn
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(('127.0.0.1', 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+class Watch(object):
+    """What the run did, from its topics: the timeline, TLRPS ids matched to the ground truth, churn."""
+
+    def __init__(self):
+        self.now = 0.0
+        self.truth = {}          # ground-truth id -> SimObject, the latest /sim/objects
+        self.world = {}          # TLRPS id -> [type, x, y]
+        self.plant_of = {}       # TLRPS id -> ground-truth id
+        self.timeline = []       # (t, text)
+        self.commands, self.reports = {}, []
+        self.moved_at = collections.defaultdict(list)   # ground-truth id -> times an agent moved or removed it
+        self.removed = set()
+        self.false_deletes = []  # (t, TLRPS id, ground-truth id, where)
+        self.churn = []          # (t deleted, t added, old id, new id, ground-truth id, where)
+        self.after_move = 0      # Delete-then-Add of an object an agent had just moved (a jump, not churn)
+        self.metrics = None
+        self.events = []         # (t, 'failure' | 'repair', text) for the plot
+        self.last_event = ''
+        self.until = float('inf')
+
+    def name(self, tid):
+        g = self.plant_of.get(tid)
+        return '%s [%s]' % (tid, g) if g else tid
+
+    def match(self, type_name, x, y):
+        best, bd = None, MATCH
+        for o in self.truth.values():
+            d = math.hypot(o.x - x, o.y - y)
+            if o.type == type_name and d < bd:
+                best, bd = o.id, d
+        return best
+
+    def where(self, gid):
+        o = self.truth.get(gid)
+        if o is None:
+            return 'gone'
+        return 'held' if o.held else (o.compartment or 'table')
+
+    def on_clock(self, msg):
+        self.now = msg.clock.to_sec()
+
+    def on_objects(self, msg):
+        self.truth = dict((o.id, o) for o in msg.objects)
+
+    def on_event(self, e):
+        t = e.header.stamp.to_sec()
+        if e.ok and e.action in ('move', 'remove'):
+            self.moved_at[e.object].append(t)
+        if e.ok and e.action == 'remove':
+            self.removed.add(e.object)
+        what = e.type if e.action == 'spawn' else ''
+        text = '%-11s %-6s %-12s %-9s %s' % (e.source, e.action, e.object, what, 'ok' if e.ok else 'REFUSED: ' + e.detail)
+        self.timeline.append((t, text))
+        if e.ok and e.action == 'break':
+            self.events.append((t, 'failure', e.object))
+        self.last_event = '%s %s' % (e.action, e.object)
+
+    def on_update(self, msg):
+        from workcell_msgs.msg import ObjectChange
+        t = msg.header.stamp.to_sec() or self.now
+        if t > self.until:
+            return  # the run is over: the nodes are stopping, their pictures with them
+        if msg.full:
+            self.world = {}
+        for c in msg.changes:
+            if c.kind == ObjectChange.FAIL:
+                inside = [o.id for o in self.truth.values() if o.compartment == c.object]
+                self.timeline.append((t, 'TLRPS -> CSR Fail %s [%s]' % (c.object, ', '.join(inside) or 'empty')))
+                continue
+            if c.object == 'workcell' or c.object.startswith('compartment-'):
+                continue
+            if c.kind == ObjectChange.ADD:
+                self.world[c.object] = [c.type, c.x, c.y]
+                g = self.match(c.type, c.x, c.y)
+                if g:
+                    self.plant_of[c.object] = g
+                if not msg.full:
+                    self.added(t, c.object, g)
+            elif c.kind == ObjectChange.MOVE and c.object in self.world:
+                self.world[c.object][1:] = [c.x, c.y]
+                g = self.match(self.world[c.object][0], c.x, c.y)
+                if g:
+                    self.plant_of[c.object] = g
+            elif c.kind == ObjectChange.DELETE and c.object in self.world:
+                self.deleted(t, c.object)
+
+    def deleted(self, t, tid):
+        typ, x, y = self.world.pop(tid)
+        g = self.plant_of.get(tid) or self.match(typ, x, y)
+        if g and g in self.truth and g not in self.removed:
+            # the object is still in the workcell: a Delete of something that did not leave
+            self.false_deletes.append((t, tid, g, self.where(g)))
+
+    def added(self, t, tid, g):
+        if not g:
+            return
+        for k, (td, old, gd, where) in enumerate(self.false_deletes):
+            if gd == g and 0.0 <= t - td <= REDETECT and old != tid:
+                if any(td - 5.0 <= tm <= t for tm in self.moved_at.get(g, [])):
+                    self.after_move += 1
+                else:
+                    self.churn.append((td, t, old, tid, g, where))
+                    self.timeline.append((t, 'TLRPS id churn: %s deleted at %.1f s, %s added for the same %s (%s)'
+                                          % (old, td, tid, g, where)))
+                del self.false_deletes[k]
+                return
+
+    def on_command(self, c):
+        self.commands[c.id] = c
+        arg = c.compartment if c.verb == 0 else '(%.3f, %.3f)' % (c.x, c.y)
+        self.timeline.append((self.now, '%s -> TLRPS %-8s %-24s %s  [command %d]' % (
+            c.source.upper() or '?', VERBS.get(c.verb, c.verb), self.name(c.object) if c.object else '(held)', arg, c.id)))
+        self.last_event = '%s %s' % (VERBS.get(c.verb, c.verb), c.object)
+
+    def on_report(self, r):
+        self.reports.append(r)
+        name = OUTCOMES[r.outcome] if r.outcome < len(OUTCOMES) else str(r.outcome)
+        self.timeline.append((r.header.stamp.to_sec() or self.now, 'TLRPS -> CSR %s [command %d]: %s' % (
+            name, r.command_id, r.detail)))
+        self.last_event = '%s %s' % (name, r.object)
+
+    def on_metrics(self, m):
+        if self.metrics is not None and m.repairs > self.metrics.repairs:
+            self.events.append((m.header.stamp.to_sec(), 'repair', ''))
+        self.metrics = m
+
+
+def dead_node(log_path, seen):
+    """The first 'process has died' that roslaunch wrote and the lines before it, or None."""
+    try:
+        with open(log_path, errors='replace') as f:
+            lines = f.readlines()
+    except OSError:
+        return None
+    for i in range(seen[0], len(lines)):
+        if 'process has died' in lines[i] and 'recorder' not in lines[i]:
+            return ''.join(lines[max(0, i - 12):i + 2])
+    seen[0] = max(0, len(lines) - 1)
+    return None
+
+
+def plot(path, csv_rows, events, title, compartments):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    t = [float(r['elapsed']) for r in csv_rows]
+    up = [float(r.get('operating') or 0) for r in csv_rows]
+    fig, ax = plt.subplots(figsize=(10, 4))
+    ax.step(t, up, where='post', color='tab:blue', label='operating compartments')
+    # the metrics count from the plant's first picture, at about 0 s of plant time
+    end = t[-1] if t else 0.0
+    fails = [e[0] for e in events if e[1] == 'failure' and e[0] <= end]
+    repairs = [e[0] for e in events if e[1] == 'repair' and e[0] <= end]
+    if fails:
+        ax.plot(fails, [compartments + 0.3] * len(fails), 'v', color='tab:red', label='failure')
+    if repairs:
+        ax.plot(repairs, [compartments + 0.6] * len(repairs), '^', color='tab:green', label='repair')
+    ax.set_xlabel('simulated time (s)')
+    ax.set_ylabel('compartments operating')
+    ax.set_ylim(0, compartments + 1)
+    ax.set_title(title)
+    ax.legend(loc='lower left')
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('scenario')
+    ap.add_argument('--policy', default='csr', choices=['csr', 'reactive', 'fifo', 'none'])
+    ap.add_argument('--seed', type=int, default=-1, help='the random streams; -1: the scenario\'s seed')
+    ap.add_argument('--seconds', type=float, default=900.0, help='simulated seconds to run')
+    ap.add_argument('--speed', type=float, default=20.0, help='real-time factor asked of the plant')
+    ap.add_argument('--vision', default='camera', choices=['camera', 'truth'])
+    ap.add_argument('--recovery', default='return', choices=['return', 'hold'])
+    ap.add_argument('--out', required=True, help='folder for what the run leaves')
+    ap.add_argument('--bag', action='store_true', help='record run.bag')
+    ap.add_argument('--plot', action='store_true', help='draw plot.png')
+    ap.add_argument('--progress', action='store_true', help='one progress line while it runs')
+    ap.add_argument('--print-timeline', action='store_true', help='print the timeline at the end')
+    args = ap.parse_args()
+    scenario = os.path.abspath(args.scenario)
+    if not os.path.isfile(scenario):
+        print('run: no scenario file %s' % scenario, file=sys.stderr)
+        return 2
+    out = os.path.abspath(args.out)
+    ros_home = os.path.join(out, 'ros_home')
+    os.makedirs(ros_home, exist_ok=True)
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port, ROS_HOME=ros_home)
+    os.environ.update(ROS_MASTER_URI=env['ROS_MASTER_URI'], ROS_HOME=ros_home)
+    log_path = os.path.join(out, 'nodes.log')
+    log = open(log_path, 'w')
+    launch = ['roslaunch', '-p', str(port), 'workcell_description', 'workcell.launch',
+              'scenario:=' + scenario, 'real_time_factor:=%g' % args.speed, 'hold:=3.0', 'policy:=' + args.policy,
+              'seed:=%d' % args.seed, 'vision:=' + args.vision, 'recovery:=' + args.recovery,
+              # LCM multicast ignores ROS masters: a port of this run's own
+              'lcm_url:=udpm://239.255.76.67:%d?ttl=0' % (7700 + port % 1000)]
+    if args.bag:
+        launch += ['record:=true', 'bag:=' + os.path.join(out, 'run.bag')]
+    proc = subprocess.Popen(launch, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+    watch = Watch()
+    watch.until = args.seconds
+    status, died = 1, None
+    wall0 = time.time()
+    try:
+        import rosgraph
+        deadline = time.time() + 60
+        while not rosgraph.is_master_online() and time.time() < deadline:
+            time.sleep(0.1)
+        import rospy
+        from rosgraph_msgs.msg import Clock
+        from workcell_msgs.msg import SimEvent, SimState, TaskCommand, TaskReport, WorkcellMetrics, WorldUpdate
+        rospy.init_node('workcell_run', anonymous=True, disable_signals=True)
+        rospy.Subscriber('/clock', Clock, watch.on_clock)
+        rospy.Subscriber('/sim/objects', SimState, watch.on_objects)
+        rospy.Subscriber('/sim/events', SimEvent, watch.on_event, queue_size=100)
+        rospy.Subscriber('/tlrps/update', WorldUpdate, watch.on_update, queue_size=100)
+        rospy.Subscriber('/tlrps/command', TaskCommand, watch.on_command, queue_size=100)
+        rospy.Subscriber('/tlrps/report', TaskReport, watch.on_report, queue_size=100)
+        rospy.Subscriber('/metrics', WorkcellMetrics, watch.on_metrics)
+        # the plant's clock runs at --speed once every node is up; allow for starting and for a slow machine
+        deadline = time.time() + args.seconds / args.speed * 3.0 + 90.0
+        seen, last_print, started = [0], 0.0, None
+        while watch.now < args.seconds and time.time() < deadline:
+            time.sleep(0.2)
+            if started is None and watch.now > 0.0:
+                started = (time.time(), watch.now)
+            died = dead_node(log_path, seen)
+            if died or proc.poll() is not None:
+                break
+            # on a terminal one line, rewritten every second; in a log a line every 10 s
+            if args.progress and started and time.time() - last_print > (1.0 if sys.stdout.isatty() else 10.0):
+                last_print = time.time()
+                m = watch.metrics
+                rtf = (watch.now - started[1]) / max(1e-6, time.time() - started[0]) if started else 0.0
+                line = 'sim %6.0f / %.0f s  availability %s  failures %s  repairs %s  x%.0f real time  last: %s' % (
+                    watch.now, args.seconds, '%.3f' % m.availability if m else '-', m.failures if m else '-',
+                    m.repairs if m else '-', rtf, watch.last_event[:40])
+                if sys.stdout.isatty():
+                    sys.stdout.write('\r' + line.ljust(118)[:118])
+                else:
+                    sys.stdout.write(line + '\n')
+                sys.stdout.flush()
+        if args.progress and sys.stdout.isatty():
+            sys.stdout.write('\n')
+        reached = watch.now >= args.seconds
+        wall = time.time() - (started[0] if started else wall0)
+        rtf = (watch.now - (started[1] if started else 0.0)) / max(1e-6, wall)
+        time.sleep(1.0)  # the last reports
+        if died is None:
+            died = dead_node(log_path, seen)
+        if died:
+            status = 3
+        elif proc.poll() is not None:
+            died = 'roslaunch exited (status %s) before the run ended' % proc.returncode
+            status = 1
+        elif not reached:
+            died = 'the plant clock reached only %.0f of %.0f s in the time allowed' % (watch.now, args.seconds)
+            status = 1
+        else:
+            status = 0
+    finally:
+        try:
+            os.killpg(proc.pid, signal.SIGINT)
+            proc.wait(timeout=30)
+        except (subprocess.TimeoutExpired, ProcessLookupError):
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            proc.wait()
+        log.close()
+
+    # the ground-truth metrics at the run's end exactly, from the time series written as it stopped
+    src = os.path.join(ros_home, 'workcell_metrics.csv')
+    rows = []
+    if os.path.exists(src):
+        shutil.copy(src, os.path.join(out, 'metrics.csv'))
+        with open(src) as f:
+            rows = [r for r in csv.DictReader(f) if float(r['elapsed']) <= args.seconds]
+    with open(os.path.join(out, 'timeline.txt'), 'w') as f:
+        for t, line in sorted(watch.timeline, key=lambda e: e[0]):
+            f.write('%8.1f s  %s\n' % (t, line))
+    by_outcome = collections.Counter(OUTCOMES[r.outcome] if r.outcome < len(OUTCOMES) else str(r.outcome)
+                                     for r in watch.reports)
+    unknown = sum(1 for r in watch.reports if r.outcome == 5 and 'unknown object' in r.detail)
+    final = dict((k, float(v)) for k, v in rows[-1].items()) if rows else None
+    result = {
+        'scenario': scenario, 'policy': args.policy, 'seed': args.seed, 'seconds': args.seconds,
+        'speed': args.speed, 'vision': args.vision, 'recovery': args.recovery,
+        'status': status, 'error': died, 'real_time_factor': round(rtf, 2) if status != 3 else None,
+        'metrics': final, 'commands': len(watch.commands),
+        'commands_by_source': dict(collections.Counter(c.source for c in watch.commands.values())),
+        'reports': dict(by_outcome),
+        'exceptions': dict((k, v) for k, v in by_outcome.items() if k != 'DONE'),
+        'churn': {'delete_then_add': len(watch.churn), 'false_deletes': len(watch.false_deletes) + len(watch.churn),
+                  'delete_then_add_after_a_move': watch.after_move, 'rejected_unknown_object': unknown,
+                  'cases': [dict(zip(('deleted_at', 'added_at', 'old', 'new', 'object', 'where'), c)) for c in watch.churn]},
+    }
+    with open(os.path.join(out, 'result.json'), 'w') as f:
+        json.dump(result, f, indent=1)
+    if args.plot and rows:
+        from workcell_description import config
+        n = len(config.load_scenario(scenario).workcell.compartments)
+        plot(os.path.join(out, 'plot.png'), rows, watch.events,
+             '%s, policy %s, seed %d, %s vision' % (os.path.basename(scenario), args.policy, args.seed, args.vision), n)
+    if args.print_timeline:
+        for t, line in sorted(watch.timeline, key=lambda e: e[0]):
+            if t <= args.seconds:
+                print('  %7.1f s  %s' % (t, line))
+    if died:
+        print('run: FAILED: %s' % died, file=sys.stderr)
+    return status
+
+
+if __name__ == '__main__':
+    sys.exit(main())
