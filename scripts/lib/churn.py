@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Part of scripts/churn: runs workcell_run.py once per seed (--jobs at a time) and prints, per seed and
 in total, the Delete-then-Add of objects that never left the workcell, the Deletes of objects still
-there, the Delete-then-Add right after an agent moved the object (a jump, counted apart), and the
+there (no Add followed), the Deletes right after an agent moved or took the object (right, counted
+apart), and the
 REJECTED "unknown object"; writes summary.json beside the runs."""
 import argparse
 import json
@@ -56,8 +57,8 @@ def main():
             except (OSError, ValueError):
                 results[s] = {'status': p.returncode, 'error': p.stderr.read().decode(errors='replace')[-500:]}
     print('%5s %7s %13s %13s %11s %16s %12s  %s' % ('seed', 'status', 'delete->add', 'false delete',
-                                                    'after move', 'REJECTED unknown', 'availability', 'cases'))
-    total = dict(delete_then_add=0, false_deletes=0, delete_then_add_after_a_move=0, rejected_unknown_object=0)
+                                                    'agent moved', 'REJECTED unknown', 'availability', 'cases'))
+    total = dict(delete_then_add=0, false_deletes=0, deletes_after_an_agent_moved_it=0, rejected_unknown_object=0)
     failed = 0
     for s in sorted(results):
         r = results[s]
@@ -69,11 +70,11 @@ def main():
         for k in total:
             total[k] += c[k]
         print('%5d %7s %13d %13d %11d %16d %12.3f  %s' % (
-            s, 'ok', c['delete_then_add'], c['false_deletes'], c['delete_then_add_after_a_move'],
+            s, 'ok', c['delete_then_add'], c['false_deletes'], c['deletes_after_an_agent_moved_it'],
             c['rejected_unknown_object'], r['metrics']['availability'],
             '; '.join('%s->%s (%s, %s)' % (k['old'], k['new'], k['object'], k['where']) for k in c['cases'][:3])))
     print('%5s %7s %13d %13d %11d %16d' % ('all', '%d ok' % (len(results) - failed), total['delete_then_add'],
-                                            total['false_deletes'], total['delete_then_add_after_a_move'],
+                                            total['false_deletes'], total['deletes_after_an_agent_moved_it'],
                                             total['rejected_unknown_object']))
     print('churn: %.0f s of wall time' % (time.time() - t0))
     with open(os.path.join(out, 'summary.json'), 'w') as f:

@@ -57,7 +57,7 @@ class Watch(object):
         self.removed = set()
         self.false_deletes = []  # (t, TLRPS id, ground-truth id, where)
         self.churn = []          # (t deleted, t added, old id, new id, ground-truth id, where)
-        self.after_move = 0      # Delete-then-Add of an object an agent had just moved (a jump, not churn)
+        self.after_move = 0      # Deletes of an object an agent had just moved or taken (right, not churn)
         self.metrics = None
         self.events = []         # (t, 'failure' | 'repair', text) for the plot
         self.last_event = ''
@@ -132,7 +132,9 @@ class Watch(object):
     def deleted(self, t, tid):
         typ, x, y = self.world.pop(tid)
         g = self.plant_of.get(tid) or self.match(typ, x, y)
-        if g and g in self.truth and g not in self.removed:
+        if g and any(t - 30.0 <= tm <= t for tm in self.moved_at.get(g, [])):
+            self.after_move += 1  # an agent moved it far, or took it: Delete (and Add elsewhere) is right
+        elif g and g in self.truth and g not in self.removed:
             # the object is still in the workcell: a Delete of something that did not leave
             self.false_deletes.append((t, tid, g, self.where(g)))
 
@@ -141,12 +143,9 @@ class Watch(object):
             return
         for k, (td, old, gd, where) in enumerate(self.false_deletes):
             if gd == g and 0.0 <= t - td <= REDETECT and old != tid:
-                if any(td - 5.0 <= tm <= t for tm in self.moved_at.get(g, [])):
-                    self.after_move += 1
-                else:
-                    self.churn.append((td, t, old, tid, g, where))
-                    self.timeline.append((t, 'TLRPS id churn: %s deleted at %.1f s, %s added for the same %s (%s)'
-                                          % (old, td, tid, g, where)))
+                self.churn.append((td, t, old, tid, g, where))
+                self.timeline.append((t, 'TLRPS id churn: %s deleted at %.1f s, %s added for the same %s (%s)'
+                                      % (old, td, tid, g, where)))
                 del self.false_deletes[k]
                 return
 
@@ -341,7 +340,7 @@ def main():
         'reports': dict(by_outcome),
         'exceptions': dict((k, v) for k, v in by_outcome.items() if k != 'DONE'),
         'churn': {'delete_then_add': len(watch.churn), 'false_deletes': len(watch.false_deletes) + len(watch.churn),
-                  'delete_then_add_after_a_move': watch.after_move, 'rejected_unknown_object': unknown,
+                  'deletes_after_an_agent_moved_it': watch.after_move, 'rejected_unknown_object': unknown,
                   'cases': [dict(zip(('deleted_at', 'added_at', 'old', 'new', 'object', 'where'), c)) for c in watch.churn]},
     }
     with open(os.path.join(out, 'result.json'), 'w') as f:

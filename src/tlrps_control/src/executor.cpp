@@ -72,6 +72,10 @@ Executor::Executor(const ArmModel& arm, const workcell_description::ComponentTyp
 {
   if (params_.home.size() != 3)
     throw std::runtime_error("executor: home must be [x, y, z]");
+  if (!params_.camera.empty() && params_.camera.size() != 3)
+    throw std::runtime_error("executor: camera must be [x, y, z] or empty");
+  for (const auto& kv : types_)
+    tallest_ = std::max(tallest_, kv.second.height());
   const IkResult r = ik_.topDown(params_.home[0], params_.home[1], params_.home[2], params_.home_opening_deg,
                                  arm.finger().upper);
   if (!r.ok)
@@ -107,9 +111,23 @@ bool Executor::setMode(const std::string& mode, std::string* detail)
 
 std::vector<Occluder> Executor::occluders(const ArmState& s) const
 {
+  std::vector<Occluder> occ;
+  // a disc of the arm (or of what it holds) at p hides the table below it and, seen by the camera,
+  // its shadow along the camera's rays on the tabletop and on the tallest objects' tops
+  auto disc = [&](const Eigen::Vector3d& p, double r) {
+    occ.push_back(Occluder{ p.x(), p.y(), r });
+    if (params_.camera.size() != 3 || p.z() >= params_.camera[2] - 0.01)
+      return;
+    const Eigen::Vector3d cam(params_.camera[0], params_.camera[1], params_.camera[2]);
+    for (const double top : { 0.0, 0.5 * tallest_, tallest_ })
+    {
+      const double k = (cam.z() - top) / (cam.z() - p.z());
+      if (k > 1.0)  // else it is below that height: it hides nothing there but what is under it
+        occ.push_back(Occluder{ cam.x() + (p.x() - cam.x()) * k, cam.y() + (p.y() - cam.y()) * k, r * k });
+    }
+  };
   // each link's collision shape as a row of discs along its longest side: a long forearm hides a strip
   // of the table, not a disc as wide as it is long
-  std::vector<Occluder> occ;
   const LinkPoses poses = world_.scene().linkPoses(s);
   for (const auto& ls : arm_.shapes())
   {
@@ -126,17 +144,11 @@ std::vector<Occluder> Executor::occluders(const ArmState& s) const
     const int n = std::max(1, static_cast<int>(std::ceil(length / r)));
     const Eigen::Vector3d dir = t.linear().col(axis);
     for (int k = 0; k < n; ++k)
-    {
-      const Eigen::Vector3d p = t.translation() + dir * (-0.5 * length + (k + 0.5) * length / n);
-      occ.push_back(Occluder{ p.x(), p.y(), std::max(r, 0.5 * length / n + 0.004) });
-    }
+      disc(t.translation() + dir * (-0.5 * length + (k + 0.5) * length / n), std::max(r, 0.5 * length / n + 0.004));
   }
   // the object in the hand, carried along: seen from above beside the fingers, it is no new object
   if (!held_.empty() && types_.count(type_))
-  {
-    const Eigen::Vector3d o = (poses.at(pick_place_.handLink()) * in_hand_).translation();
-    occ.push_back(Occluder{ o.x(), o.y(), types_.at(type_).footprint() / 2.0 + 0.01 });
-  }
+    disc((poses.at(pick_place_.handLink()) * in_hand_).translation(), types_.at(type_).footprint() / 2.0 + 0.01);
   return occ;
 }
 

@@ -9,6 +9,8 @@ namespace
 WorldModelParams withSymmetry(WorldModelParams p, const workcell_description::ComponentTypes& types)
 {
   p.symmetry = symmetries(types);
+  for (const auto& kv : types)
+    p.radius[kv.first] = kv.second.footprint() / 2.0;
   return p;
 }
 }  // namespace
@@ -42,7 +44,22 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
     }
     dets.push_back(d);
   }
-  const auto changes = model_.update(dets, exec_.occluders(feedback_.state));
+  // what hid the table in this picture: the arm where it was when it was taken, and since (the picture
+  // arrives late, by the camera's and the classifier's latency: many poses later at a high real-time factor)
+  std::vector<Occluder> occ = exec_.occluders(feedback_.state);
+  const double taken = ws.utime > 0 ? static_cast<double>(ws.utime) * 1e-6 : -1.0;
+  if (taken >= 0.0)
+  {
+    double last = -1e9;
+    for (const auto& p : poses_)
+      if (p.first >= taken - params_.occlusion_lead && p.first - last >= 0.05)
+      {
+        last = p.first;
+        const auto more = exec_.occluders(p.second);
+        occ.insert(occ.end(), more.begin(), more.end());
+      }
+  }
+  const auto changes = model_.update(dets, occ);
   for (const auto& c : changes)
   {
     char buf[160];
@@ -86,7 +103,8 @@ bool Tlrps::health(const std::vector<std::string>& compartments, const std::vect
   return true;
 }
 
-bool Tlrps::joints(const std::vector<std::string>& names, const std::vector<double>& positions, std::string* why)
+bool Tlrps::joints(const std::vector<std::string>& names, const std::vector<double>& positions, std::string* why,
+                   double stamp)
 {
   if (names.size() != positions.size())
   {
@@ -110,6 +128,17 @@ bool Tlrps::joints(const std::vector<std::string>& names, const std::vector<doub
       feedback_.state.finger = positions[i];
   }
   have_joints_ = have_joints_ || found == static_cast<int>(axes.size());
+  if (stamp >= 0.0 && have_joints_)
+  {
+    // a pose every 20 ms of ROS time is enough to sweep what the arm hid; a clock that went back
+    // (a replayed bag restarted) starts the history afresh
+    if (!poses_.empty() && stamp < poses_.back().first)
+      poses_.clear();
+    if (poses_.empty() || stamp - poses_.back().first >= 0.02)
+      poses_.emplace_back(stamp, feedback_.state);
+    while (!poses_.empty() && poses_.front().first < stamp - 5.0)
+      poses_.pop_front();
+  }
   return true;
 }
 

@@ -41,6 +41,7 @@ struct TlrpsNodeParams
   std::string component_types_file;
   std::string workcell_file;
   std::string scenario_file;                  // given: its component types and workcell replace the two files
+  std::string camera_file;                    // the overhead camera's viewpoint ("": none, the arm hides straight down)
   std::string vision = "lcm";                 // lcm: LCM channel; ros: /vision/workspace
   std::string lcm_url;                        // "" = LCM's default (udpm://239.255.76.67:7667?ttl=0)
   std::string lcm_channel = "VISION_WORKSPACE";
@@ -64,12 +65,20 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("rate", p.rate, p.rate);
   pnh.param("marker_rate", p.marker_rate, p.marker_rate);
   pnh.param("initial_frames", p.core.initial_frames, p.core.initial_frames);
+  pnh.param("occlusion_lead", p.core.occlusion_lead, p.core.occlusion_lead);
   pnh.param("home_at_start", p.core.home_at_start, p.core.home_at_start);
   ExecutorParams& e = p.core.executor;
   pnh.param("control", e.mode, e.mode);
   pnh.param("home", e.home, e.home);
   pnh.param("home_after", e.home_after, e.home_after);
   pnh.param("recovery", e.recovery, e.recovery);
+  // the overhead camera's viewpoint, for what the arm hides from it ("" = straight down)
+  pnh.param("camera_file", p.camera_file, desc + "/config/camera.yaml");
+  if (!p.camera_file.empty())
+  {
+    const auto cam = workcell_description::loadCameraViewpoint(p.camera_file);
+    e.camera = { cam.x, cam.y, cam.z };
+  }
   pnh.param("piece_duration", e.piece_duration, e.piece_duration);
   pnh.param("timeout_margin", e.timeout_margin, e.timeout_margin);
   pnh.param("approach_height", e.pick_place.approach_height, e.pick_place.approach_height);
@@ -238,7 +247,7 @@ private:
   {
     std::lock_guard<std::mutex> lock(mutex_);
     std::string why;
-    if (!tlrps_.joints(msg.name, msg.position, &why))
+    if (!tlrps_.joints(msg.name, msg.position, &why, msg.header.stamp.toSec()))
       ROS_ERROR_THROTTLE(5.0, "tlrps: /joint_states has %s; ignored", why.c_str());
   }
 

@@ -23,10 +23,10 @@ WorldModel::WorldModel(const WorldModelParams& params) : params_(params)
 {
 }
 
-bool WorldModel::hidden(double x, double y, const std::vector<Occluder>& occ)
+bool WorldModel::hidden(double x, double y, const std::vector<Occluder>& occ, double margin)
 {
   for (const auto& o : occ)
-    if (std::hypot(x - o.x, y - o.y) <= o.radius)
+    if (std::hypot(x - o.x, y - o.y) <= o.radius + margin)
       return true;
   return false;
 }
@@ -103,7 +103,9 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
                                (d.type != o.type && std::hypot(d.x - o.x, d.y - o.y) < params_.min_separation)));
     if (glimpsed)
       o.missed = 0;
-    if (!glimpsed && !matched_objects.count(it->first) && !o.held && !hidden(o.x, o.y, occluders) &&
+    const auto r = params_.radius.find(o.type);
+    if (!glimpsed && !matched_objects.count(it->first) && !o.held &&
+        !hidden(o.x, o.y, occluders, r == params_.radius.end() ? 0.0 : r->second) &&
         ++o.missed >= params_.delete_frames)
     {
       changes.push_back(Change{ Change::DELETE, it->first, "", 0.0, 0.0, 0.0 });

@@ -449,6 +449,22 @@ bool Workcell::inReach(double px, double py) const
   return d >= reach_min && d <= reach_max;
 }
 
+CameraViewpoint loadCameraViewpoint(const std::string& path)
+{
+  const Reader r(path);
+  const YAML::Node tree = parse(path);
+  if (!tree.IsMap())
+    r.fail("camera", "missing key");
+  const YAML::Node pose = r.child(r.child(tree, "camera", ""), "pose", "camera");
+  CameraViewpoint v;
+  v.x = r.number(pose, "x", "camera.pose");
+  v.y = r.number(pose, "y", "camera.pose");
+  v.z = r.number(pose, "z", "camera.pose");
+  if (!(v.z > 0.0))
+    r.fail("camera.pose.z", "the camera must be above the tabletop (z > 0)");
+  return v;
+}
+
 ComponentTypes loadComponentTypes(const std::string& path)
 {
   const Reader r(path);

@@ -57,6 +57,9 @@ struct ExecutorParams
   // after a COLLISION: "return" puts a held object back where it came from (or down nearby); "hold"
   // keeps it in the hand, as the paper's TLRPS does, for a put-down (or a put-in, put-at of it) to follow
   std::string recovery = "return";
+  // where the overhead camera looks from (x y z, table frame; empty: straight down): the arm hides the
+  // table along the camera's rays, a link high above casting its shadow centimetres out
+  std::vector<double> camera;
 };
 
 /** @brief What the arm last said: /joint_states and the status of arm_sim (or a real controller). */
@@ -275,6 +278,7 @@ private:
   std::string held_;
   Eigen::Isometry3d in_hand_ = Eigen::Isometry3d::Identity();
   double held_width_ = 0.0;
+  double tallest_ = 0.0;  // the tallest component type (m): the highest tops the arm's shadow falls on
   double finger_ = -1.0;  // the fingers' position as last commanded; < 0: take the arm's word for it
 };
 

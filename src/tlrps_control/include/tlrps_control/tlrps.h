@@ -17,6 +17,7 @@
 #include <workcell_lcm/workspace.h>
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <string>
@@ -28,6 +29,8 @@ namespace tlrps_control
 struct TlrpsParams
 {
   int initial_frames = 4;     // frames interpreted before the first (full) update
+  double occlusion_lead = 0.3;  // s before a picture's stamp from which the arm's poses hide things in
+                                // it (the camera renders the arm as tf had it, a little before)
   bool home_at_start = true;  // move the arm home before the first full update (false: replaying a
                               // bag, where no arm answers)
   ExecutorParams executor;
@@ -65,8 +68,11 @@ public:
   /** @brief The compartments' health flags (the workcell's telemetry). False, with the reason, when
    *  the lists differ in length; unknown compartments are left out with an error line. */
   bool health(const std::vector<std::string>& compartments, const std::vector<bool>& operating, std::string* why);
-  /** @brief The arm's joint state by name. False, with the reason, when it is malformed (nothing kept). */
-  bool joints(const std::vector<std::string>& names, const std::vector<double>& positions, std::string* why);
+  /** @brief The arm's joint state by name, measured at `stamp` (s of ROS time; < 0: unknown). False,
+   *  with the reason, when it is malformed (nothing kept). A picture is interpreted with the poses the
+   *  arm had from a little before it was taken until now hiding the table, not only the latest pose. */
+  bool joints(const std::vector<std::string>& names, const std::vector<double>& positions, std::string* why,
+              double stamp = -1.0);
   /** @brief The arm's status (moving, force switch, stop, command counts). */
   void status(bool moving, bool force_switch, const std::string& stopped_by, std::uint32_t trajectories,
               std::uint32_t gripper_commands);
@@ -127,6 +133,7 @@ private:
   Executor exec_;
 
   ArmFeedback feedback_;
+  std::deque<std::pair<double, ArmState>> poses_;  // the arm's recent poses, by stamp
   bool have_joints_ = false, have_status_ = false;
   std::vector<Change> pending_;  // changes since the last update
   std::int64_t snapshot_utime_ = 0;

@@ -5,8 +5,9 @@
 // Detections are associated with known objects of the same type, nearest first within a gate; an
 // associated object that moved more than the Move threshold yields a Move. A detection nobody
 // explains becomes an object (a new id, <type>-<k>, never reused) after add_frames consecutive frames;
-// an object nobody sees is deleted after delete_frames frames, unless it is hidden (under the arm, or
-// held); nothing is added where the arm is (partly hidden, or carried in the hand).
+// an object nobody sees is deleted after delete_frames frames, unless it is held or hidden (any of its
+// outline under the arm, in any pose the arm had from a little before the picture was taken until it
+// arrived); nothing is added where the arm is (partly hidden, or carried in the hand).
 //
 // A Fail is a component that stopped working where it is: when a compartment's health goes from
 // operating to not, and the world model still places a component there (not in the hand), the Fail
@@ -75,6 +76,10 @@ struct WorldModelParams
   // per type: degrees after which its outline repeats (box 180, triangle 120, cylinder 0 = any);
   // a type not listed repeats only after a full turn
   std::map<std::string, double> symmetry;
+  // per type: m from its centre to the farthest point of its outline. An object is not deleted while
+  // the arm hides any of it (a partly hidden object is often not found at all), only its centre for
+  // an addition
+  std::map<std::string, double> radius;
 };
 
 /** @brief A disc on the table where the camera cannot see (the arm from above), table frame. */
@@ -138,7 +143,7 @@ private:
     int frames;
   };
   double period(const std::string& type) const;
-  static bool hidden(double x, double y, const std::vector<Occluder>& occ);
+  static bool hidden(double x, double y, const std::vector<Occluder>& occ, double margin = 0.0);
 
   WorldModelParams params_;
   std::map<std::string, WorldObject> objects_;

@@ -209,6 +209,17 @@ struct Scenario
   bool adversarial = false;
 };
 
+/** @brief Where the fixed overhead camera looks from: camera.yaml's pose (table frame, metres). */
+struct CameraViewpoint
+{
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;  // above the tabletop
+};
+
+/** @brief The viewpoint of a camera file (camera.yaml). Throws ConfigError. */
+CameraViewpoint loadCameraViewpoint(const std::string& path);
+
 /** @brief Load and validate a component types file. Throws ConfigError. */
 ComponentTypes loadComponentTypes(const std::string& path);
 
