@@ -1,6 +1,7 @@
 // TLRPS's core without ROS (Tlrps): the update protocol with CSR (homing first, the first update full
 // and only after the arm is home and the scene was seen, incremental updates only when something
 // changed, a full one again on request), and the refusal of malformed input, against the real plant.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <workcell_geometry/testing.h>
@@ -59,7 +60,7 @@ struct Harness
     names.push_back(d.arm.finger().name);
     q.push_back(s.finger);
     std::string why;
-    ASSERT_TRUE(tlrps->joints(names, q, &why)) << why;
+    ASSERT_TRUE(tlrps->joints(names, q, &why, t)) << why;
     tlrps->status(plant.moving() || plant.fingersMoving(), plant.forceSwitch(), plant.stoppedBy().object, trajectories,
                   gripper_commands);
   }
@@ -231,6 +232,46 @@ TEST(Tlrps, AWorkingComponentTakenAwayIsADeleteAndNoFail)
   h.tlrps->requestFull();
   h.run(0.1, false);
   EXPECT_EQ(h.count(Change::FAIL, h.updates.back()), 0) << "nor in the full update";
+}
+
+TEST(Tlrps, APictureIsReadWithTheArmWhereItWasWhenItWasTaken)
+{
+  // pictures arrive late (the camera's and the classifier's latency, many arm poses at a high
+  // real-time factor): one that lacks an object the arm hid then deletes nothing, though the arm has
+  // moved on; one taken with the arm away that lacks it does
+  TlrpsParams p;
+  p.home_at_start = false;
+  Harness h(p);
+  const std::string id = h.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  h.run(1.0);
+  ASSERT_EQ(h.tlrps->frames() > 0, true);
+  h.t += 0.5;
+  h.plant.setArm(h.d.at(0.10, 0.20, 0.06));  // the hand over it
+  h.feedback();
+  const double hidden_at = h.t;
+  h.t += 1.0;
+  h.plant.setArm(h.d.at(0.10, -0.20, 0.10));  // and then far from it
+  h.feedback();
+  workcell_lcm::Workspace late = h.picture();
+  late.utime = static_cast<std::int64_t>(hidden_at * 1e6);
+  late.detections.erase(std::remove_if(late.detections.begin(), late.detections.end(),
+                                       [](const workcell_lcm::Detection& d) { return d.type == "cylinder"; }),
+                        late.detections.end());
+  for (int k = 0; k < 2 * p.world_model.delete_frames; ++k)
+    h.tlrps->frame(late);
+  std::vector<ArmCommand> out;
+  TaskReport r;
+  UpdateOut u;
+  h.tlrps->tick(h.t, true, &out, &r, &u);
+  EXPECT_EQ(h.count(Change::DELETE, u), 0) << "hidden when the picture was taken";
+  workcell_lcm::Workspace now = late;
+  now.utime = static_cast<std::int64_t>(h.t * 1e6);
+  for (int k = 0; k < p.world_model.delete_frames; ++k)
+    h.tlrps->frame(now);
+  UpdateOut u2;
+  h.tlrps->tick(h.t + 0.01, true, &out, &r, &u2);
+  EXPECT_EQ(h.count(Change::DELETE, u2), 1) << "in plain view, and not seen";
+  (void)id;
 }
 
 TEST(Tlrps, AComponentTheArmLiftsOutIsNoFail)

@@ -102,6 +102,21 @@ TEST(WorldModel, UnseenObjectsAreDeletedButNotWhenHiddenUnderTheArmOrHeld)
   EXPECT_TRUE(wm.update({ { "triangle", 0.05, 0.20, 0.0, 1 } }, {}).empty());
 }
 
+TEST(WorldModel, AnObjectPartlyUnderTheArmIsNotDeleted)
+{
+  // its centre is clear of the arm, its outline is not: the camera often finds no such object at all
+  WorldModelParams p;
+  p.radius["triangle"] = 0.02;
+  WorldModel wm(p), plain;
+  const Occluder arm{ 0.24, 0.10, 0.025 };  // 4 cm from the centre: 1.5 cm beyond the arm's edge
+  for (WorldModel* w : { &wm, &plain })
+    frames(*w, { { "triangle", 0.20, 0.10, 0, 1 } }, 3);
+  EXPECT_TRUE(frames(wm, {}, 2 * p.delete_frames, { arm }).empty());
+  const auto c = frames(plain, {}, p.delete_frames, { arm });
+  ASSERT_EQ(c.size(), 1u) << "without the outline, only the centre counts";
+  EXPECT_EQ(c[0].kind, Change::DELETE);
+}
+
 TEST(WorldModel, AnObjectJustTakenIntoTheHandIsNoNewObjectWhereItWas)
 {
   WorldModel m;
