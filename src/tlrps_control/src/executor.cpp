@@ -754,8 +754,9 @@ Executor::Phase Executor::startEscape(const ArmState& from, const ArmFeedback& f
   if (tool.linear().col(0).z() > -0.9 || (!touching && z > top - 0.005))
     return Phase::NEXT_STEP;
   const double roll = std::atan2(tool.linear()(1, 1), tool.linear()(0, 1)) / DEG;
-  const auto up =
-      pick_place_.line(tool.translation().x(), tool.translation().y(), z, std::max(z, top), roll, from.finger);
+  // touching, it rises at least 3 cm, out of what may stand taller than the approach height
+  const auto up = pick_place_.line(tool.translation().x(), tool.translation().y(), z,
+                                   touching ? std::max(z + 0.03, top) : top, roll, from.finger);
   if (up.empty() && touching)
   {
     fail(fb, TaskReport::COLLISION, "", cmd_.object + ": the arm is in contact and cannot rise out of it", out,

@@ -46,7 +46,8 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
   }
   // what hid the table in this picture: the arm where it was when it was taken, and since (the picture
   // arrives late, by the camera's and the classifier's latency: many poses later at a high real-time factor)
-  std::vector<Occluder> occ = exec_.occluders(feedback_.state);
+  // (nothing is deleted that any of them hid); nothing is added where the arm was in the picture
+  std::vector<Occluder> occ = exec_.occluders(feedback_.state), in_picture;
   const double taken = ws.utime > 0 ? static_cast<double>(ws.utime) * 1e-6 : -1.0;
   if (taken >= 0.0)
   {
@@ -57,9 +58,11 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
         last = p.first;
         const auto more = exec_.occluders(p.second);
         occ.insert(occ.end(), more.begin(), more.end());
+        if (p.first <= taken + 0.05)
+          in_picture.insert(in_picture.end(), more.begin(), more.end());
       }
   }
-  const auto changes = model_.update(dets, occ);
+  const auto changes = model_.update(dets, occ, taken >= 0.0 && !in_picture.empty() ? &in_picture : nullptr);
   for (const auto& c : changes)
   {
     char buf[160];

@@ -1,0 +1,143 @@
+"""Upper bounds on the mission figure (availability: the time-average fraction of compartments
+operating) that no scheduler can beat, for a scenario's spare supply, failure rates and the arm's
+replace cycle. No ROS here.
+
+  flow_bound       the long-run flow balance (any lifetime distribution): a compartment operates only
+                   while a component that arrived as a spare, or was installed at the start, lives in
+                   it, and the arm does one replacement at a time:
+                   min(1, sigma / (N lambda), 1 / (N lambda E[tau])), lambda = 1 / MTTF; over a finite
+                   horizon T the initial stock S0 and the W0 components installed at the start count
+                   too: min(1, (W0 + min(S0 + sigma T, T / E[tau])) / (N lambda T)) for exponential
+                   lifetimes (each component gives at most 1 / lambda of up-time).
+  repairman        the single-repairman machine-repair model (Gross and Harris, Fundamentals of
+                   Queueing Theory, ch. 2.7 and 3, "finite-source queues"): states (working w,
+                   spares in stock s); failures at w lambda, spares arrive at sigma up to a stock
+                   limit, one repair at a time at rate 1 / E[tau] while a compartment is down and a
+                   spare is in stock. Its time-average availability over [0, T] from the initial state
+                   is computed exactly by uniformization. Repairing whenever possible is optimal for
+                   exponential lifetimes (memoryless: replacing a working component gains nothing).
+  age_replacement  the renewal-reward counterpart for wear-out (Barlow and Proschan, Mathematical
+                   Theory of Reliability, ch. 4): a component replaced at age t0 or at failure,
+                   whichever comes first, operates m(t0) = int_0^t0 R(u) du per cycle, is down tau_p
+                   after a planned and tau_f after a failure, and uses one spare a cycle; with spares
+                   arriving at sigma the operating fraction is at most
+                   min(m / (m + tau_p R + tau_f F), sigma m / N, m / (N tau_cycle)) at the best t0.
+  oracle           from a run's own failure and spare-arrival times: each failed or empty
+                   compartment is refilled the instant a spare is in stock (no arm time, no
+                   detection delay).
+"""
+import math
+
+import numpy as np
+
+
+def weibull_scale(mttf, k):
+    """The Weibull scale whose mean is mttf, for shape k."""
+    return mttf / math.gamma(1.0 + 1.0 / k)
+
+
+def survival(t, mttf, distribution='exponential', k=1.0):
+    """R(t) = P(lifetime > t)."""
+    if distribution == 'weibull':
+        return math.exp(-(t / weibull_scale(mttf, k)) ** k)
+    return math.exp(-t / mttf)
+
+
+def flow_bound(n, mttf, spare_rate, cycle, horizon=None, working0=None, stock0=0):
+    """The flow-balance bound on availability; with horizon (s), the finite-horizon form that counts
+    the components installed and in stock at the start (exponential lifetimes)."""
+    lam = 1.0 / mttf
+    long_run = min(1.0, spare_rate / (n * lam) if spare_rate > 0 else 0.0, 1.0 / (n * lam * cycle))
+    if horizon is None:
+        return long_run
+    w0 = n if working0 is None else working0
+    # up-time is at most what the components present and arriving can give: each gives at most 1/lambda
+    # (memoryless); the arm installs at most one component a cycle
+    installs = min(stock0 + spare_rate * horizon, horizon / cycle)
+    return min(1.0, (w0 + installs) / (lam * n * horizon))
+
+
+def repairman(n, mttf, spare_rate, cycle, horizon, working0, stock0, max_stock=25, tol=1e-10):
+    """Time-average fraction of n compartments working over [0, horizon] in the single-repairman
+    chain (exponential failures, spare arrivals and repairs), from working0 working and stock0 spares."""
+    lam, mu, sigma = 1.0 / mttf, 1.0 / cycle, spare_rate
+    smax = max(max_stock, stock0)
+    states = [(w, s) for w in range(n + 1) for s in range(smax + 1)]
+    index = dict((st, i) for i, st in enumerate(states))
+    m = len(states)
+    q = np.zeros((m, m))
+    for (w, s), i in index.items():
+        if w > 0:
+            q[i, index[(w - 1, s)]] += w * lam
+        if s < smax and sigma > 0:
+            q[i, index[(w, s + 1)]] += sigma
+        if w < n and s > 0:
+            q[i, index[(w + 1, s - 1)]] += mu
+        q[i, i] = -q[i].sum()
+    rate = max(-q.diagonal().min(), 1e-12) * 1.01
+    p_step = np.eye(m) + q / rate
+    p = np.zeros(m)
+    p[index[(min(working0, n), min(stock0, smax))]] = 1.0
+    up = np.array([w / float(n) for w, _ in states])
+    # the time-average of p(t) over [0, T]: sum_k p0 P^k P(Poisson(rate T) > k) / (rate T)
+    lt = rate * horizon
+    # P(N > k) for N ~ Poisson(lt), k = 0, 1, ...: computed in logs (lt may be large)
+    total, k, tail = 0.0, 0, 1.0
+    log_pmf = -lt  # log P(N = 0)
+    while True:
+        tail -= math.exp(log_pmf)
+        total += float(p @ up) * max(tail, 0.0)
+        if tail < tol and k > lt:
+            break
+        k += 1
+        log_pmf += math.log(lt) - math.log(k)
+        p = p @ p_step
+        if k > lt + 50 * math.sqrt(lt) + 100:
+            break
+    return total / lt
+
+
+def age_replacement(n, mttf, k, spare_rate, tau_planned, tau_failed, grid=400):
+    """The best age-replacement interval t0 (s; inf: never replace before failure) and the operating
+    fraction it allows, for Weibull(shape k) lifetimes of mean mttf (renewal-reward)."""
+    scale = weibull_scale(mttf, k)
+    best = (0.0, float('inf'))
+    horizon = 4.0 * mttf
+    ts = np.linspace(0.0, horizon, grid * 4 + 1)
+    rs = np.exp(-(ts / scale) ** k)
+    ms = np.concatenate([[0.0], np.cumsum((rs[1:] + rs[:-1]) * 0.5 * np.diff(ts))])
+    for i in range(1, len(ts)):
+        m_t, r_t = ms[i], rs[i]
+        f_t = 1.0 - r_t
+        cycle = m_t + tau_planned * r_t + tau_failed * f_t
+        own = m_t / cycle                             # each compartment alone
+        spares = spare_rate * m_t / n if spare_rate > 0 else 0.0  # up-time the spare supply gives
+        arm = m_t / (n * (tau_planned * r_t + tau_failed * f_t))  # one replacement at a time
+        a = min(own, spares, arm, 1.0)
+        t0 = float('inf') if i == len(ts) - 1 else float(ts[i])
+        if a > best[0] + 1e-12:
+            best = (a, t0)
+    return best[1], best[0]
+
+
+def oracle(n, horizon, failures, arrivals, initially_working, stock0, max_stock=None):
+    """Availability if each failed or empty compartment were refilled the instant a spare is in stock:
+    failures, arrivals are sorted times (s); initially_working compartments of n work at 0."""
+    events = [(t, 0) for t in arrivals if t <= horizon] + [(t, 1) for t in failures if t <= horizon]
+    events.sort()
+    down, stock, up_time, last = n - initially_working, stock0, 0.0, 0.0
+    fill = min(down, stock)
+    down, stock = down - fill, stock - fill
+    for t, kind in events:
+        up_time += (n - down) * (t - last)
+        last = t
+        if kind == 0:
+            stock += 1
+            if max_stock is not None:
+                stock = min(stock, max_stock)
+        else:
+            down += 1
+        fill = min(down, stock)
+        down, stock = down - fill, stock - fill
+    up_time += (n - down) * (horizon - last)
+    return up_time / (n * horizon)
