@@ -62,6 +62,9 @@ class Watch(object):
         self.events = []         # (t, 'failure' | 'repair', text) for the plot
         self.last_event = ''
         self.until = float('inf')
+        self.issued_at = {}      # command id -> when it was sent
+        self.spare_times = []    # when the spare supply brought a spare
+        self.recent_adds = []    # (t, TLRPS id, ground-truth id) of the Adds of the last REDETECT s
 
     def name(self, tid):
         g = self.plant_of.get(tid)
@@ -98,6 +101,8 @@ class Watch(object):
         self.timeline.append((t, text))
         if e.ok and e.action == 'break':
             self.events.append((t, 'failure', e.object))
+        if e.ok and e.action == 'spawn' and e.source == 'spares':
+            self.spare_times.append(t)
         self.last_event = '%s %s' % (e.action, e.object)
 
     def on_update(self, msg):
@@ -135,12 +140,20 @@ class Watch(object):
         if g and any(t - 30.0 <= tm <= t for tm in self.moved_at.get(g, [])):
             self.after_move += 1  # an agent moved it far, or took it: Delete (and Add elsewhere) is right
         elif g and g in self.truth and g not in self.removed:
-            # the object is still in the workcell: a Delete of something that did not leave
-            self.false_deletes.append((t, tid, g, self.where(g)))
+            # the object is still in the workcell: a Delete of something that did not leave; churn if
+            # another id was added for it a little before (Add-then-Delete) or is soon (Delete-then-Add)
+            before = [a for a in self.recent_adds if a[2] == g and a[1] != tid and 0.0 <= t - a[0] <= REDETECT]
+            if before:
+                self.churn.append((t, before[-1][0], tid, before[-1][1], g, self.where(g)))
+                self.timeline.append((t, 'TLRPS id churn: %s deleted, %s had been added for the same %s at %.1f s'
+                                      % (tid, before[-1][1], g, before[-1][0])))
+            else:
+                self.false_deletes.append((t, tid, g, self.where(g)))
 
     def added(self, t, tid, g):
         if not g:
             return
+        self.recent_adds = [a for a in self.recent_adds if t - a[0] <= REDETECT] + [(t, tid, g)]
         for k, (td, old, gd, where) in enumerate(self.false_deletes):
             if gd == g and 0.0 <= t - td <= REDETECT and old != tid:
                 self.churn.append((td, t, old, tid, g, where))
@@ -151,6 +164,7 @@ class Watch(object):
 
     def on_command(self, c):
         self.commands[c.id] = c
+        self.issued_at[c.id] = c.header.stamp.to_sec() or self.now
         arg = c.compartment if c.verb == 0 else '(%.3f, %.3f)' % (c.x, c.y)
         self.timeline.append((self.now, '%s -> TLRPS %-8s %-24s %s  [command %d]' % (
             c.source.upper() or '?', VERBS.get(c.verb, c.verb), self.name(c.object) if c.object else '(held)', arg, c.id)))
@@ -212,7 +226,7 @@ def plot(path, csv_rows, events, title, compartments):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('scenario')
-    ap.add_argument('--policy', default='csr', choices=['csr', 'reactive', 'fifo', 'none'])
+    ap.add_argument('--policy', default='csr', choices=['csr', 'reactive', 'fifo', 'predictive', 'none'])
     ap.add_argument('--seed', type=int, default=-1, help='the random streams; -1: the scenario\'s seed')
     ap.add_argument('--seconds', type=float, default=900.0, help='simulated seconds to run')
     ap.add_argument('--speed', type=float, default=20.0, help='real-time factor asked of the plant')
@@ -331,6 +345,12 @@ def main():
                                      for r in watch.reports)
     unknown = sum(1 for r in watch.reports if r.outcome == 5 and 'unknown object' in r.detail)
     final = dict((k, float(v)) for k, v in rows[-1].items()) if rows else None
+    # how long a command took, by verb (DONE only): the arm's replace cycle for the bounds
+    took = collections.defaultdict(list)
+    for r in watch.reports:
+        c = watch.commands.get(r.command_id)
+        if c is not None and r.outcome == 0 and r.command_id in watch.issued_at:
+            took[VERBS.get(c.verb, str(c.verb))].append(r.header.stamp.to_sec() - watch.issued_at[r.command_id])
     result = {
         'scenario': scenario, 'policy': args.policy, 'seed': args.seed, 'seconds': args.seconds,
         'speed': args.speed, 'vision': args.vision, 'recovery': args.recovery,
@@ -339,6 +359,9 @@ def main():
         'commands_by_source': dict(collections.Counter(c.source for c in watch.commands.values())),
         'reports': dict(by_outcome),
         'exceptions': dict((k, v) for k, v in by_outcome.items() if k != 'DONE'),
+        'command_seconds': dict((k, round(sum(v) / len(v), 2)) for k, v in took.items() if v),
+        'failure_times': [t for t, kind, _ in watch.events if kind == 'failure' and t <= args.seconds],
+        'spare_times': [t for t in watch.spare_times if t <= args.seconds],
         'churn': {'delete_then_add': len(watch.churn), 'false_deletes': len(watch.false_deletes) + len(watch.churn),
                   'deletes_after_an_agent_moved_it': watch.after_move, 'rejected_unknown_object': unknown,
                   'cases': [dict(zip(('deleted_at', 'added_at', 'old', 'new', 'object', 'where'), c)) for c in watch.churn]},

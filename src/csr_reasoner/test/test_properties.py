@@ -237,7 +237,7 @@ def check_invariants(run):
             assert served, '%s is empty and nothing serves it' % cpt.id
         elif comp.status == FAILED:
             assert served, '%s holds failed %s and nothing repairs it' % (cpt.id, comp.id)
-        elif comp.status == OPERATING and csr.policy.routine_replace:
+        elif comp.status == OPERATING and csr.policy.routine_due(csr.now, csr.types[comp.type]) is not None:
             assert served, '%s operates %s with no routine-replace' % (cpt.id, comp.id)
     # the agenda in the paper's order
     keys = [csr.policy.agenda_key(t) for t in csr.agenda]
@@ -290,7 +290,7 @@ class TestInvariants(unittest.TestCase):
         self.run_steps('csr', steps)
 
     @settings(max_examples=max(EXAMPLES // 5, 50), deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
-    @given(st.lists(STEP, max_size=60), st.sampled_from(['reactive', 'fifo']))
+    @given(st.lists(STEP, max_size=60), st.sampled_from(['reactive', 'fifo', 'predictive']))
     def test_other_policies(self, steps, policy):
         self.run_steps(policy, steps)
 

@@ -215,6 +215,57 @@ class TestFailures(unittest.TestCase):
         self.assertFalse(any(t.kind == ag.ROUTINE_REPLACE for t in h.csr.agenda))
         self.assertIsNone(h.tick(10000.0))
 
+    def test_predictive_replaces_only_what_wears_out_at_the_interval_that_pays(self):
+        from csr_reasoner import policies
+        # an exponential component is as good as new at any age: never replaced before it fails
+        self.assertIsNone(policies.age_replacement_interval(TYPES['box'], 30.0, 90.0))
+        # a wearing one is, when a failure costs more than a planned replacement, not when it costs the same
+        t0 = policies.age_replacement_interval(TYPES['triangle'], 30.0, 90.0)
+        self.assertIsNotNone(t0)
+        self.assertLess(t0, 2.0 * TYPES['triangle'].mttf)
+        self.assertIsNone(policies.age_replacement_interval(TYPES['triangle'], 30.0, 30.0))
+        h = Harness(policy='predictive')
+        h.initial(cylinders=())
+        rr = dict((t.compartment, t) for t in h.csr.agenda if t.kind == ag.ROUTINE_REPLACE)
+        self.assertNotIn('compartment-1-3', rr, 'no routine-replace for the exponential box-2')
+        self.assertIn('compartment-2-1', rr)
+        self.assertAlmostEqual(rr['compartment-2-1'].due, h.csr.policy.interval(TYPES['triangle']), places=3)
+
+    def test_predictive_keeps_a_scarce_spare_for_the_failures_expected_soon(self):
+        # triangle-1 comes due with one spare triangle in stock; the other triangles are old, so one of
+        # them will likely fail within the lookahead: predictive keeps the spare, csr spends it
+        cmds = {}
+        for policy in ('predictive', 'csr'):
+            h = Harness(policy=policy)
+            h.initial(cylinders=(), extra=[add('triangle-7', 0.05, 0.21)])
+            for tid in ('triangle-2', 'triangle-3', 'triangle-4'):
+                h.csr.components[tid].install_time = -2.0 * TYPES['triangle'].mttf
+            due = [t for t in h.csr.agenda if t.kind == ag.ROUTINE_REPLACE and t.compartment == 'compartment-2-1'][0].due
+            cmds[policy] = h.tick(due + 1.0)
+        self.assertEqual((cmds['csr'].verb, cmds['csr'].object), (m.PUT_AT, 'triangle-1'))
+        self.assertIsNone(cmds['predictive'], 'triangle-1 keeps working, the spare is kept')
+
+    def test_predictive_spends_a_spare_only_with_enough_left(self):
+        from csr_reasoner import policies
+        pol = policies.policy('predictive')
+        h = Harness(policy='predictive')
+        h.initial(cylinders=(), extra=[add('triangle-7', 0.05, 0.21), add('triangle-8', 0.10, 0.21)])
+        deinstall = ag.Task(999, ag.DEINSTALL_COMPONENT, ag.NORMAL, h.t, component='triangle-1',
+                            compartment='compartment-2-1')
+        # two spares, the other triangles young: one is left for the few failures they may have
+        self.assertTrue(pol.spend_spare(h.csr, deinstall))
+        # one spare: nothing would be left
+        h.csr.components['triangle-8'].present = False
+        self.assertFalse(pol.spend_spare(h.csr, deinstall))
+        # two spares, but a compartment that takes triangles has failed and has none yet
+        h.csr.components['triangle-8'].present = True
+        self.assertTrue(pol.spend_spare(h.csr, deinstall))
+        h.csr.components['triangle-4'].failed = True
+        for c in ('triangle-7', 'triangle-8'):
+            h.csr.components[c].reserved_for = ''
+        h.csr.compartments['compartment-3-3'].reserved = ''
+        self.assertFalse(pol.spend_spare(h.csr, deinstall))
+
     def test_unknown_policy_is_refused(self):
         with self.assertRaises(ValueError):
             Params(policy='greedy')

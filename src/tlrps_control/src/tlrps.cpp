@@ -46,23 +46,29 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
   }
   // what hid the table in this picture: the arm where it was when it was taken, and since (the picture
   // arrives late, by the camera's and the classifier's latency: many poses later at a high real-time factor)
-  // (nothing is deleted that any of them hid); nothing is added where the arm was in the picture
-  std::vector<Occluder> occ = exec_.occluders(feedback_.state), in_picture;
+  // (nothing is deleted that any of them hid, nothing added there)
+  std::vector<Occluder> occ = exec_.occluders(feedback_.state);
   const double taken = ws.utime > 0 ? static_cast<double>(ws.utime) * 1e-6 : -1.0;
   if (taken >= 0.0)
   {
-    double last = -1e9;
+    // every pose since, but one for each stretch the arm barely moved (a picture can come seconds late
+    // at a high real-time factor, and the arm can have stood still all that time)
+    const ArmState* last = nullptr;
     for (const auto& p : poses_)
-      if (p.first >= taken - params_.occlusion_lead && p.first - last >= 0.05)
-      {
-        last = p.first;
-        const auto more = exec_.occluders(p.second);
-        occ.insert(occ.end(), more.begin(), more.end());
-        if (p.first <= taken + 0.05)
-          in_picture.insert(in_picture.end(), more.begin(), more.end());
-      }
+    {
+      if (p.first < taken - params_.occlusion_lead)
+        continue;
+      double moved = last ? std::abs(last->finger - p.second.finger) * 10.0 : 1.0;
+      for (std::size_t j = 0; last && j < p.second.q.size(); ++j)
+        moved = std::max(moved, std::abs(last->q[j] - p.second.q[j]));
+      if (moved < 0.03)
+        continue;
+      last = &p.second;
+      const auto more = exec_.occluders(p.second);
+      occ.insert(occ.end(), more.begin(), more.end());
+    }
   }
-  const auto changes = model_.update(dets, occ, taken >= 0.0 && !in_picture.empty() ? &in_picture : nullptr);
+  const auto changes = model_.update(dets, occ);
   for (const auto& c : changes)
   {
     char buf[160];
@@ -139,7 +145,7 @@ bool Tlrps::joints(const std::vector<std::string>& names, const std::vector<doub
       poses_.clear();
     if (poses_.empty() || stamp - poses_.back().first >= 0.02)
       poses_.emplace_back(stamp, feedback_.state);
-    while (!poses_.empty() && poses_.front().first < stamp - 5.0)
+    while (!poses_.empty() && poses_.front().first < stamp - 30.0)
       poses_.pop_front();
   }
   return true;

@@ -3,7 +3,7 @@
        the external agents, component failures and the ground-truth metrics, on the plant's /clock.
        vision: camera (camera_sim + classifier_node, the default) or truth (truth_vision: the ground
                truth as the workspace description, perception without errors)
-       policy: csr | reactive | fifo (CSR's agenda policy, see csr_reasoner/README.md), or none: no CSR
+       policy: csr | reactive | fifo | predictive (CSR's agenda policy, see csr_reasoner/README.md), or none: no CSR
                (nothing is repaired; or a test starts its own csr_node)
        recovery: return | hold (TLRPS after a COLLISION with an object in the hand, see tlrps_control)
        seed: the run's random streams (agents, spare arrivals, failures, sensor noise); -1, the default,

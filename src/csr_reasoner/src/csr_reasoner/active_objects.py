@@ -249,8 +249,8 @@ class ActiveObjects(object):
             if task.kind == ag.INSTALL_COMPONENT and task is not self.active:
                 self._drop(task, '%s now holds %s' % (cpt.id, comp.id))
         self.info('%s installed %s (operating)' % (cpt.id, comp.id))
-        if self.policy.routine_replace:
-            due = self.now + self.types[comp.type].replace_after
+        due = self.policy.routine_due(self.now, self.types[comp.type])
+        if due is not None:
             rr = self._new_task(ag.ROUTINE_REPLACE, ag.NORMAL, cpt, comp.id, due=due)
             self._find_resource(rr)
             self._index(rr)

@@ -127,7 +127,7 @@ class AgendaManager(object):
         if comp.status == FAILED:
             self.info('%s: immediate-repair of %s again, not before %.0f s' % (cpt.id, comp.id, not_before))
             self._repair(cpt, comp, not_before=not_before)
-        elif self.policy.routine_replace:
+        elif self.policy.routine_due(self.now, self.types[comp.type]) is not None:
             self.info('%s: routine-replace of %s again, due at %.0f s' % (cpt.id, comp.id, not_before))
             rr = self._new_task(ag.ROUTINE_REPLACE, ag.NORMAL, cpt, comp.id, due=not_before)
             self._find_resource(rr)

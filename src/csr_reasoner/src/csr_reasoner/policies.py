@@ -5,9 +5,14 @@
             gets a routine-replace.
   reactive  as csr, but no routine-replace: a component is replaced only when it fails.
   fifo      no priorities and no usurping: tasks in the order they arose (a naive robot).
+  predictive  beyond the paper, as csr but it projects forward (section 4): a routine-replace only for
+            a type that wears out, at the age-replacement interval that pays, and only when the spares
+            left still cover the failures expected soon.
 
 A new policy is a subclass here and an entry in POLICIES. No ROS here.
 """
+import math
+
 from csr_reasoner import agenda as ag
 
 
@@ -23,6 +28,14 @@ class Policy(object):
         """The agenda's order (paper 3.2.2): status, priority, resources (more constrained first), time."""
         return (ag.STATUS_RANK[task.status], ag.PRIORITY_RANK[task.priority], -task.resource_measure,
                 task.timestamp, task.id)
+
+    def routine_due(self, now, comp_type):
+        """When a component of comp_type installed now is due for its routine-replace, or None: never."""
+        return now + comp_type.replace_after if self.routine_replace else None
+
+    def spend_spare(self, reasoner, task):
+        """Whether the routine deinstall `task` may go now and spend its reserved spare."""
+        return True
 
     def priority(self, priority):
         """The priority a new task gets when it asks for `priority`."""
@@ -54,7 +67,102 @@ class Fifo(Policy):
         return (ag.STATUS_RANK[task.status], task.timestamp, task.id)
 
 
-POLICIES = dict((p.name, p) for p in (Csr, Reactive, Fifo))
+
+
+class Predictive(Policy):
+    """Beyond the paper: projects the component space forward (paper, section 4). A routine
+    replacement is scheduled only for a type whose hazard grows with age (Weibull shape above 1; an
+    exponential component is as good as new at any age, so replacing it only spends a spare), at the
+    age-replacement interval that maximises a compartment's expected operating fraction by
+    renewal-reward (Barlow and Proschan), an unplanned repair costing `failure_delay` s more than a
+    planned one. When it comes due it spends a spare only if, after it, the spares of that type in
+    stock still cover the failures the installed components of that type are expected to have in
+    the next `lookahead` s (from each one's age) and the compartments already waiting: a scarce
+    spare goes to a repair, not to a working component."""
+
+    name = 'predictive'
+    failure_delay = 60.0   # s more a failure costs than a planned replacement: detection, a busy arm, a spare
+                           # to wait for (demo runs: mean time to repair 25 to 140 s against a 30 s cycle)
+    replace_cycle = 30.0   # s the arm takes to deinstall and install
+    lookahead = 300.0      # s ahead that expected failures claim spares
+
+    def __init__(self):
+        self._interval = {}
+
+    def interval(self, t):
+        """The age-replacement interval of type t (s), or None: never before failure."""
+        if t.name not in self._interval:
+            self._interval[t.name] = age_replacement_interval(t, self.replace_cycle,
+                                                              self.replace_cycle + self.failure_delay)
+        return self._interval[t.name]
+
+    def routine_due(self, now, comp_type):
+        t0 = self.interval(comp_type)
+        return None if t0 is None else now + t0
+
+    def spend_spare(self, reasoner, task):
+        comp = reasoner.components.get(task.component)
+        if comp is None:
+            return True
+        t = reasoner.types[comp.type]
+
+        def down(cpt):
+            inside = reasoner.components.get(cpt.component) if cpt.component else None
+            return inside is None or inside.failed
+        cpts = reasoner.compartments
+        # spares of the type in stock, but for those a repair or an empty compartment has reserved
+        stock = sum(1 for c in reasoner.components.values()
+                    if c.type == comp.type and c.usable and not (c.reserved_for and c.reserved_for != task.compartment
+                                                                 and c.reserved_for in cpts
+                                                                 and down(cpts[c.reserved_for])))
+        waiting, expected = 0, 0.0
+        for cpt in cpts.values():
+            if comp.type not in cpt.accepts or cpt.id == task.compartment:
+                continue
+            if down(cpt):
+                waiting += 0 if cpt.reserved else 1   # failed or empty, no spare yet: it will claim one
+                continue
+            inside = reasoner.components[cpt.component]
+            if inside.type == comp.type and inside.install_time is not None:
+                expected += failure_probability(t, reasoner.now - inside.install_time, self.lookahead)
+        return stock - 1 >= waiting + expected
+
+
+def failure_probability(t, age, horizon):
+    """P(a component of type t, working at `age`, fails within `horizon` s)."""
+    def survival(x):
+        if t.distribution == 'weibull':
+            scale = t.mttf / math.gamma(1.0 + 1.0 / t.weibull_shape)
+            return math.exp(-(max(x, 0.0) / scale) ** t.weibull_shape)
+        return math.exp(-max(x, 0.0) / t.mttf)
+    r = survival(age)
+    return 1.0 - survival(age + horizon) / r if r > 0.0 else 1.0
+
+
+def age_replacement_interval(t, tau_planned, tau_failed, steps=2000):
+    """The age t0 maximising m(t0) / (m(t0) + tau_planned R(t0) + tau_failed F(t0)) (renewal-reward:
+    m(t0) = int_0^t0 R), or None when replacing before failure never pays (a hazard that does not grow)."""
+    if t.distribution != 'weibull' or t.weibull_shape <= 1.0:
+        return None
+    scale = t.mttf / math.gamma(1.0 + 1.0 / t.weibull_shape)
+    k = t.weibull_shape
+    dt = 4.0 * t.mttf / steps
+    m, best, best_t = 0.0, None, None
+    r_prev = 1.0
+    for i in range(1, steps + 1):
+        x = i * dt
+        r = math.exp(-(x / scale) ** k)
+        m += 0.5 * (r + r_prev) * dt
+        r_prev = r
+        a = m / (m + tau_planned * r + tau_failed * (1.0 - r))
+        if best is None or a > best:
+            best, best_t = a, x
+    # at the far end the interval means "at failure": no gain over never replacing
+    never = t.mttf / (t.mttf + tau_failed)
+    return best_t if best > never + 1e-9 and best_t < 4.0 * t.mttf - dt else None
+
+
+POLICIES = dict((p.name, p) for p in (Csr, Reactive, Fifo, Predictive))
 
 
 def policy(name):

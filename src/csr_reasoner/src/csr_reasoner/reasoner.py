@@ -163,7 +163,11 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         cpt = self.compartments.get(task.compartment)
         spare = self.components.get(cpt.reserved) if cpt is not None else None
         if spare is not None and spare.usable:
-            return True
+            if self.policy.spend_spare(self, task):
+                return True
+            self._drop(task, 'the spare is kept for the failures expected soon: %s keeps working' % comp.id,
+                       retry=True)
+            return False
         self._drop(task, 'no spare is left for %s: %s keeps working' % (task.compartment, comp.id), retry=False)
         return False
 

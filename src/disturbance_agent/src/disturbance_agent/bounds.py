@@ -101,7 +101,10 @@ def age_replacement(n, mttf, k, spare_rate, tau_planned, tau_failed, grid=400):
     """The best age-replacement interval t0 (s; inf: never replace before failure) and the operating
     fraction it allows, for Weibull(shape k) lifetimes of mean mttf (renewal-reward)."""
     scale = weibull_scale(mttf, k)
-    best = (0.0, float('inf'))
+    # never replacing before failure: each cycle a whole life and a failure's repair
+    never = min(1.0, mttf / (mttf + tau_failed), spare_rate * mttf / n if spare_rate > 0 else 0.0,
+                mttf / (n * tau_failed))
+    best = (never, float('inf'))
     horizon = 4.0 * mttf
     ts = np.linspace(0.0, horizon, grid * 4 + 1)
     rs = np.exp(-(ts / scale) ** k)
@@ -115,7 +118,7 @@ def age_replacement(n, mttf, k, spare_rate, tau_planned, tau_failed, grid=400):
         arm = m_t / (n * (tau_planned * r_t + tau_failed * f_t))  # one replacement at a time
         a = min(own, spares, arm, 1.0)
         t0 = float('inf') if i == len(ts) - 1 else float(ts[i])
-        if a > best[0] + 1e-12:
+        if a > best[0] + 1e-4:  # a real gain over never replacing, not the numerics of the far tail
             best = (a, t0)
     return best[1], best[0]
 

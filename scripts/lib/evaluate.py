@@ -1,0 +1,254 @@
+#!/usr/bin/python3
+"""Part of scripts/evaluate: the mission figure. Runs the real nodes (workcell_run.py: arm_sim, TLRPS,
+CSR, the agents, the failures, the metrics) for every scenario x policy x seed, --jobs at a time,
+with truth_vision, plus one run per scenario with the camera and the classifier (policy csr); then
+prints one table per scenario: the bounds no scheduler can beat, and for each policy the
+availability (mean and 95% interval over seeds), failures, repairs, routine replacements, mean time
+to repair, spares used and wasted, commands per hour and exceptions by kind. Writes evaluation.json
+and operating.png (operating compartments over time, a line per policy, the band its seeds span)
+under --out."""
+import argparse
+import collections
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+from disturbance_agent import bounds
+from workcell_description import config
+
+T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228}
+
+
+def seeds(text):
+    out = []
+    for part in text.split(','):
+        a, _, b = part.partition('-')
+        out += list(range(int(a), int(b or a) + 1))
+    return out
+
+
+def mean_ci(xs):
+    """Mean and the half-width of its 95% interval (Student t); half-width None for one value."""
+    n = len(xs)
+    if n == 0:
+        return None, None
+    m = sum(xs) / n
+    if n < 2:
+        return m, None
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1))
+    return m, T95.get(n - 1, 1.96) * sd / math.sqrt(n)
+
+
+def scenario_facts(path):
+    sc = config.load_scenario(path)
+    n = len(sc.workcell.compartments)
+    installed = [o for o in sc.initial_objects if o.compartment]
+    spares = [o for o in sc.initial_objects if not o.compartment]
+    mix = sc.spare_types or dict((t, 1.0) for t in sc.component_types)
+    total = sum(mix.values())
+    # the failure rate of a component the supply brings, and of those installed at the start
+    lam = sum(w / total / sc.component_types[t].mttf for t, w in mix.items())
+    weibull = [t for t in sc.component_types.values() if t.distribution == 'weibull']
+    return {'name': sc.name, 'description': sc.description, 'compartments': n, 'installed': len(installed),
+            'stock': len(spares), 'spare_rate': sc.spare_rate, 'max_spares': sc.max_spares,
+            'mttf': 1.0 / lam, 'weibull_shape': min(t.weibull_shape for t in weibull) if weibull else None}
+
+
+def scenario_bounds(f, horizon, cycle, runs):
+    """The bounds of a scenario (see disturbance_agent/bounds.py), cycle the measured replace cycle."""
+    n, mttf, sigma = f['compartments'], f['mttf'], f['spare_rate']
+    b = collections.OrderedDict()
+    b['flow, long run'] = bounds.flow_bound(n, mttf, sigma, cycle)
+    b['flow, this horizon'] = bounds.flow_bound(n, mttf, sigma, cycle, horizon=horizon, working0=f['installed'],
+                                                stock0=f['stock'])
+    b['repairman chain'] = bounds.repairman(n, mttf, sigma, cycle, horizon, working0=f['installed'],
+                                            stock0=f['stock'], max_stock=max(f['max_spares'], f['stock']))
+    if f['weibull_shape'] and f['weibull_shape'] > 1.0:
+        t0, a = bounds.age_replacement(n, mttf, f['weibull_shape'], sigma, cycle, cycle + 5.0)
+        b['age replacement (t0 %s)' % ('never' if t0 == float('inf') else '%.0f s' % t0)] = a
+    oracles = [bounds.oracle(n, horizon, r['failure_times'], r['spare_times'], f['installed'], f['stock'],
+                             max_stock=None) for r in runs if r.get('failure_times') is not None]
+    if oracles:
+        b['instant-refill oracle (mean of runs)'] = sum(oracles) / len(oracles)
+    return b
+
+
+def run_all(args, root, todo):
+    results, running = {}, []
+    t0 = time.time()
+    total = len(todo)
+    while todo or running:
+        while todo and len(running) < args.jobs:
+            key = todo.pop(0)
+            scen, policy, seed, vision = key
+            out = os.path.join(args.out, 'runs', '%s-%s-%s-seed%d' % (os.path.splitext(os.path.basename(scen))[0],
+                                                                    policy, vision, seed))
+            cmd = [sys.executable, os.path.join(root, 'scripts/lib/workcell_run.py'), scen, '--policy', policy,
+                   '--seed', str(seed), '--seconds', str(args.seconds), '--speed',
+                   str(args.speed if vision == 'truth' else args.camera_speed), '--vision', vision, '--out', out]
+            running.append((key, out, subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)))
+        time.sleep(0.5)
+        for item in list(running):
+            key, out, p = item
+            if p.poll() is None:
+                continue
+            running.remove(item)
+            try:
+                with open(os.path.join(out, 'result.json')) as f:
+                    r = json.load(f)
+                r['out'] = out
+            except (OSError, ValueError):
+                r = {'status': p.returncode, 'error': p.stderr.read().decode(errors='replace')[-400:], 'out': out}
+            results[key] = r
+            done = len(results)
+            sys.stdout.write('\r  %d of %d runs done, %.0f s' % (done, total, time.time() - t0))
+            sys.stdout.flush()
+    sys.stdout.write('\n')
+    return results
+
+
+def series(out):
+    try:
+        with open(os.path.join(out, 'metrics.csv')) as f:
+            return [(float(r['elapsed']), float(r.get('operating') or 0)) for r in csv.DictReader(f)]
+    except (OSError, ValueError, KeyError):
+        return []
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(os.path.dirname(here))
+    scen_dir = os.path.join(root, 'src/workcell_description/config/scenarios')
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('--scenarios', default='default,wearout,short_spares,busy,large')
+    ap.add_argument('--policies', default='csr,reactive,fifo,predictive,none')
+    ap.add_argument('--seeds', default='1-3')
+    ap.add_argument('--seconds', type=float, default=900.0)
+    ap.add_argument('--speed', type=float, default=30.0, help='real-time factor of the truth_vision runs')
+    ap.add_argument('--camera-speed', type=float, default=20.0, help='real-time factor of the camera runs')
+    ap.add_argument('--no-camera', action='store_true', help='no run with the camera and the classifier')
+    ap.add_argument('--jobs', type=int, default=2)
+    ap.add_argument('--out', default=os.path.join(root, 'results', 'evaluate'))
+    args = ap.parse_args()
+    args.out = os.path.abspath(args.out)
+    os.makedirs(args.out, exist_ok=True)
+    scenarios = [s if s.endswith('.yaml') else os.path.join(scen_dir, s + '.yaml') for s in args.scenarios.split(',')]
+    policies = args.policies.split(',')
+    seed_list = seeds(args.seeds)
+    todo = [(s, p, k, 'truth') for s in scenarios for k in seed_list for p in policies]
+    if not args.no_camera:
+        todo += [(s, 'csr', seed_list[0], 'camera') for s in scenarios]
+    print('evaluate: %d scenarios x %d policies x seeds %s, %.0f simulated s each at %gx (truth_vision)%s, '
+          '%d at a time; under %s' % (len(scenarios), len(policies), args.seeds, args.seconds, args.speed,
+                                      '' if args.no_camera else ', and one csr run per scenario with the camera at %gx'
+                                      % args.camera_speed, args.jobs, args.out))
+    t0 = time.time()
+    results = run_all(args, root, todo)
+    wall = time.time() - t0
+
+    report = {'seconds': args.seconds, 'speed': args.speed, 'seeds': seed_list, 'wall_seconds': round(wall),
+              'scenarios': []}
+    failed_runs = 0
+    for s in scenarios:
+        f = scenario_facts(s)
+        runs = [r for (sc, p, k, v), r in results.items() if sc == s and r.get('status') == 0]
+        took = [sum(r['command_seconds'].values()) / len(r['command_seconds']) for r in runs if r.get('command_seconds')]
+        cycle = 2.0 * (sum(took) / len(took)) if took else 30.0   # a replacement: a deinstall and an install
+        b = scenario_bounds(f, args.seconds, cycle, runs)
+        rows = []
+        for p in policies + ([] if args.no_camera else ['csr (camera)']):
+            vision = 'camera' if p.endswith('(camera)') else 'truth'
+            pol = p.split()[0]
+            rs = [results.get((s, pol, k, vision)) for k in (seed_list if vision == 'truth' else seed_list[:1])]
+            bad = [r for r in rs if not r or r.get('status') != 0 or not r.get('metrics')]
+            failed_runs += len(bad)
+            ok = [r for r in rs if r and r.get('status') == 0 and r.get('metrics')]
+            row = {'policy': p, 'runs': len(ok), 'failed_runs': [(r or {}).get('error') for r in bad]}
+            for key in ('availability', 'failures', 'repairs', 'routine_replacements', 'mean_time_to_repair',
+                        'spares_used'):
+                row[key] = mean_ci([r['metrics'][key] for r in ok])
+            row['spares_wasted'] = mean_ci([r['metrics']['routine_replacements'] for r in ok])
+            row['commands_per_hour'] = mean_ci([r['commands'] * 3600.0 / args.seconds for r in ok])
+            exc = collections.Counter()
+            for r in ok:
+                exc.update(r.get('exceptions', {}))
+            row['exceptions'] = dict((k, round(v / max(1, len(ok)), 1)) for k, v in exc.items())
+            row['real_time_factor'] = mean_ci([r['real_time_factor'] for r in ok if r.get('real_time_factor')])[0]
+            row['series'] = [series(r['out']) for r in ok]
+            rows.append(row)
+        report['scenarios'].append({'facts': f, 'cycle': cycle, 'bounds': b, 'rows': rows})
+
+    # the table
+    for sc in report['scenarios']:
+        f = sc['facts']
+        print('\n%s: %s' % (f['name'], f['description']))
+        print('  %d compartments, %d installed, %d spares at the start, spares at %.4f/s, mean life %.0f s%s, '
+              'replace cycle %.0f s (measured)' % (f['compartments'], f['installed'], f['stock'], f['spare_rate'],
+                                                   f['mttf'], ', Weibull k=%.1f' % f['weibull_shape'] if f['weibull_shape'] else '',
+                                                   sc['cycle']))
+        for name, v in sc['bounds'].items():
+            print('  %-40s %.3f' % ('bound: ' + name, v))
+        print('  %-16s %5s %-15s %7s %7s %7s %7s %7s %7s %7s  %s' % (
+            'policy', 'runs', 'availability', 'fail', 'repair', 'routine', 'MTTR s', 'spares', 'wasted', 'cmd/h',
+            'exceptions per run'))
+        for r in sc['rows']:
+            a, h = r['availability']
+            avail = '-' if a is None else ('%.3f' % a + (' +- %.3f' % h if h is not None else ''))
+
+            def m(key, fmt='%.1f'):
+                v = r[key][0]
+                return '-' if v is None else fmt % v
+            print('  %-16s %5d %-15s %7s %7s %7s %7s %7s %7s %7s  %s' % (
+                r['policy'], r['runs'], avail, m('failures'), m('repairs'), m('routine_replacements'),
+                m('mean_time_to_repair', '%.0f'), m('spares_used'), m('spares_wasted'), m('commands_per_hour', '%.0f'),
+                ', '.join('%s %s' % kv for kv in sorted(r['exceptions'].items())) or '-'))
+    with open(os.path.join(args.out, 'evaluation.json'), 'w') as fh:
+        json.dump(report, fh, indent=1)
+    plot(report, os.path.join(args.out, 'operating.png'))
+    print('\nevaluate: %d runs in %.0f s of wall time; %d failed. %s and %s' % (
+        len(results), wall, failed_runs, os.path.join(args.out, 'evaluation.json'), os.path.join(args.out, 'operating.png')))
+    return 1 if failed_runs else 0
+
+
+def plot(report, path):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    n = len(report['scenarios'])
+    fig, axes = plt.subplots(n, 1, figsize=(10, 2.6 * n), squeeze=False)
+    for ax, sc in zip(axes[:, 0], report['scenarios']):
+        for r in sc['rows']:
+            runs = [s for s in r['series'] if s]
+            if not runs:
+                continue
+            grid = [float(t) for t in range(0, int(report['seconds']) + 1, 5)]
+
+            def at(s, t):
+                v = s[0][1]
+                for tt, vv in s:
+                    if tt > t:
+                        break
+                    v = vv
+                return v
+            ys = [[at(s, t) for t in grid] for s in runs]
+            mean = [sum(c) / len(c) for c in zip(*ys)]
+            line, = ax.plot(grid, mean, label=r['policy'])
+            if len(ys) > 1:
+                ax.fill_between(grid, [min(c) for c in zip(*ys)], [max(c) for c in zip(*ys)], alpha=0.15,
+                                color=line.get_color())
+        ax.set_title('%s (bound %.2f)' % (sc['facts']['name'], sc['bounds']['flow, this horizon']), fontsize=9)
+        ax.set_ylabel('operating')
+        ax.set_ylim(0, sc['facts']['compartments'] + 0.5)
+        ax.legend(fontsize=7, loc='lower left', ncol=3)
+    axes[-1, 0].set_xlabel('simulated time (s)')
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+if __name__ == '__main__':
+    sys.exit(main())

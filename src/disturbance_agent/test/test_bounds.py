@@ -1,0 +1,84 @@
+"""The availability bounds (no ROS) against cases computed by hand."""
+import math
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'src'))
+from disturbance_agent import bounds  # noqa: E402
+
+
+class TestFlowBound(unittest.TestCase):
+
+    def test_the_smallest_of_the_three_limits(self):
+        # 9 compartments, MTTF 900 s: they need 0.01 spares/s; 0.004 arrive: 0.4
+        self.assertAlmostEqual(bounds.flow_bound(9, 900.0, 0.004, 30.0), 0.4)
+        # plenty of spares, the arm (30 s a repair) keeps up with 1/(9 * 0.01 * 30) = 0.37 of them
+        self.assertAlmostEqual(bounds.flow_bound(9, 100.0, 1.0, 30.0), 100.0 / (9 * 30.0))
+        self.assertEqual(bounds.flow_bound(9, 1e6, 1.0, 1.0), 1.0)
+
+    def test_the_finite_horizon_counts_what_is_there_at_the_start(self):
+        # 9 working, 3 in stock, 0.004/s over 900 s: (9 + 3 + 3.6) components x 900 s each / (9 x 900 s)
+        self.assertAlmostEqual(bounds.flow_bound(9, 900.0, 0.004, 30.0, horizon=900.0, working0=9, stock0=3),
+                               min(1.0, 15.6 / 9.0))
+        self.assertAlmostEqual(bounds.flow_bound(9, 9000.0, 0.0, 30.0, horizon=900.0, working0=4, stock0=0),
+                               min(1.0, 4 * 9000.0 / (9 * 900.0)))
+        self.assertAlmostEqual(bounds.flow_bound(10, 100.0, 0.0, 30.0, horizon=1000.0, working0=2, stock0=0),
+                               2 * 100.0 / (10 * 1000.0))
+
+
+class TestRepairman(unittest.TestCase):
+
+    def test_one_compartment_without_spares_decays_as_its_lifetime(self):
+        # one working component, no spares ever: time-average of exp(-t / m) over [0, T]
+        m, t = 100.0, 300.0
+        got = bounds.repairman(1, m, 0.0, 10.0, t, working0=1, stock0=0, max_stock=0)
+        self.assertAlmostEqual(got, m / t * (1.0 - math.exp(-t / m)), places=4)
+
+    def test_the_long_run_of_one_compartment_with_plenty_of_spares(self):
+        # always a spare: up mttf, down a repair: mttf / (mttf + tau) in the long run
+        got = bounds.repairman(1, 100.0, 0.5, 10.0, 40000.0, working0=1, stock0=5, max_stock=5)
+        self.assertAlmostEqual(got, 100.0 / 110.0, places=2)
+
+    def test_it_never_exceeds_the_flow_bound(self):
+        for n, mttf, sigma, tau in ((9, 750.0, 0.004, 30.0), (9, 240.0, 0.05, 30.0), (4, 500.0, 0.02, 20.0)):
+            exact = bounds.repairman(n, mttf, sigma, tau, 20000.0, working0=n, stock0=0)
+            flow = bounds.flow_bound(n, mttf, sigma, tau, horizon=20000.0, working0=n, stock0=0)
+            self.assertLessEqual(exact, flow, (n, mttf, sigma, tau))
+
+
+class TestAgeReplacement(unittest.TestCase):
+
+    def test_replacing_a_wearing_component_early_pays_when_a_failure_costs_more(self):
+        t0, a = bounds.age_replacement(1, 600.0, 3.0, 1.0, tau_planned=30.0, tau_failed=300.0)
+        self.assertLess(t0, 600.0)
+        self.assertGreater(a, 600.0 / (600.0 + 300.0))   # better than running each to failure
+
+    def test_it_never_pays_when_a_failure_costs_no_more_or_lifetimes_do_not_wear(self):
+        t0, a = bounds.age_replacement(1, 600.0, 3.0, 1.0, tau_planned=30.0, tau_failed=30.0)
+        self.assertEqual(t0, float('inf'))
+        self.assertAlmostEqual(a, 600.0 / 630.0, places=2)
+        t0, _ = bounds.age_replacement(1, 600.0, 1.0, 1.0, tau_planned=30.0, tau_failed=60.0)
+        self.assertEqual(t0, float('inf'))
+
+    def test_scarce_spares_cap_it(self):
+        # 9 compartments, 0.004 spares/s, mean life 600 s: at most 0.004 x 600 / 9 = 0.27
+        _, a = bounds.age_replacement(9, 600.0, 3.0, 0.004, tau_planned=30.0, tau_failed=60.0)
+        self.assertLessEqual(a, 0.004 * 600.0 / 9 + 1e-6)
+
+
+class TestOracle(unittest.TestCase):
+
+    def test_a_failure_is_refilled_at_the_next_spare(self):
+        # 2 compartments, both up; one fails at 10 s, a spare comes at 30 s: down 20 s of 100 x 2
+        self.assertAlmostEqual(bounds.oracle(2, 100.0, failures=[10.0], arrivals=[30.0], initially_working=2,
+                                             stock0=0), 1.0 - 20.0 / 200.0)
+
+    def test_stock_and_empty_compartments_at_the_start(self):
+        # 3 compartments, 1 working, 1 spare in stock: 2 up from the start; the third waits for 50 s
+        self.assertAlmostEqual(bounds.oracle(3, 100.0, failures=[], arrivals=[50.0], initially_working=1,
+                                             stock0=1), (2 * 100.0 + 50.0) / 300.0)
+
+
+if __name__ == '__main__':
+    unittest.main()

@@ -1,0 +1,47 @@
+#!/usr/bin/python3
+"""The short evaluation: scripts/lib/evaluate.py on the default scenario, one seed, 600 simulated
+seconds, policies csr and none; the table has the scenario's bounds and a row per policy, every run
+finished, and csr's availability is above none's (nothing is repaired without CSR)."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import rostest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+class TestEvaluate(unittest.TestCase):
+
+    def test_the_short_evaluation(self):
+        out = tempfile.mkdtemp(prefix='evaluate_test_')
+        p = subprocess.run([sys.executable, os.path.join(ROOT, 'scripts', 'lib', 'evaluate.py'), '--scenarios', 'default',
+                            '--policies', 'csr,none', '--seeds', '1', '--seconds', '600', '--speed', '20',
+                            '--no-camera', '--jobs', '2', '--out', out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           timeout=280)
+        text = p.stdout.decode(errors='replace')
+        print(text)
+        self.assertEqual(p.returncode, 0, text[-2000:])
+        with open(os.path.join(out, 'evaluation.json')) as f:
+            report = json.load(f)
+        self.assertTrue(os.path.exists(os.path.join(out, 'operating.png')))
+        self.assertEqual([s['facts']['name'] for s in report['scenarios']], ['default'])
+        sc = report['scenarios'][0]
+        for name in ('flow, long run', 'flow, this horizon', 'repairman chain', 'instant-refill oracle (mean of runs)'):
+            self.assertIn(name, sc['bounds'])
+            self.assertTrue(0.0 <= sc['bounds'][name] <= 1.0, (name, sc['bounds'][name]))
+        rows = dict((r['policy'], r) for r in sc['rows'])
+        self.assertEqual(sorted(rows), ['csr', 'none'])
+        for r in rows.values():
+            self.assertEqual(r['runs'], 1, r.get('failed_runs'))
+        csr, none = rows['csr']['availability'][0], rows['none']['availability'][0]
+        self.assertGreater(csr, none, 'csr %.3f, none %.3f' % (csr, none))
+        self.assertEqual(rows['none']['repairs'][0], 0.0, 'nothing is repaired without CSR')
+        self.assertIn('default:', text)   # the table was printed
+
+
+if __name__ == '__main__':
+    rostest.rosrun('workcell_integration', 'evaluate', TestEvaluate)
