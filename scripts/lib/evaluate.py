@@ -74,6 +74,9 @@ def scenario_bounds(f, horizon, cycle, runs):
                              max_stock=None) for r in runs if r.get('failure_times') is not None]
     if oracles:
         b['instant-refill oracle (mean of runs)'] = sum(oracles) / len(oracles)
+    # the headline: the least of those no scheduler can beat over this horizon (the chain and the age
+    # replacement are models of the best policy, the long-run flow a limit the horizon need not reach)
+    b['BOUND'] = min(v for k, v in b.items() if k.startswith('flow, this') or k.startswith('instant'))
     return b
 
 
@@ -191,10 +194,10 @@ def main():
                                                    f['mttf'], ', Weibull k=%.1f' % f['weibull_shape'] if f['weibull_shape'] else '',
                                                    sc['cycle']))
         for name, v in sc['bounds'].items():
-            print('  %-40s %.3f' % ('bound: ' + name, v))
-        print('  %-16s %5s %-15s %7s %7s %7s %7s %7s %7s %7s  %s' % (
-            'policy', 'runs', 'availability', 'fail', 'repair', 'routine', 'MTTR s', 'spares', 'wasted', 'cmd/h',
-            'exceptions per run'))
+            print('  %-44s %.3f' % (('bound: ' + name) if name != 'BOUND' else 'BOUND (the least of flow-this-horizon and oracle)', v))
+        print('  %-16s %5s %-15s %6s %7s %7s %7s %7s %7s %7s %7s  %s' % (
+            'policy', 'runs', 'availability', 'bound', 'fail', 'repair', 'routine', 'MTTR s', 'spares', 'wasted',
+            'cmd/h', 'exceptions per run'))
         for r in sc['rows']:
             a, h = r['availability']
             avail = '-' if a is None else ('%.3f' % a + (' +- %.3f' % h if h is not None else ''))
@@ -202,8 +205,9 @@ def main():
             def m(key, fmt='%.1f'):
                 v = r[key][0]
                 return '-' if v is None else fmt % v
-            print('  %-16s %5d %-15s %7s %7s %7s %7s %7s %7s %7s  %s' % (
-                r['policy'], r['runs'], avail, m('failures'), m('repairs'), m('routine_replacements'),
+            frac = '-' if a is None or not sc['bounds']['BOUND'] else '%.0f%%' % (100.0 * a / sc['bounds']['BOUND'])
+            print('  %-16s %5d %-15s %6s %7s %7s %7s %7s %7s %7s %7s  %s' % (
+                r['policy'], r['runs'], avail, frac, m('failures'), m('repairs'), m('routine_replacements'),
                 m('mean_time_to_repair', '%.0f'), m('spares_used'), m('spares_wasted'), m('commands_per_hour', '%.0f'),
                 ', '.join('%s %s' % kv for kv in sorted(r['exceptions'].items())) or '-'))
     with open(os.path.join(args.out, 'evaluation.json'), 'w') as fh:
@@ -240,7 +244,9 @@ def plot(report, path):
             if len(ys) > 1:
                 ax.fill_between(grid, [min(c) for c in zip(*ys)], [max(c) for c in zip(*ys)], alpha=0.15,
                                 color=line.get_color())
-        ax.set_title('%s (bound %.2f)' % (sc['facts']['name'], sc['bounds']['flow, this horizon']), fontsize=9)
+        ax.axhline(sc['bounds']['BOUND'] * sc['facts']['compartments'], color='k', linestyle=':', linewidth=0.8)
+        ax.set_title('%s (bound %.2f, dotted: its mean operating)' % (sc['facts']['name'], sc['bounds']['BOUND']),
+                     fontsize=9)
         ax.set_ylabel('operating')
         ax.set_ylim(0, sc['facts']['compartments'] + 0.5)
         ax.legend(fontsize=7, loc='lower left', ncol=3)

@@ -18,13 +18,18 @@ class TestFlowBound(unittest.TestCase):
         self.assertEqual(bounds.flow_bound(9, 1e6, 1.0, 1.0), 1.0)
 
     def test_the_finite_horizon_counts_what_is_there_at_the_start(self):
-        # 9 working, 3 in stock, 0.004/s over 900 s: (9 + 3 + 3.6) components x 900 s each / (9 x 900 s)
-        self.assertAlmostEqual(bounds.flow_bound(9, 900.0, 0.004, 30.0, horizon=900.0, working0=9, stock0=3),
-                               min(1.0, 15.6 / 9.0))
-        self.assertAlmostEqual(bounds.flow_bound(9, 9000.0, 0.0, 30.0, horizon=900.0, working0=4, stock0=0),
-                               min(1.0, 4 * 9000.0 / (9 * 900.0)))
-        self.assertAlmostEqual(bounds.flow_bound(10, 100.0, 0.0, 30.0, horizon=1000.0, working0=2, stock0=0),
-                               2 * 100.0 / (10 * 1000.0))
+        # no spares arriving: 9 working and 3 in stock, MTTF 900 s, over 900 s: each gives at most
+        # (1 - e^-1) 900 s, so 12 (1 - e^-1) 900 / (9 x 900)
+        self.assertAlmostEqual(bounds.flow_bound(9, 900.0, 0.0, 30.0, horizon=900.0, working0=9, stock0=3),
+                               min(1.0, 12 * (1 - math.exp(-1.0)) / 9.0))
+        # one compartment, nothing in stock, spares arriving at 0.01/s, MTTF 100 s, over 1000 s:
+        # g = (1 - e^-10) 100; arriving: 0.01 (1000 x 100 - g x 100)
+        g = (1 - math.exp(-10.0)) * 100.0
+        self.assertAlmostEqual(bounds.flow_bound(1, 100.0, 0.01, 30.0, horizon=1000.0, working0=0, stock0=0),
+                               min(1.0, 0.01 * (1000.0 * 100.0 - g * 100.0) / 1000.0))
+        # the arm caps the arrivals it can install: one a cycle
+        slow = bounds.flow_bound(9, 100.0, 1.0, 50.0, horizon=1000.0, working0=0, stock0=0)
+        self.assertAlmostEqual(slow, min(1.0, (1000.0 * 100.0 - (1 - math.exp(-10.0)) * 100.0 * 100.0) / 50.0 / 9000.0))
 
 
 class TestRepairman(unittest.TestCase):

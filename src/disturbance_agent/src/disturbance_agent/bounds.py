@@ -7,8 +7,11 @@ replace cycle. No ROS here.
                    it, and the arm does one replacement at a time:
                    min(1, sigma / (N lambda), 1 / (N lambda E[tau])), lambda = 1 / MTTF; over a finite
                    horizon T the initial stock S0 and the W0 components installed at the start count
-                   too: min(1, (W0 + min(S0 + sigma T, T / E[tau])) / (N lambda T)) for exponential
-                   lifetimes (each component gives at most 1 / lambda of up-time).
+                   too: a component installed at t gives at most (1 - exp(-lambda (T - t))) / lambda
+                   of up-time within the horizon (exponential lifetimes), the W0 + S0 present from 0
+                   and the spares from their arrival at min(sigma, 1 / E[tau]):
+                   min(1, ((W0 + S0) g + min(sigma, 1/E[tau]) (T/lambda - g/lambda)) / (N T)),
+                   g = (1 - exp(-lambda T)) / lambda.
   repairman        the single-repairman machine-repair model (Gross and Harris, Fundamentals of
                    Queueing Theory, ch. 2.7 and 3, "finite-source queues"): states (working w,
                    spares in stock s); failures at w lambda, spares arrive at sigma up to a stock
@@ -51,10 +54,13 @@ def flow_bound(n, mttf, spare_rate, cycle, horizon=None, working0=None, stock0=0
     if horizon is None:
         return long_run
     w0 = n if working0 is None else working0
-    # up-time is at most what the components present and arriving can give: each gives at most 1/lambda
-    # (memoryless); the arm installs at most one component a cycle
-    installs = min(stock0 + spare_rate * horizon, horizon / cycle)
-    return min(1.0, (w0 + installs) / (lam * n * horizon))
+    # the expected up-time a component gives within the horizon when installed at t is
+    # (1 - exp(-lambda (T - t))) / lambda (memoryless); those present at 0 give it from 0, each
+    # arriving spare from its arrival (no sooner), at most one install an arm cycle
+    g = (1.0 - math.exp(-lam * horizon)) / lam
+    rate = min(spare_rate, 1.0 / cycle)
+    arriving = rate * (horizon / lam - g / lam)
+    return min(1.0, ((w0 + stock0) * g + arriving) / (n * horizon))
 
 
 def repairman(n, mttf, spare_rate, cycle, horizon, working0, stock0, max_stock=25, tol=1e-10):
