@@ -53,9 +53,12 @@ def scenario_facts(path):
     # the failure rate of a component the supply brings, and of those installed at the start
     lam = sum(w / total / sc.component_types[t].mttf for t, w in mix.items())
     weibull = [t for t in sc.component_types.values() if t.distribution == 'weibull']
+    life_mix = [(w, sc.component_types[t].mttf, sc.component_types[t].distribution, sc.component_types[t].weibull_shape)
+                for t, w in mix.items()]
     return {'name': sc.name, 'description': sc.description, 'compartments': n, 'installed': len(installed),
             'stock': len(spares), 'spare_rate': sc.spare_rate, 'max_spares': sc.max_spares,
-            'mttf': 1.0 / lam, 'weibull_shape': min(t.weibull_shape for t in weibull) if weibull else None}
+            'mttf': 1.0 / lam, 'weibull_shape': min(t.weibull_shape for t in weibull) if weibull else None,
+            'life_mix': life_mix}
 
 
 def scenario_bounds(f, horizon, cycle, runs):
@@ -63,8 +66,7 @@ def scenario_bounds(f, horizon, cycle, runs):
     n, mttf, sigma = f['compartments'], f['mttf'], f['spare_rate']
     b = collections.OrderedDict()
     b['flow, long run'] = bounds.flow_bound(n, mttf, sigma, cycle)
-    b['flow, this horizon'] = bounds.flow_bound(n, mttf, sigma, cycle, horizon=horizon, working0=f['installed'],
-                                                stock0=f['stock'])
+    b['flow, this horizon'] = bounds.horizon_bound(n, f['life_mix'], sigma, cycle, horizon, f['installed'], f['stock'])
     b['repairman chain'] = bounds.repairman(n, mttf, sigma, cycle, horizon, working0=f['installed'],
                                             stock0=f['stock'], max_stock=max(f['max_spares'], f['stock']))
     if f['weibull_shape'] and f['weibull_shape'] > 1.0:
@@ -80,6 +82,12 @@ def scenario_bounds(f, horizon, cycle, runs):
     return b
 
 
+def run_dir(args, key):
+    scen, policy, seed, vision = key
+    return os.path.join(args.out, 'runs', '%s-%s-%s-seed%d' % (os.path.splitext(os.path.basename(scen))[0], policy,
+                                                              vision, seed))
+
+
 def run_all(args, root, todo):
     results, running = {}, []
     t0 = time.time()
@@ -88,8 +96,7 @@ def run_all(args, root, todo):
         while todo and len(running) < args.jobs:
             key = todo.pop(0)
             scen, policy, seed, vision = key
-            out = os.path.join(args.out, 'runs', '%s-%s-%s-seed%d' % (os.path.splitext(os.path.basename(scen))[0],
-                                                                    policy, vision, seed))
+            out = run_dir(args, key)
             cmd = [sys.executable, os.path.join(root, 'scripts/lib/workcell_run.py'), scen, '--policy', policy,
                    '--seed', str(seed), '--seconds', str(args.seconds), '--speed',
                    str(args.speed if vision == 'truth' else args.camera_speed), '--vision', vision, '--out', out]
@@ -136,6 +143,7 @@ def main():
     ap.add_argument('--no-camera', action='store_true', help='no run with the camera and the classifier')
     ap.add_argument('--jobs', type=int, default=2)
     ap.add_argument('--out', default=os.path.join(root, 'results', 'evaluate'))
+    ap.add_argument('--report-only', action='store_true', help='tabulate the runs already under --out, run nothing')
     args = ap.parse_args()
     args.out = os.path.abspath(args.out)
     os.makedirs(args.out, exist_ok=True)
@@ -150,7 +158,18 @@ def main():
                                       '' if args.no_camera else ', and one csr run per scenario with the camera at %gx'
                                       % args.camera_speed, args.jobs, args.out))
     t0 = time.time()
-    results = run_all(args, root, todo)
+    if args.report_only:
+        results = {}
+        for key in todo:
+            scen, policy, seed, vision = key
+            out = run_dir(args, key)
+            try:
+                with open(os.path.join(out, 'result.json')) as fh:
+                    results[key] = dict(json.load(fh), out=out)
+            except (OSError, ValueError):
+                results[key] = {'status': None, 'error': 'no result in %s' % out, 'out': out}
+    else:
+        results = run_all(args, root, todo)
     wall = time.time() - t0
 
     report = {'seconds': args.seconds, 'speed': args.speed, 'seeds': seed_list, 'wall_seconds': round(wall),
@@ -213,8 +232,9 @@ def main():
     with open(os.path.join(args.out, 'evaluation.json'), 'w') as fh:
         json.dump(report, fh, indent=1)
     plot(report, os.path.join(args.out, 'operating.png'))
-    print('\nevaluate: %d runs in %.0f s of wall time; %d failed. %s and %s' % (
-        len(results), wall, failed_runs, os.path.join(args.out, 'evaluation.json'), os.path.join(args.out, 'operating.png')))
+    print('\nevaluate: %d runs%s in %.0f s of wall time; %d failed. %s and %s' % (
+        len(results), ' tabulated' if args.report_only else '', wall, failed_runs, os.path.join(args.out, 'evaluation.json'),
+        os.path.join(args.out, 'operating.png')))
     return 1 if failed_runs else 0
 
 

@@ -32,6 +32,23 @@ class TestFlowBound(unittest.TestCase):
         self.assertAlmostEqual(slow, min(1.0, (1000.0 * 100.0 - (1 - math.exp(-10.0)) * 100.0 * 100.0) / 50.0 / 9000.0))
 
 
+class TestHorizonBound(unittest.TestCase):
+
+    def test_exponential_lifetimes_give_the_closed_form(self):
+        mix = [(1.0, 900.0, 'exponential', 1.0)]
+        self.assertAlmostEqual(bounds.horizon_bound(9, mix, 0.004, 30.0, 900.0, 7, 3),
+                               bounds.flow_bound(9, 900.0, 0.004, 30.0, horizon=900.0, working0=7, stock0=3), places=3)
+
+    def test_wearing_components_give_more_up_time_within_a_short_horizon(self):
+        # a Weibull(3) component of mean 600 s rarely fails in its first 300 s: M(300) near 300 s
+        m = bounds.expected_uptime(300.0, 600.0, 'weibull', 3.0)
+        self.assertGreater(m, 290.0)
+        self.assertLess(m, 300.0)
+        self.assertLess(bounds.expected_uptime(300.0, 600.0), m)   # the exponential of the same mean
+        wear = bounds.horizon_bound(9, [(1.0, 600.0, 'weibull', 3.0)], 0.0, 30.0, 300.0, 9, 0)
+        self.assertAlmostEqual(wear, m / 300.0, places=3)
+
+
 class TestRepairman(unittest.TestCase):
 
     def test_one_compartment_without_spares_decays_as_its_lifetime(self):

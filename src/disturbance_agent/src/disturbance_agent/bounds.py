@@ -25,6 +25,9 @@ replace cycle. No ROS here.
                    after a planned and tau_f after a failure, and uses one spare a cycle; with spares
                    arriving at sigma the operating fraction is at most
                    min(m / (m + tau_p R + tau_f F), sigma m / N, m / (N tau_cycle)) at the best t0.
+  horizon_bound    the same over a finite horizon for any lifetime law (a component is new when
+                   installed): (W0 + S0) M(T) + min(sigma, 1/E[tau]) int_0^T M(T - t) dt, over N T,
+                   M(x) = int_0^x R(u) du the expected up-time of a new component within x.
   oracle           from a run's own failure and spare-arrival times: each failed or empty
                    compartment is refilled the instant a spare is in stock (no arm time, no
                    detection delay).
@@ -44,6 +47,32 @@ def survival(t, mttf, distribution='exponential', k=1.0):
     if distribution == 'weibull':
         return math.exp(-(t / weibull_scale(mttf, k)) ** k)
     return math.exp(-t / mttf)
+
+
+def expected_uptime(x, mttf, distribution='exponential', k=1.0, steps=400):
+    """M(x) = int_0^x R(u) du: the expected up-time of a new component within x seconds."""
+    if x <= 0.0:
+        return 0.0
+    if distribution != 'weibull':
+        return mttf * (1.0 - math.exp(-x / mttf))
+    h = x / steps
+    return h * (0.5 * (1.0 + survival(x, mttf, distribution, k)) +
+                sum(survival(i * h, mttf, distribution, k) for i in range(1, steps)))
+
+
+def horizon_bound(n, mix, spare_rate, cycle, horizon, working0, stock0, steps=200):
+    """The flow bound over a finite horizon for any lifetime law: a component new at t gives at most
+    M(T - t) of up-time before T (M as expected_uptime, averaged over the type mix: a list of
+    (weight, mttf, distribution, k)); those present at 0 give M(T), each spare from its arrival, at
+    most one installed an arm cycle."""
+    total = sum(w for w, _, _, _ in mix)
+
+    def m(x):
+        return sum(w / total * expected_uptime(x, mttf, d, k) for w, mttf, d, k in mix)
+    rate = min(spare_rate, 1.0 / cycle)
+    h = horizon / steps
+    arriving = rate * h * sum(m(horizon - (i + 0.5) * h) for i in range(steps))
+    return min(1.0, ((working0 + stock0) * m(horizon) + arriving) / (n * horizon))
 
 
 def flow_bound(n, mttf, spare_rate, cycle, horizon=None, working0=None, stock0=0):
