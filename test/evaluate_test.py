@@ -11,7 +11,7 @@ import unittest
 
 import rostest
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))  # test/ is linked into src/
 
 
 class TestEvaluate(unittest.TestCase):

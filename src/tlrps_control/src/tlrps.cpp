@@ -44,31 +44,26 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
     }
     dets.push_back(d);
   }
-  // what hid the table in this picture: the arm where it was when it was taken, and since (the picture
-  // arrives late, by the camera's and the classifier's latency: many poses later at a high real-time factor)
-  // (nothing is deleted that any of them hid, nothing added there)
-  std::vector<Occluder> occ = exec_.occluders(feedback_.state);
+  // what hid the table in this picture (it arrives late, by the camera's and the classifier's latency:
+  // many poses later at a high real-time factor). Nothing is added where the arm, or what it held, was
+  // when the picture was taken; nothing is deleted that the arm hid then or since
+  std::vector<Occluder> since = exec_.occluders(feedback_.state), then;
   const double taken = ws.utime > 0 ? static_cast<double>(ws.utime) * 1e-6 : -1.0;
-  if (taken >= 0.0)
+  if (taken >= 0.0 && !seen_.empty())
   {
-    // every pose since, but one for each stretch the arm barely moved (a picture can come seconds late
-    // at a high real-time factor, and the arm can have stood still all that time)
-    const ArmState* last = nullptr;
-    for (const auto& p : poses_)
+    const double from = taken - params_.occlusion_before, to = taken + params_.occlusion_after;
+    for (std::size_t i = 0; i < seen_.size(); ++i)
     {
-      if (p.first < taken - params_.occlusion_lead)
+      // an entry holds from its stamp until the next one's
+      const double until = i + 1 < seen_.size() ? seen_[i + 1].stamp : 1e300;
+      if (until < from)
         continue;
-      double moved = last ? std::abs(last->finger - p.second.finger) * 10.0 : 1.0;
-      for (std::size_t j = 0; last && j < p.second.q.size(); ++j)
-        moved = std::max(moved, std::abs(last->q[j] - p.second.q[j]));
-      if (moved < 0.03)
-        continue;
-      last = &p.second;
-      const auto more = exec_.occluders(p.second);
-      occ.insert(occ.end(), more.begin(), more.end());
+      since.insert(since.end(), seen_[i].discs.begin(), seen_[i].discs.end());
+      if (seen_[i].stamp <= to)
+        then.insert(then.end(), seen_[i].discs.begin(), seen_[i].discs.end());
     }
   }
-  const auto changes = model_.update(dets, occ);
+  const auto changes = model_.update(dets, since, then.empty() ? nullptr : &then);
   for (const auto& c : changes)
   {
     char buf[160];
@@ -139,14 +134,21 @@ bool Tlrps::joints(const std::vector<std::string>& names, const std::vector<doub
   have_joints_ = have_joints_ || found == static_cast<int>(axes.size());
   if (stamp >= 0.0 && have_joints_)
   {
-    // a pose every 20 ms of ROS time is enough to sweep what the arm hid; a clock that went back
-    // (a replayed bag restarted) starts the history afresh
-    if (!poses_.empty() && stamp < poses_.back().first)
-      poses_.clear();
-    if (poses_.empty() || stamp - poses_.back().first >= 0.02)
-      poses_.emplace_back(stamp, feedback_.state);
-    while (!poses_.empty() && poses_.front().first < stamp - 30.0)
-      poses_.pop_front();
+    // a clock that went back (a replayed bag restarted) starts the history afresh
+    if (!seen_.empty() && stamp < seen_.back().stamp)
+      seen_.clear();
+    double moved = 1.0;
+    if (!seen_.empty())
+    {
+      const ArmState& last = seen_.back().state;
+      moved = std::abs(last.finger - feedback_.state.finger) * 10.0;
+      for (std::size_t j = 0; j < last.q.size(); ++j)
+        moved = std::max(moved, std::abs(last.q[j] - feedback_.state.q[j]));
+    }
+    if (moved >= 0.03 || seen_.back().held != exec_.held())
+      seen_.push_back(Seen{ stamp, feedback_.state, exec_.held(), exec_.occluders(feedback_.state) });
+    while (seen_.size() > 1 && seen_[1].stamp < stamp - 30.0)
+      seen_.pop_front();
   }
   return true;
 }

@@ -65,7 +65,8 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("rate", p.rate, p.rate);
   pnh.param("marker_rate", p.marker_rate, p.marker_rate);
   pnh.param("initial_frames", p.core.initial_frames, p.core.initial_frames);
-  pnh.param("occlusion_lead", p.core.occlusion_lead, p.core.occlusion_lead);
+  pnh.param("occlusion_before", p.core.occlusion_before, p.core.occlusion_before);
+  pnh.param("occlusion_after", p.core.occlusion_after, p.core.occlusion_after);
   pnh.param("home_at_start", p.core.home_at_start, p.core.home_at_start);
   ExecutorParams& e = p.core.executor;
   pnh.param("control", e.mode, e.mode);

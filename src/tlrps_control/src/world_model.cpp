@@ -43,8 +43,10 @@ const WorldObject* WorldModel::find(const std::string& id) const
   return it == objects_.end() ? nullptr : &it->second;
 }
 
-std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const std::vector<Occluder>& occluders)
+std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const std::vector<Occluder>& occluders,
+                                       const std::vector<Occluder>* add_occluders)
 {
+  const std::vector<Occluder>& arm_in_picture = add_occluders ? *add_occluders : occluders;
   std::vector<Detection> dets;
   for (const auto& d : all)
     if (d.type != "unknown" && d.confidence >= params_.min_confidence && std::isfinite(d.x) && std::isfinite(d.y) &&
@@ -134,7 +136,7 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     for (const auto& kv : objects_)
       on_known = on_known || (!kv.second.held && kv.second.type != d.type &&
                               std::hypot(kv.second.x - d.x, kv.second.y - d.y) < params_.min_separation);
-    if (in_hand || on_known || hidden(d.x, d.y, occluders))
+    if (in_hand || on_known || hidden(d.x, d.y, arm_in_picture))
       continue;
     int frames = 1;
     for (auto& c : candidates_)

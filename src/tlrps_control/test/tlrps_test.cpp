@@ -264,6 +264,8 @@ TEST(Tlrps, APictureIsReadWithTheArmWhereItWasWhenItWasTaken)
   UpdateOut u;
   h.tlrps->tick(h.t, true, &out, &r, &u);
   EXPECT_EQ(h.count(Change::DELETE, u), 0) << "hidden when the picture was taken";
+  h.t += 3.0;  // seconds on, the arm still far
+  h.feedback();
   workcell_lcm::Workspace now = late;
   now.utime = static_cast<std::int64_t>(h.t * 1e6);
   for (int k = 0; k < p.world_model.delete_frames; ++k)

@@ -131,8 +131,8 @@ private:
           continue;
         objects.push_back(objectOf(ty->second, o.x, o.y, o.theta, o.z - ty->second.height() / 2.0));
       }
-    // the picture shows the world as of its oldest part: the ground truth and the arm as tf has them
-    // (tf lags the arm: at a high real-time factor by many poses), and is stamped so
+    // the picture shows the objects as of the ground truth's stamp, and is stamped so; the arm is drawn
+    // as tf has it, which lags the arm (at a high real-time factor by many poses)
     ros::Time taken = ros::Time::now();
     if (truth_ && !truth_->header.stamp.isZero())
       taken = std::min(taken, truth_->header.stamp);
@@ -151,8 +151,6 @@ private:
         break;
       }
       arm.push_back(RenderSolid{ tf2::transformToEigen(t) * l.origin, l.size });
-      if (!t.header.stamp.isZero())
-        taken = std::min(taken, t.header.stamp);
     }
     const cv::Mat img = renderer_.render(objects, arm, p_.look, rng_);
     const ros::Time stamp = taken;

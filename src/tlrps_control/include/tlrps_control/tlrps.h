@@ -29,8 +29,9 @@ namespace tlrps_control
 struct TlrpsParams
 {
   int initial_frames = 4;     // frames interpreted before the first (full) update
-  double occlusion_lead = 0.3;  // s before a picture's stamp from which the arm's poses hide things in
-                                // it (the camera renders the arm as tf had it, a little before)
+  double occlusion_before = 2.0;  // s before a picture's stamp from which the arm's poses hid things in
+                                  // it (the camera draws the arm as tf had it, which lags)
+  double occlusion_after = 0.3;   // s after it
   bool home_at_start = true;  // move the arm home before the first full update (false: replaying a
                               // bag, where no arm answers)
   ExecutorParams executor;
@@ -133,7 +134,15 @@ private:
   Executor exec_;
 
   ArmFeedback feedback_;
-  std::deque<std::pair<double, ArmState>> poses_;  // the arm's recent poses, by stamp
+  /** @brief What the arm hid from the camera from `stamp` on: its pose then, and the object it held. */
+  struct Seen
+  {
+    double stamp = 0.0;
+    ArmState state;
+    std::string held;
+    std::vector<Occluder> discs;
+  };
+  std::deque<Seen> seen_;  // one entry each time the arm moved on by 0.03 rad or took or let go of something
   bool have_joints_ = false, have_status_ = false;
   std::vector<Change> pending_;  // changes since the last update
   std::int64_t snapshot_utime_ = 0;

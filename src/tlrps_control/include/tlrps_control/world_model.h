@@ -95,9 +95,11 @@ class WorldModel
 public:
   explicit WorldModel(const WorldModelParams& params = WorldModelParams());
 
-  /** @brief Interpret one frame; occluders are the places hidden from the camera in it.
-   *  Returns the changes (empty when nothing changed). */
-  std::vector<Change> update(const std::vector<Detection>& detections, const std::vector<Occluder>& occluders);
+  /** @brief Interpret one frame; occluders are the places hidden from the camera in it (nothing there
+   *  is deleted), add_occluders, if given, where the arm was when it was taken (nothing there is added;
+   *  else occluders). Returns the changes (empty when nothing changed). */
+  std::vector<Change> update(const std::vector<Detection>& detections, const std::vector<Occluder>& occluders,
+                             const std::vector<Occluder>* add_occluders = nullptr);
 
   /** @brief The compartment holding a table point ("" for none): the workcell's geometry, which the
    *  world model does not know. */
