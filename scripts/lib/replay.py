@@ -48,7 +48,8 @@ def main():
     ap.add_argument('bag')
     ap.add_argument('--policy', default=None, help='csr | reactive | fifo | predictive (default: the recorded run\'s)')
     ap.add_argument('--scenario', default=None, help='the run\'s scenario (default: from result.json beside the bag)')
-    ap.add_argument('--rate', type=float, default=10.0, help='rosbag play rate (the bag'"'"'s clock is plant time: 10 plays a 900 s run in 90 s)')
+    ap.add_argument('--rate', type=float, default=10.0,
+                    help="rosbag play rate (the bag's clock is plant time: 10 plays a 900 s run in 90 s)")
     args = ap.parse_args()
     bag_path = os.path.abspath(args.bag)
     if not os.path.isfile(bag_path):
