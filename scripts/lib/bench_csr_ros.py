@@ -8,22 +8,14 @@ command; then the scrapped component is deleted and a fresh spare of its type ad
 import json
 import os
 import queue
-import socket
 import subprocess
 import sys
 import time
 import warnings
+from runs import free_port
 
 ROUNDS = 100
 SPARE_SPOTS = {'cylinder': (0.05, 0.21), 'box': (0.10, 0.21), 'triangle': (0.15, 0.21)}
-
-
-def free_port():
-    s = socket.socket()
-    s.bind(('127.0.0.1', 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
 
 
 def main(out):

@@ -10,14 +10,7 @@ import os
 import subprocess
 import sys
 import time
-
-
-def seeds(text):
-    out = []
-    for part in text.split(','):
-        a, _, b = part.partition('-')
-        out += list(range(int(a), int(b or a) + 1))
-    return out
+from runs import seeds
 
 
 def main():

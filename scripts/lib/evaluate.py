@@ -19,16 +19,9 @@ import time
 
 from disturbance_agent import bounds
 from workcell_description import config
+from runs import seeds
 
 T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228}
-
-
-def seeds(text):
-    out = []
-    for part in text.split(','):
-        a, _, b = part.partition('-')
-        out += list(range(int(a), int(b or a) + 1))
-    return out
 
 
 def mean_ci(xs):

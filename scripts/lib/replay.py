@@ -8,18 +8,10 @@ import json
 import os
 import queue
 import signal
-import socket
 import subprocess
 import sys
 import time
-
-
-def free_port():
-    s = socket.socket()
-    s.bind(('127.0.0.1', 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
+from runs import free_port
 
 
 def key(c):

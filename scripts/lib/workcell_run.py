@@ -24,23 +24,15 @@ import os
 import re
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import time
+from runs import free_port
 
 VERBS = {0: 'put-in', 1: 'put-at', 2: 'put-down'}
 OUTCOMES = ('DONE', 'FAILED_GRASP', 'COLLISION', 'UNREACHABLE_OBJECT', 'UNREACHABLE_LOCATION', 'REJECTED')
 MATCH = 0.025   # m: a TLRPS object is the ground-truth object of its type nearest it, if this near
 REDETECT = 60.0  # s: an Add this soon after a false Delete, of the same ground-truth object, is churn
-
-
-def free_port():
-    s = socket.socket()
-    s.bind(('127.0.0.1', 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
 
 
 class Watch(object):
