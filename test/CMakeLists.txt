@@ -28,4 +28,17 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(vision_rostest ${catkin_LIBRARIES} ${LCM_LIBRARIES} ${GTEST_LIBRARIES})
     add_dependencies(vision_rostest ${catkin_EXPORTED_TARGETS})
   endif()
+  # the arm's shadow, no master: TLRPS's core on the simulated plant with the real renderer and
+  # classifier in the loop (the cores' libraries, linked as the nodes link them)
+  find_package(catkin REQUIRED COMPONENTS tlrps_control vision_classifier workcell_sim workcell_geometry
+               workcell_description)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+  catkin_add_gtest(shadow_test shadow_test.cpp)
+  if(TARGET shadow_test)
+    target_compile_definitions(shadow_test PRIVATE
+      DESCRIPTION_DIR="${workcell_description_SOURCE_DIR}"
+      MODEL_FILE="${vision_classifier_SOURCE_DIR}/data/model.yaml")
+    target_include_directories(shadow_test PRIVATE ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+    target_link_libraries(shadow_test ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})
+  endif()
 endif()

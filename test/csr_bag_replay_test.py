@@ -125,7 +125,8 @@ class TestCsrBagReplay(unittest.TestCase):
         # a fresh node on its own topics; the bag's /clock drives it
         replayed = queue.Queue()
         sub = rospy.Subscriber('/replay/command', TaskCommand, replayed.put)
-        csr = start(['rosrun', 'csr_reasoner', 'csr_node', '__name:=csr_replay', '_tlrps_node:=/csr_bag_replay', '/tlrps/update:=/replay/update',
+        csr = start(['rosrun', 'csr_reasoner', 'csr_node', '__name:=csr_replay', '_tlrps_node:=/csr_bag_replay',
+                     '_tlrps_publisher:=/replay_player', '/tlrps/update:=/replay/update',
                      '/tlrps/report:=/replay/report', '/tlrps/command:=/replay/command'])
         try:
             wait_connected([sub])
@@ -135,7 +136,7 @@ class TestCsrBagReplay(unittest.TestCase):
             time.sleep(1.0)
             # --keep-alive: a player that exits at the bag's end can take its last, still queued
             # message (here the last report) with it; it is stopped once the commands are in
-            player = start(['rosbag', 'play', '--quiet', '--keep-alive', bag_path, '--topics', '/clock',
+            player = start(['rosbag', 'play', '__name:=replay_player', '--quiet', '--keep-alive', bag_path, '--topics', '/clock',
                             '/tlrps/update', '/tlrps/report', '/tlrps/update:=/replay/update',
                             '/tlrps/report:=/replay/report'])
             got = []

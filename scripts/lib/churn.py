@@ -23,6 +23,7 @@ def main():
     ap.add_argument('--vision', default='camera', choices=['camera', 'truth'])
     ap.add_argument('--scenario', default=None)
     ap.add_argument('--out', default=None)
+    ap.add_argument('--bag', action='store_true', help='keep each run\'s run.bag, to look into a case')
     args = ap.parse_args()
     scenario = args.scenario or os.path.join(args.root, 'src/workcell_description/config/scenarios/default.yaml')
     out = os.path.abspath(args.out or os.path.join(args.root, 'results', 'churn'))
@@ -37,7 +38,7 @@ def main():
             d = os.path.join(out, 'seed-%d' % s)
             p = subprocess.Popen([sys.executable, os.path.join(args.root, 'scripts/lib/workcell_run.py'), scenario,
                                   '--seed', str(s), '--seconds', str(args.seconds), '--speed', str(args.speed),
-                                  '--vision', args.vision, '--out', d], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                                  '--vision', args.vision, '--out', d] + (['--bag'] if args.bag else []), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
             running.append((s, d, p))
         time.sleep(1.0)
         for s, d, p in list(running):

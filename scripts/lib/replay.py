@@ -91,6 +91,7 @@ def main():
         got = queue.Queue()
         sub = rospy.Subscriber('/replay/command', TaskCommand, got.put, queue_size=1000)
         cmd = ['rosrun', 'csr_reasoner', 'csr_node', '__name:=csr', '_policy:=' + policy, '_tlrps_node:=/replay',
+               '_tlrps_publisher:=/replay_player',
                '/tlrps/update:=/replay/update', '/tlrps/report:=/replay/report', '/tlrps/command:=/replay/command']
         if scenario:
             cmd.append('_scenario_file:=' + scenario)
@@ -100,7 +101,7 @@ def main():
             time.sleep(0.1)
         time.sleep(1.0)
         print('replay: %s (%d recorded commands) into a fresh csr_node, policy %s' % (bag_path, len(recorded), policy))
-        player = subprocess.Popen(['rosbag', 'play', '--quiet', '--keep-alive', '-r', str(args.rate), bag_path,
+        player = subprocess.Popen(['rosbag', 'play', '__name:=replay_player', '--quiet', '--keep-alive', '-r', str(args.rate), bag_path,
                                    '--topics', '/clock', '/tlrps/update', '/tlrps/report', '/tlrps/update:=/replay/update',
                                    '/tlrps/report:=/replay/report'], stdout=log, stderr=subprocess.STDOUT, env=env)
         replayed = []

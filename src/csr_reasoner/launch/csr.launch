@@ -5,7 +5,8 @@
   <arg name="tlrps_node" default="/tlrps"/>  <!-- the node that must have subscribed before a command goes -->
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
   <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
-  <node pkg="csr_reasoner" type="csr_node" name="csr" output="screen">
+  <!-- respawn: a restarted csr_node resynchronises from the full update TLRPS sends a new subscriber -->
+  <node pkg="csr_reasoner" type="csr_node" name="csr" output="screen" respawn="true" respawn_delay="2">
     <param name="policy" value="$(arg policy)"/>
     <param name="scenario_file" value="$(arg scenario)"/>
     <param name="tlrps_node" value="$(arg tlrps_node)"/>

@@ -604,6 +604,22 @@ class TestBadInput(unittest.TestCase):
         self.assertIn('unknown command 4242', h.errors[0])
         self.assertEqual(self.snapshot(h), before)
 
+    def test_a_report_that_names_another_object_is_not_the_report_of_csrs_command(self):
+        # a user's command reusing the id of CSR's command in flight: its report (REJECTED, busy) names
+        # the user's object; CSR keeps waiting for its own, and takes it when it comes
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        self.assertIsNotNone(cmd)
+        before = self.snapshot(h)
+        h.csr.process_report(m.Report(cmd.id, m.REJECTED, 'box-3', stamp=101.0, rejection=m.REJECTED_BUSY))
+        self.assertIn('not its report', h.errors[-1])
+        self.assertEqual(self.snapshot(h), before)
+        self.assertIn(cmd.id, h.csr.commands)
+        h.report(120.0, cmd)
+        self.assertNotIn(cmd.id, h.csr.commands)
+        self.assertEqual(len(h.errors), 1, h.errors)
+
     def test_nothing_is_lost(self):
         h = Harness()
         h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
@@ -644,6 +660,20 @@ class TestDeterminismAndFullUpdates(unittest.TestCase):
         self.assertAlmostEqual(h.comp('cylinder-3').x, 0.06)
         self.assertTrue(any(t.kind == ag.AWAIT_COMPONENT and t.compartment == 'compartment-2-3'
                             for t in h.csr.agenda) or h.csr.active is not None)
+
+    def test_a_periodic_full_update_that_changes_nothing_changes_nothing(self):
+        # TLRPS's full update every ~full_update_period: the same objects where CSR has them
+        h = Harness()
+        extra = [add('cylinder-3', 0.05, 0.21)]
+        h.initial(extra=extra)
+        before = TestBadInput.snapshot(None, h)
+        for t in (60.0, 120.0, 180.0):
+            changes = [m.Change(m.ADD, 'workcell', 'workcell', WORKCELL.x, WORKCELL.y, 0.0)]
+            changes += [add_in(c, cid) for c, cid in (('cylinder-1', 'compartment-1-1'), ('cylinder-2', 'compartment-2-3'))]
+            changes += [add_in(c, cid) for c, cid in FILLERS] + extra
+            self.assertIsNone(h.update(t, changes, full=True))
+        self.assertEqual(h.errors, [])
+        self.assertEqual(TestBadInput.snapshot(None, h), before)
 
 
 class TestRevision(unittest.TestCase):

@@ -12,6 +12,8 @@
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
   <arg name="lcm_url" default=""/>   <!-- "" = LCM's default, udpm://239.255.76.67:7667?ttl=0 -->
   <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
+  <!-- required, for now: a restarted tlrps_node numbers the objects afresh (ids the contract says are
+       never reused), so the workcell stops rather than go on under wrong names (issue #15) -->
   <node pkg="tlrps_control" type="tlrps_node" name="tlrps" output="screen" required="true">
     <param name="vision" value="$(arg vision)"/>
     <param name="control" value="$(arg control)"/>

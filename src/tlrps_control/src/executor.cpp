@@ -156,6 +156,7 @@ TaskReport Executor::reject(const TaskCommand& cmd, const std::string& detail, T
 {
   TaskReport r;
   r.command_id = cmd.id;
+  r.source = cmd.source;
   r.outcome = TaskReport::REJECTED;
   r.rejection = why;
   r.held = held_;
@@ -171,6 +172,7 @@ TaskReport Executor::result(TaskReport::Outcome outcome, const std::string& deta
   TaskReport r;
   r.held = held_;
   r.command_id = cmd_.id;
+  r.source = cmd_.source;
   r.outcome = outcome;
   r.object = cmd_.object;
   r.x = place_x_;

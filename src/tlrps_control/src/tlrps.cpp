@@ -44,11 +44,19 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
     }
     dets.push_back(d);
   }
+  const double taken = ws.utime > 0 ? static_cast<double>(ws.utime) * 1e-6 : -1.0;
+  if (taken >= 0.0 && taken < hand_changed_at_)
+  {
+    // taken before the arm last took or let go of something: it shows the object where it no longer
+    // is (still in the hand, or not yet), and would move it back or add it twice
+    ++stale_;
+    return;
+  }
   // what hid the table in this picture (it arrives late, by the camera's and the classifier's latency:
   // many poses later at a high real-time factor). Nothing is added where the arm, or what it held, was
   // when the picture was taken; nothing is deleted that the arm hid then or since
   std::vector<Occluder> since = exec_.occluders(feedback_.state), then;
-  const double taken = ws.utime > 0 ? static_cast<double>(ws.utime) * 1e-6 : -1.0;
+  std::size_t poses = 1;
   if (taken >= 0.0 && !seen_.empty())
   {
     const double from = taken - params_.occlusion_before, to = taken + params_.occlusion_after;
@@ -59,17 +67,38 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
       if (until < from)
         continue;
       since.insert(since.end(), seen_[i].discs.begin(), seen_[i].discs.end());
+      ++poses;
       if (seen_[i].stamp <= to)
         then.insert(then.end(), seen_[i].discs.begin(), seen_[i].discs.end());
     }
   }
   const auto changes = model_.update(dets, since, then.empty() ? nullptr : &then);
+  for (const auto& id : model_.newlyMissed())
+  {
+    // why a Delete may follow: where the arm was, as far as TLRPS knows, beside where the object is
+    const WorldObject* o = model_.find(id);
+    double nearest = 1e9;
+    for (const auto& d : since)
+      nearest = std::min(nearest, std::hypot(d.x - o->x, d.y - o->y) - d.radius);
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "world model: %s not seen at (%.3f, %.3f) in the picture of %.2f s; of the arm's %zu poses since "
+                  "%.2f s the nearest is %.3f m from it",
+                  id.c_str(), o->x, o->y, taken, poses, taken - params_.occlusion_before, nearest);
+    log_.info(buf);
+  }
   for (const auto& c : changes)
   {
     char buf[160];
     if (c.kind == Change::ADD)
     {
       std::snprintf(buf, sizeof buf, "world model: %s added at (%.3f, %.3f)", c.object.c_str(), c.x, c.y);
+      log_.info(buf);
+    }
+    else if (c.kind == Change::MOVE)
+    {
+      std::snprintf(buf, sizeof buf, "world model: %s moved to (%.3f, %.3f, %.0f deg)", c.object.c_str(), c.x, c.y,
+                    c.theta);
       log_.info(buf);
     }
     else if (c.kind == Change::DELETE)
@@ -136,7 +165,10 @@ bool Tlrps::joints(const std::vector<std::string>& names, const std::vector<doub
   {
     // a clock that went back (a replayed bag restarted) starts the history afresh
     if (!seen_.empty() && stamp < seen_.back().stamp)
+    {
       seen_.clear();
+      hand_changed_at_ = -1.0;
+    }
     double moved = 1.0;
     if (!seen_.empty())
     {
@@ -145,6 +177,8 @@ bool Tlrps::joints(const std::vector<std::string>& names, const std::vector<doub
       for (std::size_t j = 0; j < last.q.size(); ++j)
         moved = std::max(moved, std::abs(last.q[j] - feedback_.state.q[j]));
     }
+    if (!seen_.empty() && seen_.back().held != exec_.held())
+      hand_changed_at_ = stamp;
     if (moved >= 0.03 || seen_.back().held != exec_.held())
       seen_.push_back(Seen{ stamp, feedback_.state, exec_.held(), exec_.occluders(feedback_.state) });
     while (seen_.size() > 1 && seen_[1].stamp < stamp - 30.0)
@@ -221,7 +255,9 @@ bool Tlrps::tick(double now, bool arm_connected, std::vector<ArmCommand>* out, T
   update->seq = 0;
   // the first update waits until the world model has seen the scene with the arm home
   const bool ready = homed_ && frames_ >= frames_at_home_ + static_cast<unsigned long>(params_.initial_frames);
-  const bool full = !sent_full_ || resync_;
+  const bool periodic = sent_full_ && !resync_ && params_.full_update_period > 0.0 &&
+                        (now - last_full_ >= params_.full_update_period || now < last_full_);
+  const bool full = !sent_full_ || resync_ || periodic;
   if (ready && (full || !pending_.empty()))
   {
     update->full = full;
@@ -233,9 +269,11 @@ bool Tlrps::tick(double now, bool arm_connected, std::vector<ArmCommand>* out, T
                                            return c ? c->id : std::string();
                                          }) :
                              pending_;
-    if (full)
+    if (full && !periodic)  // the periodic ones are not worth a line each
       log_.info("full update " + std::to_string(seq_) + ": the workcell and " +
                 std::to_string(model_.objects().size()) + " objects");
+    if (full)
+      last_full_ = now;
     sent_full_ = true;
     resync_ = false;
     pending_.clear();

@@ -47,6 +47,7 @@ struct TlrpsNodeParams
   std::string lcm_channel = "VISION_WORKSPACE";
   double rate = 100.0;                        // Hz of the executor's loop (ROS time)
   double marker_rate = 5.0;                   // Hz; 0 = no markers
+  std::string csr_node = "csr";               // the one node whose commands may say source "csr" ("": any)
   TlrpsParams core;                           // initial_frames, home_at_start, executor, world model
 };
 
@@ -64,6 +65,10 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("lcm_channel", p.lcm_channel, p.lcm_channel);
   pnh.param("rate", p.rate, p.rate);
   pnh.param("marker_rate", p.marker_rate, p.marker_rate);
+  pnh.param("csr_node", p.csr_node, p.csr_node);
+  if (!p.csr_node.empty())
+    p.csr_node = ros::names::resolve(p.csr_node);
+  pnh.param("full_update_period", p.core.full_update_period, p.core.full_update_period);
   pnh.param("initial_frames", p.core.initial_frames, p.core.initial_frames);
   pnh.param("occlusion_before", p.core.occlusion_before, p.core.occlusion_before);
   pnh.param("occlusion_after", p.core.occlusion_after, p.core.occlusion_after);
@@ -128,6 +133,7 @@ workcell_msgs::TaskReport toMsg(const TaskReport& r)
   workcell_msgs::TaskReport m;
   m.header.stamp = ros::Time::now();
   m.command_id = r.command_id;
+  m.source = r.source;
   m.outcome = static_cast<std::uint8_t>(r.outcome);
   m.object = r.object;
   m.object_in_path = r.object_in_path;
@@ -183,14 +189,15 @@ public:
           std::lock_guard<std::mutex> lock(mutex_);
           tlrps_.requestFull();
         });
-    report_pub_ = nh.advertise<workcell_msgs::TaskReport>("/tlrps/report", 10);
+    // no queue limit, in or out: exactly one report per command however many come at once
+    report_pub_ = nh.advertise<workcell_msgs::TaskReport>("/tlrps/report", 0);
     traj_pub_ = nh.advertise<trajectory_msgs::JointTrajectory>("/arm/trajectory", 10);
     gripper_pub_ = nh.advertise<std_msgs::Float64>("/arm/gripper", 10);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("/tlrps/markers", 2);
     // who commands TLRPS, latched: CSR issues nothing while a user is in control
     control_pub_ = nh.advertise<std_msgs::String>("/tlrps/control", 1, true);
     publishControl();
-    command_sub_ = nh.subscribe("/tlrps/command", 10, &TlrpsNode::onCommand, this);
+    command_sub_ = nh.subscribe("/tlrps/command", 0, &TlrpsNode::onCommand, this);
     health_sub_ = nh.subscribe("/workcell/health", 10, &TlrpsNode::onHealth, this);
     joints_sub_ = nh.subscribe("/joint_states", 10, &TlrpsNode::onJoints, this);
     status_sub_ = nh.subscribe("/arm/status", 10, &TlrpsNode::onStatus, this);
@@ -272,12 +279,32 @@ private:
     return traj_pub_.getNumSubscribers() > 0 && gripper_pub_.getNumSubscribers() > 0;
   }
 
-  void onCommand(const workcell_msgs::TaskCommand& msg)
+  void onCommand(const ros::MessageEvent<workcell_msgs::TaskCommand const>& event)
   {
+    const workcell_msgs::TaskCommand& msg = *event.getConstMessage();
     std::lock_guard<std::mutex> lock(mutex_);
-    ROS_INFO("tlrps: command %u from %s: %s %s %s", msg.id, msg.source.c_str(), verbName(msg.verb).c_str(),
-             msg.object.c_str(), msg.verb == TaskCommand::PUT_IN ? msg.compartment.c_str() : "");
+    const std::string sender = event.getPublisherName();
+    ROS_INFO("tlrps: command %u from %s (%s): %s %s %s", msg.id, msg.source.c_str(), sender.c_str(),
+             verbName(msg.verb).c_str(), msg.object.c_str(), msg.verb == TaskCommand::PUT_IN ? msg.compartment.c_str() : "");
     TaskReport r;
+    if (msg.source == "csr" && !p_.csr_node.empty() && sender != p_.csr_node)
+    {
+      // another node speaking as CSR: its command is refused, and CSR, which takes only the reports of
+      // its own commands (source, id and object), is not misled by the report
+      const TaskCommand c = fromMsg(msg);
+      r.command_id = c.id;
+      r.source = c.source;
+      r.outcome = TaskReport::REJECTED;
+      r.rejection = TaskReport::WRONG;
+      r.object = c.object;
+      r.x = c.x;
+      r.y = c.y;
+      r.held = tlrps_.executor().held();
+      r.detail = "source 'csr' from " + sender + ": only " + p_.csr_node + " sends CSR's commands (~csr_node)";
+      ROS_WARN_THROTTLE(5.0, "tlrps: %s", r.detail.c_str());
+      report(r);
+      return;
+    }
     if (tlrps_.command(fromMsg(msg), armConnected(), ros::Time::now().toSec(), &r))
       report(r);
   }

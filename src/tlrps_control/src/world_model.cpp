@@ -47,6 +47,7 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
                                        const std::vector<Occluder>* add_occluders)
 {
   const std::vector<Occluder>& arm_in_picture = add_occluders ? *add_occluders : occluders;
+  newly_missed_.clear();
   std::vector<Detection> dets;
   for (const auto& d : all)
     if (d.type != "unknown" && d.confidence >= params_.min_confidence && std::isfinite(d.x) && std::isfinite(d.y) &&
@@ -106,9 +107,11 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     if (glimpsed)
       o.missed = 0;
     const auto r = params_.radius.find(o.type);
-    if (!glimpsed && !matched_objects.count(it->first) && !o.held &&
-        !hidden(o.x, o.y, occluders, r == params_.radius.end() ? 0.0 : r->second) &&
-        ++o.missed >= params_.delete_frames)
+    const bool missing = !glimpsed && !matched_objects.count(it->first) && !o.held &&
+                         !hidden(o.x, o.y, occluders, r == params_.radius.end() ? 0.0 : r->second);
+    if (missing && ++o.missed == 1)
+      newly_missed_.push_back(it->first);
+    if (missing && o.missed >= params_.delete_frames)
     {
       changes.push_back(Change{ Change::DELETE, it->first, "", 0.0, 0.0, 0.0 });
       it = objects_.erase(it);

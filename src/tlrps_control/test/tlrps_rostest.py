@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The real tlrps_node against the real arm_sim, its world model fed over LCM by truth_vision: each verb
 end to end, bad commands refused with nothing moved, unreachable targets, a grasp of a moved object, an
-object put into the path during a move, control modes and the full update for a new subscriber."""
+object put into the path during a move, control modes, the full update for a new subscriber, one
+report per command under a burst, and a node speaking as CSR that is not it."""
 import math
 import subprocess
 import threading
@@ -32,7 +33,7 @@ class TlrpsHarness(unittest.TestCase):
         cls.model = {}      # TLRPS's objects as its updates tell them: id -> (type, x, y)
         rospy.Subscriber('/tlrps/report', TaskReport, cls.on_report)
         rospy.Subscriber('/tlrps/update', WorldUpdate, cls.on_update)
-        cls.cmd = rospy.Publisher('/tlrps/command', TaskCommand, queue_size=10)
+        cls.cmd = rospy.Publisher('/tlrps/command', TaskCommand, queue_size=5000)  # room for a burst
         cls.objects = Latest('/sim/objects', SimState)
         cls.joints = Latest('/joint_states', JointState)
         cls.status = Latest('/arm/status', ArmStatus)
@@ -257,6 +258,54 @@ class TestTlrps(TlrpsHarness):
         with self.lock:
             seqs = [u.header.seq for u in self.updates]
         self.assertEqual(seqs, list(range(seqs[0], seqs[0] + len(seqs))), 'seq increases by one per update')
+
+    def burst(self, n, first_id):
+        ids = list(range(first_id, first_id + n))
+        for i in ids:
+            self.cmd.publish(TaskCommand(id=i, source='user', verb=TaskCommand.PUT_IN, object='cylinder-99',
+                                         compartment='compartment-2-2'))
+        return ids
+
+    def test_8_a_burst_of_commands_gets_one_report_each(self):
+        # idle: 1000 bad commands as fast as they go out
+        ids = self.burst(1000, 20000)
+        self.wait_for(lambda: all(i in self.reports for i in ids), 'a report for each of 1000 commands', timeout=120)
+        # busy: a real command under way, then 1000 more
+        tri = self.tid('triangle-3')
+        under_way = self.send(TaskCommand.PUT_AT, tri, x=0.15, y=-0.25, wait=False)
+        self.wait_for(lambda: any(o.held for o in self.objects.msg.objects), 'the arm at work', timeout=120)
+        busy = self.burst(1000, 30000)
+        self.wait_for(lambda: all(i in self.reports for i in busy), 'a report for each of 1000 more', timeout=120)
+        self.wait_for(lambda: under_way in self.reports, 'the report of the command under way', timeout=150)
+        with self.lock:
+            for i in ids + busy:
+                self.assertEqual(len(self.reports[i]), 1, 'exactly one report for command %d' % i)
+                self.assertEqual(self.reports[i][0].outcome, TaskReport.REJECTED)
+                self.assertEqual(self.reports[i][0].source, 'user')
+                self.assertEqual(self.reports[i][0].object, 'cylinder-99')
+            # one report for the command under way too (how it ends depends on what earlier tests left)
+            self.assertEqual(len(self.reports[under_way]), 1)
+            self.assertEqual(self.reports[under_way][0].source, 'user')
+
+    def test_9_a_node_that_is_not_csr_cannot_speak_as_csr(self):
+        self.assertTrue(self.control('csr').ok)
+        try:
+            impostor = ('import rospy, time\n'
+                        'from workcell_msgs.msg import TaskCommand\n'
+                        'rospy.init_node("impostor")\n'
+                        'p = rospy.Publisher("/tlrps/command", TaskCommand, queue_size=1, latch=True)\n'
+                        'p.publish(TaskCommand(id=777, source="csr", verb=TaskCommand.PUT_AT, object="%s", x=0.1, y=-0.2))\n'
+                        'time.sleep(3.0)\n' % self.tid('cylinder-3'))
+            before = sorted((o.id, round(o.x, 4), round(o.y, 4)) for o in self.truth().values())
+            subprocess.run(['/usr/bin/python3', '-c', impostor], timeout=60, check=True)
+            self.wait_for(lambda: 777 in self.reports, 'the report of the impostor\'s command')
+            r = self.reports[777][0]
+            self.assertEqual(r.outcome, TaskReport.REJECTED)
+            self.assertIn('only /tlrps_against_arm_sim sends', r.detail)
+            self.assertEqual(r.source, 'csr')
+            self.assertEqual(before, sorted((o.id, round(o.x, 4), round(o.y, 4)) for o in self.truth().values()))
+        finally:
+            self.assertTrue(self.control('user').ok)
 
 
 if __name__ == '__main__':

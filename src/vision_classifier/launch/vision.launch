@@ -7,7 +7,7 @@
   <arg name="model_file" default="$(find vision_classifier)/data/model.yaml"/>
   <arg name="scenario" default=""/>  <!-- given: its component types replace component_types -->
   <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
-  <node pkg="vision_classifier" type="classifier_node" name="classifier" output="screen">
+  <node pkg="vision_classifier" type="classifier_node" name="classifier" output="screen" respawn="true" respawn_delay="1">
     <param name="model_file" value="$(arg model_file)"/>
     <param name="scenario_file" value="$(arg scenario)"/>
     <param name="component_types_file" value="$(arg component_types)"/>

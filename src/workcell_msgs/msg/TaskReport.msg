@@ -26,3 +26,5 @@ string detail          # a sentence a person can act on
 uint8 rejection        # REJECTED only: one of the REJECTED_* constants (REJECTED_WRONG otherwise)
 string held            # the object TLRPS's hand holds now that the command has ended ("" for none): after a
                        # COLLISION with ~recovery:=hold, the object to put down (put-down) or place first
+string source          # the command's source as sent ("csr" or "user"): with command_id and object, a sender
+                       # tells the reports of its own commands from those of another's that reuse an id

@@ -7,7 +7,7 @@
   <arg name="position_noise" default="0.0005"/>
   <arg name="theta_noise" default="0.5"/>
   <arg name="seed" default="1"/>  <!-- the detection noise -->
-  <node pkg="workcell_sim" type="truth_vision" name="truth_vision" output="screen">
+  <node pkg="workcell_sim" type="truth_vision" name="truth_vision" output="screen" respawn="true" respawn_delay="1">
     <param name="scenario_file" value="$(arg scenario)"/>
     <param name="component_types_file" value="$(arg component_types)"/>
     <param name="lcm_url" value="$(arg lcm_url)"/>

@@ -1,18 +1,22 @@
 // camera_sim: the fixed overhead camera, simulated. Renders the plant's ground truth (/sim/objects)
-// with the arm's links (their collision shapes from the URDF, posed by tf) as occluders, through the
-// pinhole model of camera.yaml, and publishes /camera/image_raw (mono8) and /camera/camera_info.
+// with the arm's links (their collision shapes from the URDF) as occluders, through the pinhole model
+// of camera.yaml, and publishes /camera/image_raw (mono8) and /camera/camera_info. A picture is one
+// instant, as a camera's is: the objects as of the ground truth's stamp and the arm as /joint_states
+// had it then (not as tf has it when the picture is drawn, which at a high real-time factor lags by
+// seconds of simulated time), stamped with that instant.
 #include <ros/package.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
-#include <tf2_eigen/tf2_eigen.h>
-#include <tf2_ros/transform_listener.h>
+#include <sensor_msgs/JointState.h>
 #include <workcell_msgs/SimState.h>
 
-#include <urdf_parser/urdf_parser.h>
+#include <workcell_geometry/arm_model.h>
 
 #include "vision_classifier/render.h"
 
+#include <cmath>
+#include <deque>
 #include <memory>
 #include <random>
 
@@ -26,7 +30,6 @@ struct CameraSimParams
   std::string camera_file, component_types_file, workcell_file, urdf_file;
   std::string scenario_file;  // given: its component types and workcell replace the two files
   std::string frame_id = "camera";
-  std::string table_frame = "table";
   double rate = 0.0;  // Hz of ROS time; 0 = camera.yaml's rate
   int seed = 1;
   RenderParams look;
@@ -43,7 +46,6 @@ CameraSimParams loadParams(const ros::NodeHandle& pnh)
   workcell_description::useScenarioFiles(p.scenario_file, &p.component_types_file, &p.workcell_file);
   pnh.param("urdf_file", p.urdf_file, desc + "/urdf/alpha1.urdf");
   pnh.param("frame_id", p.frame_id, p.frame_id);
-  pnh.param("table_frame", p.table_frame, p.table_frame);
   pnh.param("rate", p.rate, p.rate);
   pnh.param("seed", p.seed, p.seed);
   pnh.param("noise", p.look.noise, p.look.noise);
@@ -54,43 +56,23 @@ CameraSimParams loadParams(const ros::NodeHandle& pnh)
   return p;
 }
 
-struct LinkBox
+/** @brief The arm's links as the renderer draws them: each collision shape as a box (a cylinder as the
+ *  box around it), posed in the table frame for the arm's state. */
+std::vector<RenderSolid> armSolids(const workcell_geometry::ArmModel& arm, const Eigen::Isometry3d& base,
+                                   const workcell_geometry::ArmState& state)
 {
-  std::string link;
-  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();
-};
-
-std::vector<LinkBox> linkBoxes(const std::string& urdf_file)
-{
-  const auto model = urdf::parseURDFFile(urdf_file);
-  if (!model)
-    throw std::runtime_error(urdf_file + ": not a URDF");
-  std::vector<LinkBox> out;
-  for (const auto& kv : model->links_)
-    for (const auto& c : kv.second->collision_array)
-    {
-      if (!c || !c->geometry)
-        continue;
-      LinkBox b;
-      b.link = kv.first;
-      const auto& o = c->origin;
-      b.origin.translation() = Eigen::Vector3d(o.position.x, o.position.y, o.position.z);
-      b.origin.linear() = Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z).toRotationMatrix();
-      if (c->geometry->type == urdf::Geometry::BOX)
-      {
-        const auto* g = static_cast<const urdf::Box*>(c->geometry.get());
-        b.size = Eigen::Vector3d(g->dim.x, g->dim.y, g->dim.z);
-      }
-      else if (c->geometry->type == urdf::Geometry::CYLINDER)
-      {
-        const auto* g = static_cast<const urdf::Cylinder*>(c->geometry.get());
-        b.size = Eigen::Vector3d(2 * g->radius, 2 * g->radius, g->length);
-      }
-      else
-        continue;
-      out.push_back(b);
-    }
+  const workcell_geometry::LinkPoses poses = arm.forward(state);
+  std::vector<RenderSolid> out;
+  for (const auto& s : arm.shapes())
+  {
+    const auto it = poses.find(s.link);
+    if (it == poses.end())
+      continue;
+    const Eigen::Vector3d size = s.type == workcell_geometry::LinkShape::BOX ?
+                                     s.size :
+                                     Eigen::Vector3d(2 * s.size.x(), 2 * s.size.x(), s.size.y());
+    out.push_back(RenderSolid{ base * it->second * s.origin, size });
+  }
   return out;
 }
 
@@ -102,16 +84,19 @@ public:
     , cam_(CameraModel::fromFile(p.camera_file))
     , types_(workcell_description::loadComponentTypes(p.component_types_file))
     , renderer_(cam_, workcell_description::loadWorkcell(p.workcell_file, types_))
-    , links_(linkBoxes(p.urdf_file))
+    , arm_(workcell_geometry::ArmModel::fromFile(p.urdf_file))
     , rng_(static_cast<unsigned>(p.seed))
-    , listener_(buffer_)
   {
+    const auto wc = workcell_description::loadWorkcell(p.workcell_file, types_);
+    base_.translation() = Eigen::Vector3d(wc.base_x, wc.base_y, 0.0);
+    base_.linear() = Eigen::AngleAxisd(wc.base_theta * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     image_pub_ = nh.advertise<sensor_msgs::Image>("/camera/image_raw", 2);
     info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("/camera/camera_info", 2, true);
     truth_sub_ = nh.subscribe("/sim/objects", 1, &CameraSim::onTruth, this);
+    joints_sub_ = nh.subscribe("/joint_states", 100, &CameraSim::onJoints, this);
     const double rate = p.rate > 0.0 ? p.rate : cam_.rate;
     timer_ = nh.createTimer(ros::Duration(1.0 / rate), &CameraSim::onTimer, this);
-    ROS_INFO("camera_sim: %dx%d at %.1f Hz, %zu arm link shapes", cam_.width, cam_.height, rate, links_.size());
+    ROS_INFO("camera_sim: %dx%d at %.1f Hz, %zu arm link shapes", cam_.width, cam_.height, rate, arm_.shapes().size());
   }
 
 private:
@@ -131,26 +116,21 @@ private:
           continue;
         objects.push_back(objectOf(ty->second, o.x, o.y, o.theta, o.z - ty->second.height() / 2.0));
       }
-    // the picture shows the objects as of the ground truth's stamp, and is stamped so; the arm is drawn
-    // as tf has it, which lags the arm (at a high real-time factor by many poses)
+    // one instant: the objects as of the ground truth's stamp, the arm as it was then
     ros::Time taken = ros::Time::now();
     if (truth_ && !truth_->header.stamp.isZero())
       taken = std::min(taken, truth_->header.stamp);
     std::vector<RenderSolid> arm;
-    for (const auto& l : links_)
+    if (joints_.empty())
+      ROS_WARN_THROTTLE(10.0, "camera_sim: no /joint_states yet: the arm is not drawn");
+    else
     {
-      geometry_msgs::TransformStamped t;
-      try
-      {
-        t = buffer_.lookupTransform(p_.table_frame, l.link, ros::Time(0));
-      }
-      catch (const tf2::TransformException& e)
-      {
-        ROS_WARN_THROTTLE(10.0, "camera_sim: the arm is not drawn (%s): is robot_state_publisher running?", e.what());
-        arm.clear();
-        break;
-      }
-      arm.push_back(RenderSolid{ tf2::transformToEigen(t) * l.origin, l.size });
+      // the last joint state at or before that instant (the first, if all are later)
+      const workcell_geometry::ArmState* state = &joints_.front().second;
+      for (const auto& j : joints_)
+        if (j.first <= taken)
+          state = &j.second;
+      arm = armSolids(arm_, base_, *state);
     }
     const cv::Mat img = renderer_.render(objects, arm, p_.look, rng_);
     const ros::Time stamp = taken;
@@ -177,16 +157,43 @@ private:
       ROS_WARN_THROTTLE(10.0, "camera_sim: no ground truth on /sim/objects yet: an empty table");
   }
 
+  void onJoints(const sensor_msgs::JointState& m)
+  {
+    if (m.name.size() != m.position.size())
+    {
+      ROS_ERROR_THROTTLE(10.0, "camera_sim: /joint_states with %zu names and %zu positions; ignored", m.name.size(),
+                         m.position.size());
+      return;
+    }
+    workcell_geometry::ArmState s = joints_.empty() ? workcell_geometry::ArmState() : joints_.back().second;
+    for (std::size_t i = 0; i < m.name.size(); ++i)
+    {
+      if (!std::isfinite(m.position[i]))
+        continue;
+      for (std::size_t j = 0; j < arm_.axes().size(); ++j)
+        if (m.name[i] == arm_.axes()[j].name)
+          s.q[j] = m.position[i];
+      if (m.name[i] == arm_.finger().name)
+        s.finger = m.position[i];
+    }
+    // a clock that went back (a bag replayed again) starts afresh
+    if (!joints_.empty() && m.header.stamp < joints_.back().first)
+      joints_.clear();
+    joints_.emplace_back(m.header.stamp, s);
+    while (joints_.size() > 1 && joints_[1].first.toSec() < m.header.stamp.toSec() - 10.0)  // (a Time is never < 0)
+      joints_.pop_front();
+  }
+
   CameraSimParams p_;
   CameraModel cam_;
   workcell_description::ComponentTypes types_;
   Renderer renderer_;
-  std::vector<LinkBox> links_;
+  workcell_geometry::ArmModel arm_;
+  Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
   std::mt19937 rng_;
-  tf2_ros::Buffer buffer_;
-  tf2_ros::TransformListener listener_;
+  std::deque<std::pair<ros::Time, workcell_geometry::ArmState>> joints_;  // the last 10 s
   ros::Publisher image_pub_, info_pub_;
-  ros::Subscriber truth_sub_;
+  ros::Subscriber truth_sub_, joints_sub_;
   ros::Timer timer_;
   workcell_msgs::SimState::ConstPtr truth_;
 };

@@ -19,6 +19,12 @@ class TlrpsExceptions(object):
         if report.stamp is not None:
             self.now = max(self.now, report.stamp)
         self._heard_from_tlrps()
+        task = self.commands.get(report.command_id)
+        if task is not None and report.object and report.object != task.component:
+            # another sender's command with the same id (its report names its own object)
+            self.error('report of command %d names %s, but CSR\'s command %d moves %s: not its report; ignored' % (
+                report.command_id, report.object, report.command_id, task.component))
+            return
         task = self.commands.pop(report.command_id, None)
         if task is not None and report.outcome == m.REJECTED and report.rejection == m.REJECTED_BUSY:
             first = [k for k, v in self.superseded.items() if v == report.command_id]

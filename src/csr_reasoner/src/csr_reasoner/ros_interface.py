@@ -31,12 +31,13 @@ class NodeParams(object):
         self.cycle_period = 0.5
         self.grasp_retry_timeout = 20.0
         self.tlrps_node = '/tlrps'    # the node that must hear a command before it is sent
+        self.tlrps_publisher = ''     # the only node whose updates and reports are taken ('': tlrps_node; '*': any)
 
     @classmethod
     def from_ros(cls):
         p = cls()
         for name in ('component_types', 'workcell', 'scenario_file', 'policy', 'command_timeout', 'cycle_period',
-                     'grasp_retry_timeout', 'tlrps_node'):
+                     'grasp_retry_timeout', 'tlrps_node', 'tlrps_publisher'):
             setattr(p, name, rospy.get_param('~' + name, getattr(p, name)))
         return p
 
@@ -111,6 +112,9 @@ class CsrNode(object):
         self.published = -1          # the reasoner's revision last published
         self.unsent = None           # a command decided before TLRPS was connected
         self.tlrps_node = rospy.resolve_name(params.tlrps_node)
+        self.tlrps_publisher = (params.tlrps_publisher if params.tlrps_publisher == '*' else
+                                rospy.resolve_name(params.tlrps_publisher or params.tlrps_node))
+        self.refused = {}            # sender -> messages refused from it
         with warnings.catch_warnings():
             # synchronous on purpose (queue_size=None): one small command per task goes out on the
             # wire before the node does anything else, instead of waiting for a writer thread's turn
@@ -129,7 +133,21 @@ class CsrNode(object):
         rospy.loginfo('csr_node: policy %s, %d compartments, %d component types', params.policy,
                       len(workcell.compartments), len(types))
 
+    def from_tlrps(self, msg, topic):
+        """Whether TLRPS sent msg (its connection header names the sender): anyone else's is refused,
+        with a warning, so that an outsider's Delete cannot empty a compartment in CSR's belief."""
+        sender = getattr(msg, '_connection_header', {}).get('callerid', '')
+        if self.tlrps_publisher == '*' or sender == self.tlrps_publisher:
+            return True
+        n = self.refused[sender] = self.refused.get(sender, 0) + 1
+        if n == 1 or n % 100 == 0:
+            rospy.logwarn('csr_node: %s from %s refused (%d so far): only %s sends it (~tlrps_publisher)',
+                          topic, sender or 'an unnamed sender', n, self.tlrps_publisher)
+        return False
+
     def on_update(self, msg):
+        if not self.from_tlrps(msg, '/tlrps/update'):
+            return
         update = m.Update(msg.header.stamp.to_sec(), [change_from_msg(c) for c in msg.changes], full=msg.full,
                           seq=msg.header.seq)
         with self.lock:
@@ -137,6 +155,11 @@ class CsrNode(object):
             self.cycle()
 
     def on_report(self, msg):
+        if not self.from_tlrps(msg, '/tlrps/report'):
+            return
+        if msg.source not in ('csr', ''):
+            return  # the report of a user's command (it may reuse the id of CSR's); '': a sender that does
+            # not name the source (a stand-in, an older TLRPS) is matched by id and object alone
         report = m.Report(msg.command_id, msg.outcome, msg.object, msg.object_in_path, msg.x, msg.y, msg.detail,
                           stamp=rospy.Time.now().to_sec(), rejection=msg.rejection, held=msg.held)
         with self.lock:

@@ -47,6 +47,7 @@ struct TaskReport
     NOT_READY = 3,
   };
   std::uint32_t command_id = 0;
+  std::string source;  // the command's source, as sent: a sender takes only the reports of its own commands
   Outcome outcome = DONE;
   std::string object;
   std::string object_in_path;

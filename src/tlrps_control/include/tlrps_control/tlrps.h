@@ -32,6 +32,8 @@ struct TlrpsParams
   double occlusion_before = 2.0;  // s before a picture's stamp from which the arm's poses hid things in
                                   // it (the camera draws the arm as tf had it, which lags)
   double occlusion_after = 0.3;   // s after it
+  double full_update_period = 60.0;  // s between full updates after the first (0: only on request): a
+                                     // subscriber that missed or was fed a wrong change resynchronises
   bool home_at_start = true;  // move the arm home before the first full update (false: replaying a
                               // bag, where no arm answers)
   ExecutorParams executor;
@@ -64,7 +66,8 @@ public:
   Tlrps& operator=(const Tlrps&) = delete;
 
   /** @brief Interpret one frame of the vision system. Detections with a non-finite pose or of an
-   *  unknown type are left out, each with an error line. */
+   *  unknown type are left out, each with an error line. A frame taken before the arm last took or
+   *  let go of something is left out whole (see staleFrames()). */
   void frame(const workcell_lcm::Workspace& ws);
   /** @brief The compartments' health flags (the workcell's telemetry). False, with the reason, when
    *  the lists differ in length; unknown compartments are left out with an error line. */
@@ -100,6 +103,11 @@ public:
   unsigned long frames() const
   {
     return frames_;
+  }
+  /** @brief Frames left out because they were taken before the arm last took or let go of something. */
+  unsigned long staleFrames() const
+  {
+    return stale_;
   }
   bool homed() const
   {
@@ -147,8 +155,11 @@ private:
   std::vector<Change> pending_;  // changes since the last update
   std::int64_t snapshot_utime_ = 0;
   unsigned long frames_ = 0;
+  unsigned long stale_ = 0;
+  double hand_changed_at_ = -1.0;  // stamp of the joint state at which the hand last took or let go
   std::uint32_t seq_ = 0;
   bool sent_full_ = false;
+  double last_full_ = 0.0;  // when the last full update went out
   bool resync_ = false;
   bool homing_started_ = false, homed_ = false;
   unsigned long frames_at_home_ = 0;

@@ -131,6 +131,12 @@ public:
     return revision_;
   }
 
+  /** @brief The objects that the last update() found missing (not seen, not hidden) for the first time. */
+  const std::vector<std::string>& newlyMissed() const
+  {
+    return newly_missed_;
+  }
+
   const std::map<std::string, WorldObject>& objects() const
   {
     return objects_;
@@ -160,6 +166,7 @@ private:
   std::map<std::string, Suspect> suspects_;  // compartment -> its component, not yet a Fail
   CompartmentAt compartment_at_;
   unsigned long revision_ = 0;
+  std::vector<std::string> newly_missed_;
 };
 
 }  // namespace tlrps_control
