@@ -105,6 +105,8 @@ class Watch(object):
         if msg.full:
             self.world = {}
         for c in msg.changes:
+            if c.kind == ObjectChange.FAIL and msg.full:
+                continue  # a full update restates the Fails CSR has been told of
             if c.kind == ObjectChange.FAIL:
                 inside = [o.id for o in self.truth.values() if o.compartment == c.object]
                 self.timeline.append((t, 'TLRPS -> CSR Fail %s [%s]' % (c.object, ', '.join(inside) or 'empty')))

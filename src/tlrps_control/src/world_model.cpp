@@ -214,6 +214,7 @@ std::vector<Change> WorldModel::health(const std::map<std::string, bool>& operat
     if (kv.second)
     {
       suspects_.erase(kv.first);
+      just_installed_.erase(kv.first);
       continue;
     }
     if (!was)
@@ -239,8 +240,16 @@ std::vector<Change> WorldModel::full(double wx, double wy, double wtheta, const 
       holding.insert(compartment_at(kv.second.x, kv.second.y));
   }
   for (const auto& kv : health_)
-    if (!kv.second && holding.count(kv.first) && !suspects_.count(kv.first))  // a suspect is no Fail yet
+  {
+    // a suspect is no Fail yet; nor is a component the arm has just put in whose compartment has not
+    // said it operates yet (the breadboard's flag comes a moment after the part is in)
+    const auto fresh = just_installed_.find(kv.first);
+    const bool just_in = fresh != just_installed_.end() && objects_.count(fresh->second) &&
+                         !objects_.at(fresh->second).held && compartment_at &&
+                         compartment_at(objects_.at(fresh->second).x, objects_.at(fresh->second).y) == kv.first;
+    if (!kv.second && holding.count(kv.first) && !suspects_.count(kv.first) && !just_in)
       changes.push_back(Change{ Change::FAIL, kv.first, "", 0.0, 0.0, 0.0 });
+  }
   return changes;
 }
 
@@ -262,6 +271,12 @@ Change WorldModel::placed(const std::string& id, double x, double y, double thet
   it->second.y = y;
   it->second.theta = theta;
   it->second.missed = 0;
+  if (compartment_at_)
+  {
+    const std::string c = compartment_at_(x, y);
+    if (!c.empty())
+      just_installed_[c] = id;
+  }
   return Change{ Change::MOVE, id, "", x, y, theta };
 }
 

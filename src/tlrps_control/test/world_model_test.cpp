@@ -191,6 +191,33 @@ TEST(WorldModel, HealthGoingDownIsAFailAndTheFullUpdateListsEverything)
   EXPECT_EQ(with_fail[2].object, "compartment-1-1");
 }
 
+TEST(WorldModel, APartJustPutInIsNoFailInAFullUpdateBeforeItsCompartmentOperates)
+{
+  // TLRPS's periodic full update can come between the arm letting go of a spare in an empty compartment
+  // and the breadboard's flag saying it operates: that is no Fail (CSR would repair the new part)
+  WorldModel wm;
+  const auto at = [](double x, double) { return x < 0.2 ? std::string("compartment-1-1") : std::string(); };
+  frames(wm, { { "box", 0.3, 0.2, 0, 1 } }, 3);  // a spare on the table
+  wm.health({ { "compartment-1-1", true } }, at);
+  wm.health({ { "compartment-1-1", false } }, at);  // its part was taken out
+  wm.setHeld("box-1");
+  wm.placed("box-1", 0.1, 0.2, 0.0);
+  auto full = wm.full(0.24, 0.0, 0.0, at);
+  for (const auto& c : full)
+    EXPECT_NE(c.kind, Change::FAIL) << c.object;
+  // it operates, then breaks where it is: a Fail once seen there, and in the full update after
+  wm.health({ { "compartment-1-1", true } }, at);
+  wm.health({ { "compartment-1-1", false } }, at);
+  int fails = 0;
+  for (int k = 0; k < 4; ++k)
+    for (const auto& c : wm.update({ Detection{ "box", 0.1, 0.2, 0, 1 } }, {}))
+      fails += c.kind == Change::FAIL;
+  EXPECT_EQ(fails, 1);
+  full = wm.full(0.24, 0.0, 0.0, at);
+  EXPECT_EQ(full.back().kind, Change::FAIL);
+  EXPECT_EQ(full.back().object, "compartment-1-1");
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

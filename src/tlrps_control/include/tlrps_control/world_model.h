@@ -163,7 +163,8 @@ private:
     int seen = 0;        // frames that saw it there since
   };
   std::map<std::string, bool> health_;
-  std::map<std::string, Suspect> suspects_;  // compartment -> its component, not yet a Fail
+  std::map<std::string, Suspect> suspects_;
+  std::map<std::string, std::string> just_installed_;  // compartment -> what the arm put in, until it operates  // compartment -> its component, not yet a Fail
   CompartmentAt compartment_at_;
   unsigned long revision_ = 0;
   std::vector<std::string> newly_missed_;
