@@ -57,6 +57,7 @@ class Watch(object):
         self.issued_at = {}      # command id -> when it was sent
         self.spare_times = []    # when the spare supply brought a spare
         self.recent_adds = []    # (t, TLRPS id, ground-truth id) of the Adds of the last REDETECT s
+        self.seen_full = False   # a full update has come (the later ones restate what it said)
 
     def name(self, tid):
         g = self.plant_of.get(tid)
@@ -105,8 +106,8 @@ class Watch(object):
         if msg.full:
             self.world = {}
         for c in msg.changes:
-            if c.kind == ObjectChange.FAIL and msg.full:
-                continue  # a full update restates the Fails CSR has been told of
+            if c.kind == ObjectChange.FAIL and msg.full and self.seen_full:
+                continue  # a later full update restates the Fails CSR has been told of
             if c.kind == ObjectChange.FAIL:
                 inside = [o.id for o in self.truth.values() if o.compartment == c.object]
                 self.timeline.append((t, 'TLRPS -> CSR Fail %s [%s]' % (c.object, ', '.join(inside) or 'empty')))
@@ -127,6 +128,7 @@ class Watch(object):
                     self.plant_of[c.object] = g
             elif c.kind == ObjectChange.DELETE and c.object in self.world:
                 self.deleted(t, c.object)
+        self.seen_full = self.seen_full or msg.full
 
     def deleted(self, t, tid):
         typ, x, y = self.world.pop(tid)
