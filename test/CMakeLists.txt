@@ -18,6 +18,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(large.test)
   add_rostest(hold.test)
   add_rostest(evaluate.test)
+  add_rostest(restart.test)
   # the vision pipeline: camera_sim (workcell_sim) to classifier_node (vision_classifier) to LCM and ROS
   find_package(catkin REQUIRED COMPONENTS roscpp workcell_msgs workcell_lcm)
   find_package(PkgConfig REQUIRED)

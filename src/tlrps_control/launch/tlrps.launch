@@ -12,9 +12,9 @@
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
   <arg name="lcm_url" default=""/>   <!-- "" = LCM's default, udpm://239.255.76.67:7667?ttl=0 -->
   <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
-  <!-- required, for now: a restarted tlrps_node numbers the objects afresh (ids the contract says are
-       never reused), so the workcell stops rather than go on under wrong names (issue #15) -->
-  <node pkg="tlrps_control" type="tlrps_node" name="tlrps" output="screen" required="true">
+  <!-- respawn: a restarted tlrps_node carries on from the state file the last one left in ROS_HOME
+       (~state_file: the same ids, what the hand holds, one report for the command it was carrying out) -->
+  <node pkg="tlrps_control" type="tlrps_node" name="tlrps" output="screen" respawn="true" respawn_delay="1">
     <param name="vision" value="$(arg vision)"/>
     <param name="control" value="$(arg control)"/>
     <param name="recovery" value="$(arg recovery)"/>

@@ -109,6 +109,33 @@ bool Executor::setMode(const std::string& mode, std::string* detail)
   return true;
 }
 
+bool Executor::adoptHand(const Hand& h, std::string* why)
+{
+  if (busy())
+  {
+    *why = "busy";
+    return false;
+  }
+  const WorldObject* o = model_.find(h.held);
+  if (!o || !types_.count(o->type))
+  {
+    *why = "'" + h.held + "' is not an object of the world model";
+    return false;
+  }
+  held_ = h.held;
+  type_ = o->type;
+  in_hand_ = h.in_hand;
+  held_width_ = h.width;
+  finger_ = h.width / 2.0;
+  // the collision world takes in only objects not held: in first, then held and carried by the hand
+  model_.setHeld("");
+  syncWorld();
+  model_.setHeld(held_);
+  syncWorld();
+  world_.attach(held_, in_hand_);
+  return true;
+}
+
 std::vector<Occluder> Executor::occluders(const ArmState& s) const
 {
   std::vector<Occluder> occ;

@@ -1,6 +1,7 @@
 #include "tlrps_control/tlrps.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace tlrps_control
 {
@@ -228,9 +229,178 @@ void Tlrps::requestFull()
   resync_ = true;
 }
 
+std::string Tlrps::state(double now, const std::string& key) const
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << "tlrps_state 1\nkey " << key << "\nstamp " << now << "\nseq " << seq_ << "\n";
+  const WorldModel::Saved w = model_.saved();
+  for (const auto& kv : w.counters)
+    s << "counter " << kv.first << " " << kv.second << "\n";
+  for (const auto& kv : w.objects)
+    s << "object " << kv.first << " " << kv.second.type << " " << kv.second.x << " " << kv.second.y << " "
+      << kv.second.theta << " " << (kv.second.held ? 1 : 0) << "\n";
+  const Executor::Hand hand = restored_hand_ ? *restored_hand_ : exec_.hand();
+  if (!hand.held.empty())
+  {
+    s << "hand " << hand.held << " " << hand.width;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c)
+        s << " " << hand.in_hand.matrix()(r, c);
+    s << "\n";
+  }
+  const TaskCommand* cmd = interrupted_ ? &*interrupted_ : exec_.inFlight();
+  if (cmd)
+    s << "command " << cmd->id << " " << (cmd->source.empty() ? "-" : cmd->source) << " " << cmd->verb << " "
+      << (cmd->object.empty() ? "-" : cmd->object) << "\n";
+  return s.str();
+}
+
+unsigned long Tlrps::stateRevision() const
+{
+  const TaskCommand* cmd = interrupted_ ? &*interrupted_ : exec_.inFlight();
+  return model_.revision() * 31 + seq_ * 7 + (cmd ? cmd->id + 1 : 0) + (exec_.held().empty() ? 0 : 3);
+}
+
+bool Tlrps::restore(const std::string& text, double now, double max_age, const std::string& key, std::string* why)
+{
+  std::istringstream in(text);
+  std::string line, got_key;
+  double stamp = -1.0;
+  std::uint32_t seq = 0;
+  WorldModel::Saved w;
+  std::optional<Executor::Hand> hand;
+  std::optional<TaskCommand> cmd;
+  int n = 0;
+  while (std::getline(in, line))
+  {
+    ++n;
+    std::istringstream ls(line);
+    std::string word;
+    ls >> word;
+    bool ok = true;
+    if (n == 1)
+      ok = word == "tlrps_state";
+    else if (word == "key")
+      std::getline(ls >> std::ws, got_key);
+    else if (word == "stamp")
+      ok = static_cast<bool>(ls >> stamp);
+    else if (word == "seq")
+      ok = static_cast<bool>(ls >> seq);
+    else if (word == "counter")
+    {
+      std::string type;
+      int k;
+      ok = static_cast<bool>(ls >> type >> k) && types_.count(type);
+      if (ok)
+        w.counters[type] = k;
+    }
+    else if (word == "object")
+    {
+      WorldObject o;
+      int held;
+      ok = static_cast<bool>(ls >> o.id >> o.type >> o.x >> o.y >> o.theta >> held) && types_.count(o.type) &&
+           std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.theta);
+      o.held = held != 0;
+      if (ok)
+        w.objects[o.id] = o;
+    }
+    else if (word == "hand")
+    {
+      Executor::Hand h;
+      ok = static_cast<bool>(ls >> h.held >> h.width);
+      for (int r = 0; r < 4 && ok; ++r)
+        for (int c = 0; c < 4 && ok; ++c)
+          ok = static_cast<bool>(ls >> h.in_hand.matrix()(r, c));
+      if (ok)
+        hand = h;
+    }
+    else if (word == "command")
+    {
+      TaskCommand c;
+      ok = static_cast<bool>(ls >> c.id >> c.source >> c.verb >> c.object);
+      if (c.source == "-")
+        c.source.clear();
+      if (c.object == "-")
+        c.object.clear();
+      if (ok)
+        cmd = c;
+    }
+    else if (!word.empty())
+      ok = false;
+    if (!ok)
+    {
+      *why = "line " + std::to_string(n) + " is malformed: '" + line + "'";
+      return false;
+    }
+  }
+  if (n == 0)
+  {
+    *why = "it is empty";
+    return false;
+  }
+  if (got_key != key)
+  {
+    *why = "it is of another workcell ('" + got_key + "')";
+    return false;
+  }
+  if (stamp < 0.0 || stamp > now + 1e-6 || now - stamp > max_age)
+  {
+    *why = "it was written at " + std::to_string(stamp) + " s, not within " + std::to_string(max_age) +
+           " s before now (" + std::to_string(now) + " s): another run";
+    return false;
+  }
+  if (hand && !w.objects.count(hand->held))
+  {
+    *why = "the hand holds '" + hand->held + "', which is not among its objects";
+    return false;
+  }
+  model_.restore(w);
+  seq_ = seq;
+  restored_hand_ = hand;
+  interrupted_ = cmd;
+  if (!hand)
+    model_.setHeld("");
+  return true;
+}
+
 bool Tlrps::tick(double now, bool arm_connected, std::vector<ArmCommand>* out, TaskReport* report, UpdateOut* update)
 {
   const ArmFeedback fb = feedback(arm_connected);
+  bool restart_report = false;
+  if ((restored_hand_ || interrupted_) && fb.valid)
+  {
+    // carrying on from a previous TLRPS: the hand as the arm has it, then the one report of its command
+    std::string note;
+    if (restored_hand_)
+    {
+      std::string why;
+      if (fb.force_switch && exec_.adoptHand(*restored_hand_, &why))
+        note = "; the hand holds " + restored_hand_->held;
+      else
+      {
+        model_.setHeld("");
+        note = "; the hand no longer holds " + restored_hand_->held + (why.empty() ? "" : " (" + why + ")");
+      }
+      log_.info("carrying on from the previous TLRPS" + note);
+      restored_hand_.reset();
+    }
+    if (interrupted_)
+    {
+      TaskReport r;
+      r.command_id = interrupted_->id;
+      r.source = interrupted_->source;
+      r.outcome = TaskReport::REJECTED;
+      r.rejection = TaskReport::NOT_READY;
+      r.object = interrupted_->object;
+      r.held = exec_.held();
+      r.detail = "TLRPS restarted while carrying out command " + std::to_string(interrupted_->id) + note +
+                 ": send it again";
+      *report = r;
+      restart_report = true;
+      interrupted_.reset();
+    }
+  }
   // at start the arm goes home first, out of the camera's view: the first full update is of the
   // scene as the camera sees it then
   if (!params_.home_at_start && !homing_started_)
@@ -247,7 +417,10 @@ bool Tlrps::tick(double now, bool arm_connected, std::vector<ArmCommand>* out, T
     log_.info("the arm is home");
   }
   std::vector<Change> own;
-  const bool ended = exec_.tick(fb, now, out, report, &own);
+  TaskReport executed;
+  const bool ended = exec_.tick(fb, now, out, &executed, &own);
+  if (ended)
+    *report = executed;
   for (const auto& c : own)
     if (!c.object.empty())
       pending_.push_back(c);
@@ -278,7 +451,7 @@ bool Tlrps::tick(double now, bool arm_connected, std::vector<ArmCommand>* out, T
     resync_ = false;
     pending_.clear();
   }
-  return ended;
+  return ended || restart_report;
 }
 
 }  // namespace tlrps_control

@@ -26,6 +26,10 @@
 #include "tlrps_control/tlrps.h"
 
 #include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -48,6 +52,8 @@ struct TlrpsNodeParams
   double rate = 100.0;                        // Hz of the executor's loop (ROS time)
   double marker_rate = 5.0;                   // Hz; 0 = no markers
   std::string csr_node = "csr";               // the one node whose commands may say source "csr" ("": any)
+  std::string state_file;                     // what a restarted tlrps_node carries on from ("": nothing kept)
+  double state_max_age = 0.0;                 // s; an older state file is not this run's (0: any age)
   TlrpsParams core;                           // initial_frames, home_at_start, executor, world model
 };
 
@@ -66,6 +72,11 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("rate", p.rate, p.rate);
   pnh.param("marker_rate", p.marker_rate, p.marker_rate);
   pnh.param("csr_node", p.csr_node, p.csr_node);
+  const char* ros_home = std::getenv("ROS_HOME");
+  const char* home = std::getenv("HOME");
+  p.state_file = (ros_home ? std::string(ros_home) : std::string(home ? home : ".") + "/.ros") + "/tlrps_state";
+  pnh.param("state_file", p.state_file, p.state_file);
+  pnh.param("state_max_age", p.state_max_age, p.state_max_age);
   if (!p.csr_node.empty())
     p.csr_node = ros::names::resolve(p.csr_node);
   pnh.param("full_update_period", p.core.full_update_period, p.core.full_update_period);
@@ -242,13 +253,15 @@ private:
       return;
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    tlrps_.frame(ws);
+    if (restore_tried_)  // until then a restored world model could not keep its ids
+      tlrps_.frame(ws);
   }
 
   void onVisionRos(const workcell_msgs::WorkspaceDescription& msg)
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    tlrps_.frame(workcell_lcm::fromMsg(msg));
+    if (restore_tried_)
+      tlrps_.frame(workcell_lcm::fromMsg(msg));
   }
 
   void onJoints(const sensor_msgs::JointState& msg)
@@ -341,19 +354,70 @@ private:
       ROS_WARN("tlrps: command %u %s: %s", r.command_id, outcomeName(r.outcome).c_str(), r.detail.c_str());
   }
 
+  /** @brief Once, when the clock runs: carry on from the state a previous tlrps_node of this run left. */
+  void tryRestore(double now)
+  {
+    restore_tried_ = true;
+    std::string run_id;
+    ros::param::get("/run_id", run_id);
+    state_key_ = run_id + " " + p_.workcell_file + " " + p_.component_types_file;
+    if (p_.state_file.empty())
+      return;
+    std::ifstream in(p_.state_file);
+    if (!in)
+      return;  // the first tlrps_node of the run
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string why;
+    if (tlrps_.restore(text.str(), now, p_.state_max_age > 0.0 ? p_.state_max_age : 1e300, state_key_, &why))
+      ROS_WARN("tlrps: carrying on from %s, left by the previous tlrps_node of this run: %zu objects keep their ids",
+               p_.state_file.c_str(), tlrps_.model().objects().size());
+    else
+      ROS_INFO("tlrps: %s is not carried on from: %s", p_.state_file.c_str(), why.c_str());
+  }
+
+  /** @brief The state file, whenever what it says changed: written whole, then renamed over the old one. */
+  void writeState(double now)
+  {
+    if (p_.state_file.empty() || tlrps_.stateRevision() == written_revision_)
+      return;
+    written_revision_ = tlrps_.stateRevision();
+    const std::string tmp = p_.state_file + ".tmp";
+    {
+      std::ofstream out(tmp, std::ios::trunc);
+      out << tlrps_.state(now, state_key_);
+      if (!out)
+      {
+        ROS_ERROR_THROTTLE(60.0, "tlrps: cannot write %s: a restarted tlrps_node would number objects afresh",
+                           tmp.c_str());
+        return;
+      }
+    }
+    if (std::rename(tmp.c_str(), p_.state_file.c_str()) != 0)
+      ROS_ERROR_THROTTLE(60.0, "tlrps: cannot rename %s to %s", tmp.c_str(), p_.state_file.c_str());
+  }
+
   void onTimer(const ros::TimerEvent&)
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    const double now = ros::Time::now().toSec();
+    if (!restore_tried_)
+    {
+      if (now <= 0.0)
+        return;  // no clock yet
+      tryRestore(now);
+    }
     std::vector<ArmCommand> out;
     TaskReport r;
     UpdateOut u;
-    const bool ended = tlrps_.tick(ros::Time::now().toSec(), armConnected(), &out, &r, &u);
+    const bool ended = tlrps_.tick(now, armConnected(), &out, &r, &u);
     for (const auto& c : out)
       send(c);
     if (u.seq > 0)
       update_pub_.publish(toMsg(u));
     if (ended)
       report(r);
+    writeState(now);
     if (tlrps_.frames() == 0)
       ROS_WARN_THROTTLE(10.0, "tlrps: no workspace description yet on %s",
                         p_.vision == "lcm" ? ("LCM " + p_.lcm_channel).c_str() : "/vision/workspace");
@@ -389,6 +453,9 @@ private:
   }
 
   TlrpsNodeParams p_;
+  bool restore_tried_ = false;  // frames wait for it: a restored world model keeps its ids
+  std::string state_key_;
+  unsigned long written_revision_ = ~0ul;
   workcell_description::ComponentTypes types_;
   std::mutex mutex_;  // the LCM thread and the ROS callbacks
   Tlrps tlrps_;

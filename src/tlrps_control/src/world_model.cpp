@@ -253,6 +253,17 @@ std::vector<Change> WorldModel::full(double wx, double wy, double wtheta, const 
   return changes;
 }
 
+void WorldModel::restore(const Saved& s)
+{
+  objects_ = s.objects;
+  for (auto& kv : objects_)
+    kv.second.missed = 0;
+  counters_ = s.counters;
+  candidates_.clear();
+  suspects_.clear();
+  ++revision_;
+}
+
 void WorldModel::setHeld(const std::string& id)
 {
   ++revision_;

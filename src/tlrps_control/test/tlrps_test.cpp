@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 
 using namespace tlrps_control;
 
@@ -364,6 +365,81 @@ TEST(Tlrps, ACommandBeforeTheArmIsHomeIsRefused)
   ASSERT_TRUE(h.tlrps->command(c, true, 0.0, &r));
   EXPECT_EQ(r.outcome, TaskReport::REJECTED);
   EXPECT_FALSE(h.tlrps->executor().busy());
+}
+
+TEST(Tlrps, ARestartedTlrpsCarriesOnFromItsStateWithTheSameIdsAndWhatTheHandHolds)
+{
+  Harness h;
+  h.plant.addObject("box", 0.15, 0.195, 0.0);
+  h.plant.addObject("cylinder", 0.05, 0.195, 0.0);
+  h.run(20.0);
+  ASSERT_FALSE(h.updates.empty());
+  std::set<std::string> before;
+  for (const auto& kv : h.tlrps->model().objects())
+    before.insert(kv.first);
+  ASSERT_EQ(before, (std::set<std::string>{ "box-1", "cylinder-1" }));
+  TaskCommand c;
+  c.id = 7;
+  c.source = "csr";
+  c.verb = TaskCommand::PUT_AT;
+  c.object = "box-1";
+  c.x = 0.10;
+  c.y = -0.245;
+  TaskReport r;
+  ASSERT_FALSE(h.tlrps->command(c, true, h.t, &r)) << r.detail;
+  for (int k = 0; k < 600 && h.plant.held().empty(); ++k)
+    h.run(0.05);
+  ASSERT_FALSE(h.plant.held().empty()) << "the box never came into the hand";
+  h.run(0.5);  // on its way
+  const std::string text = h.tlrps->state(h.t, "run 1");
+
+  // the node dies (kill -9); another starts on the same arm, which stopped where it was
+  h.plant.stop();
+  TlrpsLog log;
+  log.info = [&h](const std::string& s) { h.infos.push_back(s); };
+  log.error = [&h](const std::string& s) { h.errors.push_back(s); };
+  h.tlrps = std::make_unique<Tlrps>(h.d.arm, h.d.types, h.d.wc, TlrpsParams(), log);
+  std::string why;
+  EXPECT_FALSE(h.tlrps->restore(text, h.t, 1e9, "run 2", &why));
+  EXPECT_NE(why.find("another workcell"), std::string::npos) << why;
+  EXPECT_FALSE(h.tlrps->restore(text, h.t - 10.0, 1e9, "run 1", &why)) << "written after now: another run";
+  EXPECT_FALSE(h.tlrps->restore(text + "garbage 1 2\n", h.t, 1e9, "run 1", &why));
+  EXPECT_NE(why.find("malformed"), std::string::npos) << why;
+  EXPECT_TRUE(h.tlrps->model().objects().empty()) << "nothing kept of a state refused";
+  ASSERT_TRUE(h.tlrps->restore(text, h.t + 1.0, 1e9, "run 1", &why)) << why;
+  h.t += 1.0;
+  const std::size_t reports = h.reports.size(), updates = h.updates.size();
+  h.run(30.0);
+  // the interrupted command: one report, to be sent again; the hand still holds the box
+  ASSERT_EQ(h.reports.size(), reports + 1);
+  const TaskReport& again = h.reports.back();
+  EXPECT_EQ(again.command_id, 7u);
+  EXPECT_EQ(again.source, "csr");
+  EXPECT_EQ(again.outcome, TaskReport::REJECTED);
+  EXPECT_EQ(again.rejection, TaskReport::NOT_READY);
+  EXPECT_EQ(again.held, "box-1") << again.detail;
+  // the first update of the new TLRPS is full, under the same ids
+  ASSERT_GT(h.updates.size(), updates);
+  EXPECT_TRUE(h.updates[updates].full);
+  std::set<std::string> after;
+  for (const auto& ch : h.updates[updates].changes)
+    if (ch.kind == Change::ADD && ch.object != "workcell")
+      after.insert(ch.object);
+  EXPECT_EQ(after, before);
+  // the command sent again puts the held box where it was to go
+  c.id = 8;
+  if (!h.tlrps->command(c, true, h.t, &r))
+    for (int k = 0; k < 1200 && h.reports.size() == reports + 1; ++k)
+      h.run(0.05);
+  ASSERT_EQ(h.reports.size(), reports + 2);
+  EXPECT_EQ(h.reports.back().outcome, TaskReport::DONE) << h.reports.back().detail;
+  const auto& box = h.plant.objects().at("box-1");
+  EXPECT_NEAR(box.position.x(), 0.10, 0.01);
+  EXPECT_NEAR(box.position.y(), -0.245, 0.01);
+  // a new object continues the numbering: no id is used twice in the run
+  h.plant.addObject("box", 0.05, -0.245, 0.0);
+  h.run(3.0);
+  EXPECT_TRUE(h.tlrps->model().find("box-2") != nullptr);
 }
 
 int main(int argc, char** argv)

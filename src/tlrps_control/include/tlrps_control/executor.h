@@ -138,6 +138,26 @@ public:
   {
     return held_;
   }
+  /** @brief What the hand holds, as a restarted TLRPS takes it over. */
+  struct Hand
+  {
+    std::string held;  // "" for nothing
+    Eigen::Isometry3d in_hand = Eigen::Isometry3d::Identity();
+    double width = 0.0;
+  };
+  Hand hand() const
+  {
+    return Hand{ held_, in_hand_, held_width_ };
+  }
+  /** @brief Take over what the hand of a previous TLRPS held (the arm's force switch says it still
+   *  does). False, with why, when busy or the object is unknown. */
+  bool adoptHand(const Hand& h, std::string* why);
+  /** @brief The command under way, nullptr if none (homing is none). */
+  const TaskCommand* inFlight() const
+  {
+    return busy() && !homing_ ? &cmd_ : nullptr;
+  }
+
   /** @brief The motion under way (planned waypoints), for display. */
   const std::vector<ArmState>& path() const
   {

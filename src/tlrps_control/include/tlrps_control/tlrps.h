@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <optional>
 #include <map>
 #include <string>
 #include <vector>
@@ -99,6 +100,18 @@ public:
    *  update->seq > 0). True when a command ended: `report` is filled. */
   bool tick(double now, bool arm_connected, std::vector<ArmCommand>* out, TaskReport* report, UpdateOut* update);
 
+  /** @brief What a restarted TLRPS needs to carry on under the same names (the node writes it to its
+   *  state file at every change): the objects and their id counters, what the hand holds, the command
+   *  under way and the update count, at time now, under `key` (what run it belongs to). */
+  std::string state(double now, const std::string& key) const;
+  /** @brief A revision of what state() writes: it changes whenever that would. */
+  unsigned long stateRevision() const;
+  /** @brief Carry on from a previous TLRPS's state() (written no more than max_age before now, under
+   *  the same key): its ids stay, the hand is taken over if the arm's force switch still says it holds
+   *  something, and its command under way gets its one report (REJECTED, NOT_READY: send it again) at
+   *  the first tick the arm answers. False, with why, if it is not this run's or malformed (nothing kept). */
+  bool restore(const std::string& text, double now, double max_age, const std::string& key, std::string* why);
+
   /** @brief Frames interpreted so far. */
   unsigned long frames() const
   {
@@ -162,6 +175,8 @@ private:
   double last_full_ = 0.0;  // when the last full update went out
   bool resync_ = false;
   bool homing_started_ = false, homed_ = false;
+  std::optional<Executor::Hand> restored_hand_;  // a previous TLRPS's hand, until the arm confirms it
+  std::optional<TaskCommand> interrupted_;       // a previous TLRPS's command under way, to be reported
   unsigned long frames_at_home_ = 0;
 };
 

@@ -131,6 +131,19 @@ public:
     return revision_;
   }
 
+  /** @brief What a restarted TLRPS needs to keep its ids: the objects and the id counters per type. */
+  struct Saved
+  {
+    std::map<std::string, WorldObject> objects;
+    std::map<std::string, int> counters;
+  };
+  Saved saved() const
+  {
+    return Saved{ objects_, counters_ };
+  }
+  /** @brief Start from what a previous TLRPS knew (its ids stay; new objects continue its numbering). */
+  void restore(const Saved& s);
+
   /** @brief The objects that the last update() found missing (not seen, not hidden) for the first time. */
   const std::vector<std::string>& newlyMissed() const
   {

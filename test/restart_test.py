@@ -1,0 +1,105 @@
+#!/usr/bin/python3
+"""tlrps_node killed (SIGKILL) with an object in the hand, in the whole live workcell (arm_sim,
+truth_vision over LCM, tlrps_node, csr_node, the metrics) at 10 x real time; roslaunch respawns it.
+
+The new tlrps_node carries on from the state file the killed one left: its first full update names
+every object by the id it had, the command it was carrying out gets exactly one report (REJECTED,
+NOT_READY: send it again, naming what the hand holds), CSR carries on and finishes a put-in after it,
+no id is given twice, and the ground-truth metrics lose track of no component."""
+import os
+import signal
+import time
+import unittest
+import xmlrpc.client
+
+import rosgraph
+import rospy
+import rostest
+from workcell_msgs.msg import ObjectChange, SimState, TaskCommand, TaskReport, WorkcellMetrics, WorldUpdate
+
+
+class Seen(object):
+    def __init__(self):
+        self.commands, self.reports, self.fulls = [], [], []
+        self.ids = set()          # every id TLRPS has named
+        self.added_twice = []     # incremental Adds of an id already named
+        self.objects = None
+        self.metrics = None
+        rospy.Subscriber('/tlrps/command', TaskCommand, self.commands.append)
+        rospy.Subscriber('/tlrps/report', TaskReport, self.reports.append)
+        rospy.Subscriber('/tlrps/update', WorldUpdate, self.on_update, queue_size=100)
+        rospy.Subscriber('/sim/objects', SimState, lambda m: setattr(self, 'objects', m))
+        rospy.Subscriber('/metrics', WorkcellMetrics, lambda m: setattr(self, 'metrics', m))
+
+    def on_update(self, msg):
+        names = set(c.object for c in msg.changes if c.kind == ObjectChange.ADD and c.object != 'workcell')
+        if msg.full:
+            self.fulls.append((time.time(), names))
+        else:
+            self.added_twice += sorted(names & self.ids)
+        self.ids |= names
+
+    def held(self):
+        return [o.id for o in (self.objects.objects if self.objects else []) if o.held]
+
+
+def wait(predicate, timeout, what):
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if predicate():
+            return
+        time.sleep(0.05)
+    raise AssertionError('timed out (%.0f s) waiting for %s' % (timeout, what))
+
+
+def pid_of(node):
+    api = rosgraph.Master('/restart_test').lookupNode(node)
+    code, _, pid = xmlrpc.client.ServerProxy(api).getPid('/restart_test')
+    assert code == 1, 'no pid from %s' % node
+    return pid
+
+
+class TestRestart(unittest.TestCase):
+
+    def test_a_killed_tlrps_carries_on_under_the_same_ids(self):
+        rospy.init_node('restart_test')
+        seen = Seen()
+        wait(lambda: seen.fulls, 120.0, 'the first full update')
+        # a put-in under way, its object in the hand and lifted
+        wait(lambda: seen.held() and seen.commands and len(seen.reports) < len(seen.commands), 240.0,
+             'a command under way with an object in the hand')
+        time.sleep(0.3)
+        in_flight = seen.commands[-1]
+        held = seen.held()
+        known = set(seen.ids)
+        fulls = len(seen.fulls)
+        old = pid_of('/tlrps')
+        os.kill(old, signal.SIGKILL)
+        # roslaunch respawns it; it carries on from its state file
+        wait(lambda: len(seen.fulls) > fulls, 120.0, 'the full update of the respawned tlrps_node')
+        self.assertNotEqual(pid_of('/tlrps'), old)
+        first = seen.fulls[fulls][1]
+        self.assertEqual(first, known, 'the respawned TLRPS names every object by the id it had')
+        wait(lambda: any(r.command_id == in_flight.id for r in seen.reports), 60.0,
+             'the report of the command under way')
+        mine = [r for r in seen.reports if r.command_id == in_flight.id]
+        self.assertEqual(len(mine), 1, [r.detail for r in mine])
+        self.assertEqual(mine[0].outcome, TaskReport.REJECTED, mine[0].detail)
+        self.assertEqual(mine[0].rejection, TaskReport.REJECTED_NOT_READY, mine[0].detail)
+        self.assertIn('restarted', mine[0].detail)
+        print('held when killed: %s; the report: %s' % (held, mine[0].detail))
+        # CSR carries on: a later command of its own done
+        n = len(seen.commands)
+        wait(lambda: any(r.outcome == TaskReport.DONE and r.command_id in [c.id for c in seen.commands[n - 1:]]
+                         for r in seen.reports), 240.0, 'a command done after the restart')
+        self.assertEqual(seen.added_twice, [], 'no id given twice')
+        answered = {}
+        for r in seen.reports:
+            answered[r.command_id] = answered.get(r.command_id, 0) + 1
+        self.assertTrue(all(v == 1 for v in answered.values()), answered)
+        wait(lambda: seen.metrics is not None, 30.0, 'the metrics')
+        self.assertEqual(seen.metrics.lost_track, 0)
+
+
+if __name__ == '__main__':
+    rostest.rosrun('workcell_integration', 'restart', TestRestart)
