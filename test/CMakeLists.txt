@@ -19,6 +19,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(hold.test)
   add_rostest(evaluate.test)
   add_rostest(restart.test)
+  add_rostest(soak.test)
   # the vision pipeline: camera_sim (workcell_sim) to classifier_node (vision_classifier) to LCM and ROS
   find_package(catkin REQUIRED COMPONENTS roscpp workcell_msgs workcell_lcm)
   find_package(PkgConfig REQUIRED)
@@ -29,6 +30,12 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(vision_rostest ${catkin_LIBRARIES} ${LCM_LIBRARIES} ${GTEST_LIBRARIES})
     add_dependencies(vision_rostest ${catkin_EXPORTED_TARGETS})
   endif()
+  # a lossy link between two LCM groups, for lcm_loss.test
+  find_package(catkin REQUIRED COMPONENTS roscpp std_msgs)
+  add_executable(lcm_relay lcm_relay.cpp)
+  target_include_directories(lcm_relay PRIVATE ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
+  target_link_libraries(lcm_relay ${catkin_LIBRARIES} ${LCM_LIBRARIES})
+  add_rostest(lcm_loss.test DEPENDENCIES lcm_relay)
   # the arm's shadow, no master: TLRPS's core on the simulated plant with the real renderer and
   # classifier in the loop (the cores' libraries, linked as the nodes link them)
   find_package(catkin REQUIRED COMPONENTS tlrps_control vision_classifier workcell_sim workcell_geometry

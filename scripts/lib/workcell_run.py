@@ -9,7 +9,8 @@ would, and writes into --out:
                  id shown with the ground-truth object it is (matched by type and position)
   metrics.csv    the ground-truth metrics' time series (workcell_metrics)
   result.json    the settings, the final metrics, commands and reports by outcome, exceptions by kind,
-                 the ids' churn and the real-time factor reached
+                 the ids' churn, the real-time factor reached, CSR's belief against the ground truth
+                 at the end, and with --memory each node's resident memory as it went
   run.bag        with --bag: the interface topics, the vision mirror, CSR's belief, the ground truth, /clock
   plot.png       with --plot: operating compartments over time, failures and repairs marked
 
@@ -58,6 +59,8 @@ class Watch(object):
         self.spare_times = []    # when the spare supply brought a spare
         self.recent_adds = []    # (t, TLRPS id, ground-truth id) of the Adds of the last REDETECT s
         self.seen_full = False   # a full update has come (the later ones restate what it said)
+        self.truth_msg = None    # the latest /sim/objects
+        self.truth_sig, self.truth_changed = None, 0.0  # what the plant's objects were, and since when
 
     def name(self, tid):
         g = self.plant_of.get(tid)
@@ -82,6 +85,15 @@ class Watch(object):
 
     def on_objects(self, msg):
         self.truth = dict((o.id, o) for o in msg.objects)
+        self.truth_msg = msg
+        sig = tuple(sorted((o.id, round(o.x, 3), round(o.y, 3), o.held) for o in msg.objects))
+        if sig != self.truth_sig:
+            self.truth_sig, self.truth_changed = sig, self.now
+
+    def quiet(self, seconds):
+        """Nothing in the plant moved for `seconds` of its time and every command has its report."""
+        answered = set(r.command_id for r in self.reports)
+        return self.now - self.truth_changed >= seconds and all(c in answered for c in self.commands)
 
     def on_event(self, e):
         t = e.header.stamp.to_sec()
@@ -179,6 +191,59 @@ class Watch(object):
         self.metrics = m
 
 
+def node_processes(ros_home):
+    """{node name: pid} of this run's nodes: roslaunch gives each a __log:= under the run's ROS_HOME."""
+    found = {}
+    for pid in os.listdir('/proc'):
+        if not pid.isdigit():
+            continue
+        try:
+            with open('/proc/%s/cmdline' % pid, 'rb') as f:
+                args = f.read().decode(errors='replace').split('\0')
+        except OSError:
+            continue
+        if not any(a.startswith('__log:=' + ros_home) for a in args):
+            continue
+        name = [a[len('__name:='):] for a in args if a.startswith('__name:=')]
+        if name:
+            found[name[0]] = int(pid)
+    return found
+
+
+def rss_kb(pid):
+    try:
+        with open('/proc/%d/status' % pid) as f:
+            for line in f:
+                if line.startswith('VmRSS:'):
+                    return int(line.split()[1])
+    except OSError:
+        pass
+    return None
+
+
+def belief_against_truth(belief, truth):
+    """CSR's belief (/csr/workcell) against the ground truth (/sim/objects): each object on the table or in
+    the workcell, not in the hand, matched by type and position; what either has that the other has not."""
+    if belief is None or truth is None:
+        return {'agree': 0, 'csr_only': [], 'truth_only': ['no belief or no ground truth heard']}
+    mine = [c for c in belief.components if c.status not in ('removed', 'held')]
+    real = [o for o in truth.objects if not o.held]
+    used, agree, csr_only = set(), 0, []
+    for c in mine:
+        best = None
+        for o in real:
+            d = math.hypot(o.x - c.x, o.y - c.y)
+            if o.type == c.type and o.id not in used and d < MATCH and (best is None or d < best[0]):
+                best = (d, o.id)
+        if best:
+            used.add(best[1])
+            agree += 1
+        else:
+            csr_only.append('%s (%s) at (%.3f, %.3f)' % (c.id, c.status, c.x, c.y))
+    truth_only = ['%s at (%.3f, %.3f)' % (o.id, o.x, o.y) for o in real if o.id not in used]
+    return {'agree': agree, 'csr_only': csr_only, 'truth_only': truth_only}
+
+
 def dead_node(log_path, seen):
     """The first 'process has died' that roslaunch wrote and the lines before it, or None."""
     try:
@@ -233,6 +298,8 @@ def main():
     ap.add_argument('--plot', action='store_true', help='draw plot.png')
     ap.add_argument('--progress', action='store_true', help='one progress line while it runs')
     ap.add_argument('--print-timeline', action='store_true', help='print the timeline at the end')
+    ap.add_argument('--memory', type=float, default=0.0, metavar='SECONDS',
+                    help='sample each node\'s resident memory every this many wall seconds (0: not)')
     args = ap.parse_args()
     scenario = os.path.abspath(args.scenario)
     if not os.path.isfile(scenario):
@@ -258,6 +325,7 @@ def main():
     watch.until = args.seconds
     status, died = 1, None
     wall0 = time.time()
+    agreement, memory = None, {}
     try:
         import rosgraph
         deadline = time.time() + 60
@@ -274,6 +342,10 @@ def main():
         rospy.Subscriber('/tlrps/command', TaskCommand, watch.on_command, queue_size=100)
         rospy.Subscriber('/tlrps/report', TaskReport, watch.on_report, queue_size=100)
         rospy.Subscriber('/metrics', WorkcellMetrics, watch.on_metrics)
+        from workcell_msgs.msg import WorkcellState
+        belief = [None]
+        rospy.Subscriber('/csr/workcell', WorkcellState, lambda m: belief.__setitem__(0, m))
+        memory, last_sample = collections.defaultdict(list), 0.0
         # the plant's clock runs at --speed once every node is up; allow for starting and for a slow machine
         deadline = time.time() + args.seconds / args.speed * 3.0 + 90.0
         seen, last_print, started = [0], 0.0, None
@@ -284,6 +356,12 @@ def main():
             died = dead_node(log_path, seen)
             if died or proc.poll() is not None:
                 break
+            if args.memory > 0 and started and time.time() - last_sample >= args.memory:
+                last_sample = time.time()
+                for name, pid in node_processes(ros_home).items():
+                    kb = rss_kb(pid)
+                    if kb is not None:
+                        memory[name].append((round(watch.now, 1), kb))
             # on a terminal one line, rewritten every second; in a log a line every 10 s
             if args.progress and started and time.time() - last_print > (1.0 if sys.stdout.isatty() else 10.0):
                 last_print = time.time()
@@ -303,6 +381,21 @@ def main():
         wall = time.time() - (started[0] if started else wall0)
         rtf = (watch.now - (started[1] if started else 0.0)) / max(1e-6, wall)
         time.sleep(1.0)  # the last reports
+        # CSR's belief against the ground truth at the end, at a quiet moment (nothing in the plant moved
+        # for 10 s of its time, no command under way: what just happened may not have reached CSR yet);
+        # the first agreeing one within 30 s of wall time, else the last quiet one, else the last
+        agreement, quiet_one = None, None
+        deadline = time.time() + 30.0
+        while time.time() < deadline and proc.poll() is None:
+            a = belief_against_truth(belief[0], watch.truth_msg)
+            a['quiet'] = watch.quiet(10.0)
+            agreement = a
+            if a['quiet']:
+                quiet_one = a
+                if not a['csr_only'] and not a['truth_only']:
+                    break
+            time.sleep(0.25)
+        agreement = quiet_one or agreement
         if died is None:
             died = dead_node(log_path, seen)
         if died:
@@ -361,6 +454,8 @@ def main():
         'churn': {'delete_then_add': len(watch.churn), 'false_deletes': len(watch.false_deletes) + len(watch.churn),
                   'deletes_after_an_agent_moved_it': watch.after_move, 'rejected_unknown_object': unknown,
                   'cases': [dict(zip(('deleted_at', 'added_at', 'old', 'new', 'object', 'where'), c)) for c in watch.churn]},
+        'belief': agreement if args.policy != 'none' else None,
+        'memory_kb': dict(memory) if args.memory > 0 else None,
     }
     with open(os.path.join(out, 'result.json'), 'w') as f:
         json.dump(result, f, indent=1)

@@ -58,6 +58,22 @@ class TestMetrics(unittest.TestCase):
         self.assertAlmostEqual(float(rows[-1]['availability']), 0.5)
         self.assertEqual(float(rows[-1]['elapsed']), 4.0)
 
+    def test_the_time_series_streams_to_its_file_and_is_not_kept(self):
+        # hours of snapshots at 10 Hz: a row a second goes to the file as it comes, none stays in memory
+        path = os.path.join(tempfile.mkdtemp(), 'metrics.csv')
+        m = Metrics(C, csv_path=path)
+        for k in range(1000):
+            m.observe(k * 0.1, [T('a', 'x', 'c1')])
+        self.assertEqual(m.rows, [])
+        m.write_csv(path)
+        with open(path) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(len(rows), 101)   # 0, 1, ..., 99 s and the last, 99.9 s
+        self.assertAlmostEqual(float(rows[-1]['elapsed']), 99.9)
+        m.observe(100.5, [T('a', 'x', 'c1')])   # a snapshot after the end (the node stopping) changes no file
+        with open(path) as f:
+            self.assertEqual(len(list(csv.DictReader(f))), 101)
+
 
 if __name__ == '__main__':
     unittest.main()

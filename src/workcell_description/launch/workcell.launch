@@ -26,6 +26,8 @@
   <!-- LCM multicast reaches every process on the machine, whatever its ROS master: give each
        simultaneous run its own group or port (e.g. udpm://239.255.76.67:7701?ttl=0) -->
   <arg name="lcm_url" default=""/>
+  <!-- where TLRPS listens: the vision's group unless a test puts a lossy link between (lcm_loss.test) -->
+  <arg name="tlrps_lcm_url" default="$(arg lcm_url)"/>
   <include file="$(find workcell_sim)/launch/arm_sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -49,7 +51,7 @@
   <include file="$(find tlrps_control)/launch/tlrps.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="recovery" value="$(arg recovery)"/>
-    <arg name="lcm_url" value="$(arg lcm_url)"/>
+    <arg name="lcm_url" value="$(arg tlrps_lcm_url)"/>
   </include>
   <include unless="$(eval policy == 'none')" file="$(find csr_reasoner)/launch/csr.launch">
     <arg name="policy" value="$(arg policy)"/>

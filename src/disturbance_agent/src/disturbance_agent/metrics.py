@@ -6,6 +6,7 @@ A compartment is up when it holds an installed (so accepted), operating componen
 the time-average of the fraction of compartments up, each interval weighted by its length.
 """
 import csv
+import os
 import math
 
 FIELDS = ('elapsed', 'availability', 'failures', 'repairs', 'routine_replacements', 'mean_time_to_repair',
@@ -24,10 +25,19 @@ class TruthObject(object):
 
 
 class Metrics(object):
-    """Feed it snapshots of the ground truth in time order; read summary() at any time."""
+    """Feed it snapshots of the ground truth in time order; read summary() at any time. The time series
+    has a row per `every` s of ROS time: streamed to csv_path as it goes when given (memory stays flat
+    over hours), else kept for write_csv()."""
 
-    def __init__(self, compartment_ids, match_distance=0.02):
+    def __init__(self, compartment_ids, match_distance=0.02, csv_path=None, every=1.0):
         self.compartments = list(compartment_ids)
+        self.every = every
+        self.csv_path = csv_path
+        self._csv = None            # (file, writer) while streaming
+        self._next_row = 0.0        # elapsed s at which the next row is due
+        self._latest = None         # the last row computed, and whether it went out
+        self._latest_out = False
+        self._closed = False
         self.match_distance = match_distance
         self.start = None
         self.last = None
@@ -73,7 +83,26 @@ class Metrics(object):
         if belief is not None:
             self.lost = sum(1 for o in objects if not o.held and not any(
                 t == o.type and math.hypot(x - o.x, y - o.y) <= self.match_distance for t, x, y in belief))
-        self.rows.append(self.summary())
+        row = self.summary()
+        self._latest, self._latest_out = row, False
+        if row['elapsed'] >= self._next_row:
+            self._emit(row)
+            self._next_row = row['elapsed'] + self.every
+
+    def _emit(self, row):
+        self._latest_out = row is self._latest
+        if self._closed:
+            return  # a snapshot that came after the file was finished (the node is stopping)
+        if self.csv_path is None:
+            self.rows.append(row)
+            return
+        if self._csv is None:
+            f = open(self.csv_path, 'w', newline='')
+            w = csv.DictWriter(f, fieldnames=FIELDS)
+            w.writeheader()
+            self._csv = (f, w)
+        self._csv[1].writerow(row)
+        self._csv[0].flush()
 
     def _transition(self, c, old, new, now):
         (old_id, old_failed), (new_id, new_failed) = old, new
@@ -110,13 +139,20 @@ class Metrics(object):
             'operating': int(round(self._fraction_up() * len(self.compartments))) if self.state else 0,
         }
 
-    def write_csv(self, path, every=1.0):
-        """The time series (one row per `every` s of ROS time, and the last) as CSV."""
+    def write_csv(self, path):
+        """The time series (a row per `every` s of ROS time, and the last) as CSV: when streaming to
+        path, its last row and the end of the file."""
+        if self._latest is not None and not self._latest_out:
+            self._emit(self._latest)
+        if self.csv_path is not None and os.path.abspath(path) == os.path.abspath(self.csv_path):
+            if self._csv is None:
+                self._emit(self.summary())
+            self._csv[0].close()
+            self._csv = None
+            self._closed = True
+            return
         with open(path, 'w', newline='') as f:
             w = csv.DictWriter(f, fieldnames=FIELDS)
             w.writeheader()
-            next_t = 0.0
-            for i, row in enumerate(self.rows):
-                if row['elapsed'] >= next_t or i == len(self.rows) - 1:
-                    w.writerow(row)
-                    next_t = row['elapsed'] + every
+            for row in self.rows:
+                w.writerow(row)
