@@ -107,8 +107,11 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     if (glimpsed)
       o.missed = 0;
     const auto r = params_.radius.find(o.type);
-    const bool missing = !glimpsed && !matched_objects.count(it->first) && !o.held &&
-                         !hidden(o.x, o.y, occluders, r == params_.radius.end() ? 0.0 : r->second);
+    // the object may be up to move_threshold from where the model has it (smaller displacements are
+    // not a Move): hidden if the arm hides any of it there
+    const bool missing =
+        !glimpsed && !matched_objects.count(it->first) && !o.held &&
+        !hidden(o.x, o.y, occluders, (r == params_.radius.end() ? 0.0 : r->second) + params_.move_threshold);
     if (missing && ++o.missed == 1)
       newly_missed_.push_back(it->first);
     if (missing && o.missed >= params_.delete_frames)

@@ -1,7 +1,11 @@
 // The world model, no master: association, Move thresholds, confirmed Adds and Deletes, occlusion, Fail.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <iostream>
+#include <cstdlib>
 
 #include "tlrps_control/world_model.h"
 
@@ -216,6 +220,110 @@ TEST(WorldModel, APartJustPutInIsNoFailInAFullUpdateBeforeItsCompartmentOperates
   full = wm.full(0.24, 0.0, 0.0, at);
   EXPECT_EQ(full.back().kind, Change::FAIL);
   EXPECT_EQ(full.back().object, "compartment-1-1");
+}
+
+// Property test: random scenes and random detection streams with the camera's faults (noise, missed
+// detections, misreads as another type or as an unknown blob, one-frame ghosts, the arm's shadow
+// hiding objects for many frames), 300 seeded cases of 200 frames. What must hold in every case:
+// every object keeps the one id it was given (no Delete, no second Add), nothing is invented where
+// no object is, nothing is lost, and an object that really leaves is deleted soon and stays deleted.
+TEST(WorldModel, PropertyIdsStayNothingInventedNothingLostUnderCameraFaults)
+{
+  const std::vector<std::string> types{ "cylinder", "box", "triangle" };
+  for (int seed = 1; seed <= 300; ++seed)
+  {
+    std::mt19937 rng(static_cast<unsigned>(seed));
+    std::uniform_real_distribution<double> ux(-0.05, 0.35), uy(-0.25, 0.25), u01(0.0, 1.0);
+    std::normal_distribution<double> noise(0.0, 0.001);
+    struct Real
+    {
+      std::string type;
+      double x, y;
+      bool gone = false;
+    };
+    std::vector<Real> real;
+    const int n = 3 + static_cast<int>(u01(rng) * 8);
+    while (static_cast<int>(real.size()) < n)
+    {
+      Real r{ types[rng() % types.size()], ux(rng), uy(rng) };
+      bool apart = true;
+      for (const auto& o : real)
+        apart = apart && std::hypot(o.x - r.x, o.y - r.y) >= 0.05;
+      if (apart)
+        real.push_back(r);
+    }
+    WorldModelParams p;
+    for (const auto& t : types)
+      p.radius[t] = 0.02;
+    WorldModel wm(p);
+    const int leaves = u01(rng) < 0.5 ? static_cast<int>(rng() % real.size()) : -1;  // one really leaves at frame 100
+    std::vector<Occluder> shadow;
+    int shadow_until = -1, adds = 0, deletes = 0, deleted_at = -1;
+    std::string why;
+    for (int f = 0; f < 200; ++f)
+    {
+      if (f == 100 && leaves >= 0)
+        real[leaves].gone = true;
+      // the arm parks over a random spot for 10 to 40 frames, now and then
+      if (f > shadow_until && u01(rng) < 0.05)
+      {
+        shadow = { Occluder{ ux(rng), uy(rng), 0.03 + 0.03 * u01(rng) } };
+        shadow_until = f + 10 + static_cast<int>(u01(rng) * 30);
+      }
+      if (f > shadow_until)
+        shadow.clear();
+      std::vector<Detection> dets;
+      for (const auto& r : real)
+      {
+        bool under = false;  // the camera misses an object any of whose outline the arm hides
+        for (const auto& o : shadow)
+          under = under || std::hypot(r.x - o.x, r.y - o.y) <= o.radius + 0.02;
+        if (r.gone || under || u01(rng) < 0.1)
+          continue;  // gone, under the arm (all of it or part: not found), or missed
+        const double m = u01(rng);
+        std::string type = r.type;
+        if (m < 0.03)
+          type = "unknown";
+        else if (m < 0.05)
+          type = types[(std::find(types.begin(), types.end(), r.type) - types.begin() + 1) % types.size()];
+        dets.push_back(Detection{ type, r.x + noise(rng), r.y + noise(rng), 0.0, type == "unknown" ? 0.0f : 1.0f });
+      }
+      if (u01(rng) < 0.02)  // a ghost for one frame
+        dets.push_back(Detection{ types[rng() % types.size()], ux(rng), uy(rng), 0.0, 1.0 });
+      for (const auto& c : wm.update(dets, shadow))
+      {
+        if (c.kind == Change::ADD)
+        {
+          ++adds;
+          bool there = false;
+          for (const auto& r : real)
+            there = there || (!r.gone && r.type == c.type && std::hypot(r.x - c.x, r.y - c.y) < 0.01);
+          if (!there)
+            why += " invented " + c.object + " at frame " + std::to_string(f) + ";";
+        }
+        else if (c.kind == Change::DELETE)
+        {
+          ++deletes;
+          deleted_at = f;
+        }
+        if (std::getenv("PROPERTY_TRACE") && std::atoi(std::getenv("PROPERTY_TRACE")) == seed)  // one case's changes
+          std::cout << "frame " << f << ": " << c.kind << " " << c.object << " (" << c.x << ", " << c.y << ") shadow "
+                    << (shadow.empty() ? std::string("-") : std::to_string(shadow[0].x) + "," + std::to_string(shadow[0].y) + " r " + std::to_string(shadow[0].radius)) << std::endl;
+      }
+    }
+    const int kept = n - (leaves >= 0 ? 1 : 0);
+    int found = 0;
+    for (const auto& r : real)
+      for (const auto& kv : wm.objects())
+        found += !r.gone && kv.second.type == r.type && std::hypot(kv.second.x - r.x, kv.second.y - r.y) < 0.01;
+    EXPECT_EQ(why, "") << "seed " << seed;
+    EXPECT_EQ(adds, n) << "seed " << seed << ": one Add per object, no second one";
+    EXPECT_EQ(found, kept) << "seed " << seed << ": every object still there is known where it is";
+    EXPECT_EQ(static_cast<int>(wm.objects().size()), kept) << "seed " << seed;
+    EXPECT_EQ(deletes, leaves >= 0 ? 1 : 0) << "seed " << seed << ": only the one that left is deleted";
+    if (leaves >= 0)  // soon: after delete_frames frames not seen, or once the arm has moved off it
+      EXPECT_LE(deleted_at, 100 + p.delete_frames + 45) << "seed " << seed;
+  }
 }
 
 int main(int argc, char** argv)
