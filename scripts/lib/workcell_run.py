@@ -60,6 +60,7 @@ class Watch(object):
         self.recent_adds = []    # (t, TLRPS id, ground-truth id) of the Adds of the last REDETECT s
         self.seen_full = False   # a full update has come (the later ones restate what it said)
         self.truth_msg = None    # the latest /sim/objects
+        self.placed_at = {}      # TLRPS id -> when TLRPS last said where it is (Add or Move)
         self.truth_sig, self.truth_changed = None, 0.0  # what the plant's objects were, and since when
 
     def name(self, tid):
@@ -127,6 +128,8 @@ class Watch(object):
             if c.object == 'workcell' or c.object.startswith('compartment-'):
                 continue
             if c.kind == ObjectChange.ADD:
+                if c.object not in self.world:
+                    self.placed_at[c.object] = t
                 self.world[c.object] = [c.type, c.x, c.y]
                 g = self.match(c.type, c.x, c.y)
                 if g:
@@ -135,6 +138,7 @@ class Watch(object):
                     self.added(t, c.object, g)
             elif c.kind == ObjectChange.MOVE and c.object in self.world:
                 self.world[c.object][1:] = [c.x, c.y]
+                self.placed_at[c.object] = t
                 g = self.match(self.world[c.object][0], c.x, c.y)
                 if g:
                     self.plant_of[c.object] = g
@@ -145,8 +149,11 @@ class Watch(object):
     def deleted(self, t, tid):
         typ, x, y = self.world.pop(tid)
         g = self.plant_of.get(tid) or self.match(typ, x, y)
-        if g and any(t - 30.0 <= tm <= t for tm in self.moved_at.get(g, [])):
-            self.after_move += 1  # an agent moved it far, or took it: Delete (and Add elsewhere) is right
+        since = self.placed_at.pop(tid, t - 30.0)
+        if g and any(min(since, t - 30.0) <= tm <= t for tm in self.moved_at.get(g, [])):
+            # an agent moved it far, or took it, since TLRPS last said where it is (or in the last 30 s):
+            # a Delete (and an Add elsewhere) is right
+            self.after_move += 1
         elif g and g in self.truth and g not in self.removed:
             # the object is still in the workcell: a Delete of something that did not leave; churn if
             # another id was added for it a little before (Add-then-Delete) or is soon (Delete-then-Add)
@@ -226,7 +233,7 @@ def belief_against_truth(belief, truth):
     the workcell, not in the hand, matched by type and position; what either has that the other has not."""
     if belief is None or truth is None:
         return {'agree': 0, 'csr_only': [], 'truth_only': ['no belief or no ground truth heard']}
-    mine = [c for c in belief.components if c.status not in ('removed', 'held')]
+    mine = [c for c in belief.components if c.location and c.status != 'held']
     real = [o for o in truth.objects if not o.held]
     used, agree, csr_only = set(), 0, []
     for c in mine:

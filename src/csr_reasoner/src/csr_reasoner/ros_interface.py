@@ -86,8 +86,10 @@ def workcell_to_msg(reasoner, stamp):
             component_status=comp.status if comp else '', reserved_component=c.reserved,
             empty_since=rospy.Time.from_sec(c.empty_since) if c.empty_since is not None else rospy.Time(0)))
     for k in reasoner.components.values():
+        # location '': no longer in the domain (TLRPS deleted it); a worn component put in the scrap area
+        # is 'removed' from service too, but still lies there (location table)
         msg.components.append(ComponentState(id=k.id, type=k.type, status=k.status, x=k.x, y=k.y, theta=k.theta,
-                                             location=k.location, task=k.task))
+                                             location=k.location if k.present else '', task=k.task))
     return msg
 
 

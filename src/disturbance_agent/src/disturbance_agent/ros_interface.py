@@ -183,7 +183,8 @@ def workcell_metrics_main():
     belief = {'components': None}
 
     def on_belief(msg):
-        belief['components'] = [(c.type, c.x, c.y) for c in msg.components if c.status not in ('removed',)]
+        # every component CSR believes is somewhere (location '': it left the domain)
+        belief['components'] = [(c.type, c.x, c.y) for c in msg.components if c.location]
 
     def on_objects(msg):
         objs = [TruthObject(o.id, o.type, o.compartment, o.failed, o.x, o.y, o.held) for o in msg.objects]
