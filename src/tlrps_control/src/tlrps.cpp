@@ -214,6 +214,21 @@ bool Tlrps::command(const TaskCommand& cmd, bool arm_connected, double now, Task
   return exec_.submit(cmd, fb, now, report);
 }
 
+TaskReport Tlrps::refuse(const TaskCommand& cmd, const std::string& detail) const
+{
+  TaskReport r;
+  r.command_id = cmd.id;
+  r.source = cmd.source;
+  r.outcome = TaskReport::REJECTED;
+  r.rejection = TaskReport::WRONG;
+  r.object = cmd.object;
+  r.x = cmd.x;
+  r.y = cmd.y;
+  r.held = exec_.held();
+  r.detail = detail;
+  return r;
+}
+
 bool Tlrps::setControl(const std::string& mode, std::string* detail)
 {
   const std::string before = exec_.mode();

@@ -304,16 +304,8 @@ private:
     {
       // another node speaking as CSR: its command is refused, and CSR, which takes only the reports of
       // its own commands (source, id and object), is not misled by the report
-      const TaskCommand c = fromMsg(msg);
-      r.command_id = c.id;
-      r.source = c.source;
-      r.outcome = TaskReport::REJECTED;
-      r.rejection = TaskReport::WRONG;
-      r.object = c.object;
-      r.x = c.x;
-      r.y = c.y;
-      r.held = tlrps_.executor().held();
-      r.detail = "source 'csr' from " + sender + ": only " + p_.csr_node + " sends CSR's commands (~csr_node)";
+      r = tlrps_.refuse(fromMsg(msg), "source 'csr' from " + sender + ": only " + p_.csr_node +
+                                          " sends CSR's commands (~csr_node)");
       ROS_WARN_THROTTLE(5.0, "tlrps: %s", r.detail.c_str());
       report(r);
       return;

@@ -85,6 +85,9 @@ public:
   /** @brief A task-level command. arm_connected: the arm subscribes to what TLRPS sends. True when it
    *  ended at once (report filled), false when under way. */
   bool command(const TaskCommand& cmd, bool arm_connected, double now, TaskReport* report);
+  /** @brief The REJECTED (WRONG) report of a command refused before it reached the executor (a node
+   *  speaking as CSR that is not it), naming what the hand holds; nothing changes. */
+  TaskReport refuse(const TaskCommand& cmd, const std::string& detail) const;
   /** @brief Who may command: "csr" or "user" (Executor::setMode). A change makes the next update full,
    *  so that the source taking control over resynchronises. */
   bool setControl(const std::string& mode, std::string* detail);
