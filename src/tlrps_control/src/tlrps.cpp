@@ -271,10 +271,11 @@ std::string Tlrps::state(double now, const std::string& key) const
   return s.str();
 }
 
-unsigned long Tlrps::stateRevision() const
+Tlrps::StateRevision Tlrps::stateRevision() const
 {
   const TaskCommand* cmd = interrupted_ ? &*interrupted_ : exec_.inFlight();
-  return model_.revision() * 31 + seq_ * 7 + (cmd ? cmd->id + 1 : 0) + (exec_.held().empty() ? 0 : 3);
+  const Executor::Hand hand = restored_hand_ ? *restored_hand_ : exec_.hand();
+  return StateRevision{ model_.revision(), seq_, cmd ? static_cast<long long>(cmd->id) : -1LL, hand.held };
 }
 
 bool Tlrps::restore(const std::string& text, double now, double max_age, const std::string& key, std::string* why)

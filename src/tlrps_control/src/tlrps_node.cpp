@@ -32,6 +32,7 @@
 #include <sstream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace
@@ -371,7 +372,7 @@ private:
   /** @brief The state file, whenever what it says changed: written whole, then renamed over the old one. */
   void writeState(double now)
   {
-    if (p_.state_file.empty() || tlrps_.stateRevision() == written_revision_)
+    if (p_.state_file.empty() || (written_revision_ && tlrps_.stateRevision() == *written_revision_))
       return;
     written_revision_ = tlrps_.stateRevision();
     const std::string tmp = p_.state_file + ".tmp";
@@ -447,7 +448,7 @@ private:
   TlrpsNodeParams p_;
   bool restore_tried_ = false;  // frames wait for it: a restored world model keeps its ids
   std::string state_key_;
-  unsigned long written_revision_ = ~0ul;
+  std::optional<Tlrps::StateRevision> written_revision_;  // of the state file last written
   workcell_description::ComponentTypes types_;
   std::mutex mutex_;  // the LCM thread and the ROS callbacks
   Tlrps tlrps_;

@@ -20,6 +20,7 @@
 #include <deque>
 #include <functional>
 #include <optional>
+#include <tuple>
 #include <map>
 #include <string>
 #include <vector>
@@ -107,8 +108,10 @@ public:
    *  state file at every change): the objects and their id counters, what the hand holds, the command
    *  under way and the update count, at time now, under `key` (what run it belongs to). */
   std::string state(double now, const std::string& key) const;
-  /** @brief A revision of what state() writes: it changes whenever that would. */
-  unsigned long stateRevision() const;
+  /** @brief What state() depends on besides the clock (the world model's revision, the update count,
+   *  the command under way, what the hand holds): equal values, the same state. */
+  using StateRevision = std::tuple<unsigned long, std::uint32_t, long long, std::string>;
+  StateRevision stateRevision() const;
   /** @brief Carry on from a previous TLRPS's state() (written no more than max_age before now, under
    *  the same key): its ids stay, the hand is taken over if the arm's force switch still says it holds
    *  something, and its command under way gets its one report (REJECTED, NOT_READY: send it again) at
