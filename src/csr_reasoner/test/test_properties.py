@@ -62,6 +62,7 @@ class Run(object):
         self.truth = Truth()
         self.t = 0.0
         self.in_flight = None
+        self.first = None    # the command TLRPS is executing when in_flight is a reissue of it
         # the initial scene: every other compartment filled with an accepted type, three spares
         changes = [m.Change(m.ADD, 'workcell', 'workcell', WORKCELL.x, WORKCELL.y, 0.0)]
         for i, c in enumerate(WORKCELL.compartments):
@@ -91,6 +92,8 @@ class Run(object):
             # one at a time; the same one again is a reissue after TLRPS was silent (command_timeout)
             assert self.in_flight is None or (cmd.verb, cmd.object) == (self.in_flight.verb, self.in_flight.object), (
                 'a second command while %r is in flight' % self.in_flight)
+            if self.in_flight is None:
+                self.first = cmd
             self.in_flight = cmd
 
     def full(self):
@@ -147,8 +150,14 @@ class Run(object):
         cmd = self.in_flight
         if cmd is None:
             return
-        self.in_flight = None
         self.t += 5.0
+        if outcome == m.REJECTED and rejection == m.REJECTED_BUSY and cmd is not self.first:
+            # TLRPS is still at the first command; it refuses the reissue and goes on with the first
+            self.in_flight = self.first
+            self.csr.process_report(m.Report(cmd.id, outcome, cmd.object, stamp=self.t, rejection=rejection))
+            self.cycle()
+            return
+        self.in_flight = None
         blocker = ''
         if outcome == m.COLLISION:
             blocker = self.pick(k) or ''
@@ -283,6 +292,24 @@ class TestInvariants(unittest.TestCase):
                 run.t += 500.0
                 run.cycle()
             check_invariants(run)
+
+    def test_busy_reissue_then_delete(self):
+        # found by hypothesis (session 5): a command silent for 400 s is reissued, TLRPS refuses the
+        # reissue as busy (it is still at the first), and a component is then deleted
+        self.run_steps('csr', [('time', 400.0), ('fail', 0), ('transient', 0), ('remove', 1)])
+
+    def test_delete_of_the_object_in_flight(self):
+        # someone takes the object of the command in flight out of the domain: CSR waits for TLRPS's
+        # report and then drops the task, keeping every other invariant meanwhile
+        run = Run('csr')
+        run.step(('time', 5.0))
+        cmd = run.in_flight
+        self.assertIsNotNone(cmd)
+        del run.truth.objects[cmd.object]
+        run.update([m.Change(m.DELETE, cmd.object)])
+        run.report(m.FAILED_GRASP, 0)
+        check_invariants(run)
+        self.assertFalse([t for t in run.csr.agenda if cmd.object in (t.component, t.new_component)])
 
     @settings(max_examples=EXAMPLES, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
     @given(st.lists(STEP, max_size=60))
