@@ -438,6 +438,61 @@ class TestControlAndHold(unittest.TestCase):
             commands += again is not None
         self.assertLessEqual(commands, 2 * (300 / h.csr.params.retry_period + 1), 'at most two a retry period')
 
+    def test_while_the_hand_holds_an_object_only_its_put_down_goes(self):
+        # seen at 100 x: a put-down timed out, the hand still held the box, and CSR sent four commands
+        # on other objects that TLRPS refused ("the hand holds ..."), dropping their tasks for good
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        down = h.report(110.0, cmd, m.COLLISION, object_in_path='box-9', held='cylinder-1')
+        self.assertIsNone(h.report(111.0, down, m.COLLISION, held='cylinder-1'))
+        # another compartment fails meanwhile: its repair waits for the hand to be free
+        self.assertIsNone(h.update(112.0, [m.Change(m.FAIL, 'compartment-2-3')]))
+        self.assertIsNone(h.tick(110.0 + h.csr.params.retry_period))
+        again = h.tick(112.0 + h.csr.params.retry_period + 1.0)
+        self.assertEqual((again.verb, again.object), (m.PUT_DOWN, 'cylinder-1'))
+        nxt = h.report(200.0, again)
+        self.assertEqual((nxt.verb, nxt.object), (m.PUT_IN, 'cylinder-3'), 'the hand is free: the repair goes on')
+        nxt = h.report(210.0, nxt)
+        self.assertEqual((nxt.verb, nxt.object), (m.PUT_AT, 'cylinder-2'), 'and then the other repair')
+        self.assertEqual(h.errors, [])
+
+    def test_an_object_in_the_hand_that_no_task_moves_is_put_down_first(self):
+        # a restarted TLRPS adopted the spare cylinder-3 in its hand and refuses a command on another
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        self.assertEqual(cmd.object, 'cylinder-1')
+        down = h.report(110.0, cmd, m.REJECTED, held='cylinder-3', rejection=m.REJECTED_NOT_READY)
+        self.assertEqual((down.verb, down.object), (m.PUT_DOWN, 'cylinder-3'))
+        self.assertTrue(any('no task moves it: put it down' in line for line in h.lines))
+        nxt = h.report(120.0, down)
+        self.assertEqual(nxt.object, 'cylinder-1', 'then the repair goes on')
+        nxt = h.report(130.0, nxt)
+        self.assertEqual((nxt.verb, nxt.object, nxt.compartment), (m.PUT_IN, 'cylinder-3', 'compartment-1-1'))
+        self.assertEqual(h.errors, [])
+
+    def test_a_held_object_whose_tasks_keep_failing_is_tried_once_a_retry_period(self):
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        down = h.report(110.0, cmd, m.COLLISION, object_in_path='box-9', held='cylinder-1')
+        # every command on it collides: after max_retries CSR drops the task, yet the hand still holds it
+        t, puts = 110.0, []
+        while len(puts) <= h.csr.params.max_retries + 3 and t < 5000.0:
+            t += 1.0
+            if down is not None:
+                puts.append(t)
+                down = h.report(t, down, m.COLLISION, held='cylinder-1')
+            else:
+                down = h.tick(t)
+            if down is not None:
+                self.assertEqual(down.object, 'cylinder-1', 'nothing else while it is held')
+        self.assertGreater(len(puts), h.csr.params.max_retries + 1, 'a put-down again after the dropped one')
+        span = puts[-1] - puts[0]
+        self.assertLessEqual(len(puts), 2 * (span / h.csr.params.retry_period + 1), 'no loop: %r' % puts)
+        self.assertEqual(h.errors, [])
+
 
 class TestNoPingPong(unittest.TestCase):
 

@@ -110,7 +110,7 @@ class AgendaManager(object):
         """The task that holds the component once `task` lets it go: the one it was moved out of
         the way for (COLLISION), if that is still on the agenda, else none."""
         after = self.agenda.get(task.after) if task.after else None
-        return after.id if after is not None and after.component == comp.id else 0
+        return after.id if after is not None and comp.id in (after.component, after.new_component) else 0
 
     def _serve_again(self, cpt_id, comp_id, retry):
         """A compartment whose deinstall was dropped: its reservation is offered again, and a component

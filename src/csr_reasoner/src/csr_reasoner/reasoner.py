@@ -92,6 +92,7 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         self.in_control = True        # TLRPS takes CSR's commands (/tlrps/control)
         self.awaiting_full = None     # since when control came back, until TLRPS's full update
         self.in_hand = ''             # what TLRPS's hand holds after the last report
+        self._held_put_downs = {}     # component -> when CSR last made a put-down of it in the hand
         self._prims = {}              # compartment or component id -> ids of primitive tasks on it
         clearance = max(t.footprint for t in types.values()) + 0.01
         self.clearance = clearance
@@ -146,12 +147,38 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
 
     def _next_executable(self):
         """The most important primitive task that may be issued now, or None."""
+        held = self.components.get(self.in_hand) if self.in_hand else None
+        if held is not None and held.present:
+            return self._next_for_held(held)
         for task in self.agenda.head():
             if task.status != ag.EXECUTABLE:
                 break
             if task.abstract or (task.blocked_until is not None and task.blocked_until > self.now):
                 continue
             return task
+        return None
+
+    def _next_for_held(self, held):
+        """TLRPS takes no command on another object while its hand holds one (paper 2.2.1): only a task
+        on the held object may go; with none on the agenda, CSR puts it down (now)."""
+        tasks = [t for t in self._primitives(held.id) if t.component == held.id]
+        if not tasks:
+            self.info('the hand holds %s and no task moves it: put it down (now)' % held.id)
+            move = self._new_primitive(ag.MOVE_COMPONENT, ag.NOW, None, held.id)
+            holder = self.agenda.get(held.task) if held.task else None
+            move.after = holder.id if holder is not None else None   # it goes back to its task once down
+            # once a retry_period at most: a put-down that keeps failing is no loop
+            last = self._held_put_downs.get(held.id)
+            if last is not None and self.now - last < self.params.retry_period:
+                move.blocked_until = last + self.params.retry_period
+            self._held_put_downs[held.id] = max(self.now, move.blocked_until or self.now)
+            held.task = move.id
+            self._reindex(held)
+            tasks = [move]
+        tasks.sort(key=lambda t: t._key)
+        for task in tasks:
+            if task.status == ag.EXECUTABLE and not (task.blocked_until is not None and task.blocked_until > self.now):
+                return task
         return None
 
     def _spare_left(self, task):
