@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace tlrps_control
@@ -527,7 +528,6 @@ bool Executor::startMotion(const ArmFeedback& fb, const std::vector<ArmState>& w
     }
   }
   piece_ = 0;
-  ahead_.reset();
   if (pieces_.empty())
     return false;  // already there
   sendPiece(fb, now, out);
@@ -536,18 +536,19 @@ bool Executor::startMotion(const ArmFeedback& fb, const std::vector<ArmState>& w
 
 void Executor::sendPiece(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out)
 {
-  // the simulation one step ahead: the piece after this one, against the latest world model
-  ahead_.reset();
-  if (piece_ + 1 < pieces_.size())
-  {
-    Contact c;
-    if (!pieceFree(piece_ + 1, nullptr, &c))
-      ahead_ = Blocked{ blockerOf(c), c.link + " would hit " + c.object };
-  }
+  // the whole rest of the motion goes to the arm as one trajectory (a stop and a round trip between
+  // pieces would cost the arm's cycle time, and far faster than real time seconds of plant time); the
+  // simulation one step ahead watches it as it goes (tickMotion) and stops the arm before a piece
+  // that a changed world model blocks. The path was free in the world model it was planned in.
   ArmCommand cmd;
   cmd.kind = ArmCommand::TRAJECTORY;
   cmd.points.push_back(TrajectoryPoint{ pieces_[piece_][0].q, 0.0 });
-  cmd.points.push_back(TrajectoryPoint{ pieces_[piece_][1].q, durations_[piece_] });
+  double t = 0.0;
+  for (std::size_t k = piece_; k < pieces_.size(); ++k)
+  {
+    t += durations_[k];
+    cmd.points.push_back(TrajectoryPoint{ pieces_[k][1].q, t });
+  }
   // acknowledged once the arm has received this and every trajectory sent before it in this tick (a stop)
   std::uint32_t before = 0;
   for (const auto& c : *out)
@@ -557,8 +558,55 @@ void Executor::sendPiece(const ArmFeedback& fb, double now, std::vector<ArmComma
   traj_base_ = fb.trajectories + before + 1;
   piece_sent_at_ = now;
   resent_ = 0;
-  deadline_ = now + durations_[piece_] + params_.timeout_margin;
+  acked_ = false;
+  deadline_ = now + t + params_.timeout_margin;
   checked_revision_ = model_.revision();
+  checked_to_ = pieces_.size() - 1;  // the whole path was free in the world model it was planned in
+}
+
+double Executor::remaining() const
+{
+  double t = 0.0;
+  for (std::size_t k = piece_; k < durations_.size(); ++k)
+    t += durations_[k];
+  return t;
+}
+
+void Executor::follow(const ArmState& at)
+{
+  // the path is a polyline in joint space, and the arm moves straight from point to point: the piece
+  // it is in is the nearest to it, searched from the one it was in over the pieces within lookahead
+  double best = std::numeric_limits<double>::infinity(), ahead = 0.0;
+  std::size_t k_best = piece_;
+  for (std::size_t k = piece_; k < pieces_.size() && ahead <= params_.lookahead + 1e-9; ++k)
+  {
+    const auto& a = pieces_[k][0].q;
+    const auto& b = pieces_[k][1].q;
+    double ab = 0.0, ap = 0.0;
+    for (std::size_t j = 0; j < a.size(); ++j)
+    {
+      ab += (b[j] - a[j]) * (b[j] - a[j]);
+      ap += (at.q[j] - a[j]) * (b[j] - a[j]);
+    }
+    const double u = ab > 0.0 ? std::min(1.0, std::max(0.0, ap / ab)) : 1.0;
+    double d = 0.0;
+    for (std::size_t j = 0; j < a.size(); ++j)
+    {
+      const double e = at.q[j] - (a[j] + u * (b[j] - a[j]));
+      d += e * e;
+    }
+    if (d <= best + 1e-12 && u < 1.0 - 1e-9)  // at a piece's end the arm is in the next one
+    {
+      best = d;
+      k_best = k;
+    }
+    ahead += durations_[k];
+  }
+  if (k_best != piece_)
+  {
+    piece_ = k_best;
+    piece_start_ = pieces_[piece_][0];
+  }
 }
 
 Executor::Phase Executor::startStep(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out,
@@ -671,6 +719,7 @@ Executor::Phase Executor::startGripper(const Step& step, const ArmFeedback& fb, 
   out->push_back(g);
   finger_ = step.kind == Step::OPEN ? std::min(step.width / 2.0, arm_.finger().upper) : -1.0;
   grip_base_ = fb.gripper_commands + 1;
+  acked_ = false;
   deadline_ = now + arm_.finger().upper / params_.gripper_speed + params_.timeout_margin;
   return Phase::GRIPPING;
 }
@@ -803,7 +852,13 @@ Executor::Phase Executor::startEscape(const ArmState& from, const ArmFeedback& f
 
 void Executor::tickGripper(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out)
 {
-  if (static_cast<std::int32_t>(fb.gripper_commands - grip_base_) >= 0 && !fb.moving)
+  const bool acknowledged = static_cast<std::int32_t>(fb.gripper_commands - grip_base_) >= 0;
+  if (acknowledged && !acked_)
+  {
+    acked_ = true;
+    deadline_ = std::max(deadline_, now + arm_.finger().upper / params_.gripper_speed + params_.timeout_margin);
+  }
+  if (acknowledged && !fb.moving)
     phase_ = Phase::NEXT_STEP;
   else if (now > deadline_)
   {
@@ -818,33 +873,56 @@ void Executor::tickGripper(const ArmFeedback& fb, double now, std::vector<ArmCom
 void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out)
 {
   const bool acknowledged = static_cast<std::int32_t>(fb.trajectories - traj_base_) >= 0;
-  // the one-step-ahead simulation: a changed world model re-checks the rest of this piece and the next
+  if (acknowledged)
+  {
+    follow(fb.state);
+    if (!acked_)
+    {
+      acked_ = true;
+      deadline_ = std::max(deadline_, now + remaining() + params_.timeout_margin);
+    }
+  }
+  // the one-step-ahead simulation: a changed world model re-checks the rest of the piece the arm is in,
+  // and the pieces up to `lookahead` seconds of motion ahead as the arm comes to them
+  Contact c;
   if (model_.revision() != checked_revision_)
   {
     checked_revision_ = model_.revision();
     syncWorld();
     ++rechecks_;
-    Contact c;
     if (!pieceFree(piece_, &fb.state, &c))
     {
       fail(fb, TaskReport::COLLISION, blockerOf(c),
            cmd_.object + ": " + c.link + " would hit " + c.object + "; the arm was stopped", out, true);
       return;
     }
-    if (piece_ + 1 < pieces_.size() && !pieceFree(piece_ + 1, nullptr, &c))
-      ahead_ = Blocked{ blockerOf(c), c.link + " would hit " + c.object };
-    else
-      ahead_.reset();
+    checked_to_ = piece_;
+  }
+  // pieces up to checked_to_ are free in the latest world model; those within lookahead are checked
+  double ahead = 0.0;
+  for (std::size_t k = piece_; k <= checked_to_ && k < pieces_.size(); ++k)
+    ahead += durations_[k];
+  while (checked_to_ + 1 < pieces_.size() && ahead <= params_.lookahead)
+  {
+    const std::size_t k = checked_to_ + 1;
+    if (!pieceFree(k, nullptr, &c))
+    {
+      fail(fb, TaskReport::COLLISION, blockerOf(c),
+           cmd_.object + ": " + c.link + " would hit " + c.object + " in a piece ahead; the arm was stopped before it",
+           out, true);
+      return;
+    }
+    checked_to_ = k;
+    ahead += durations_[k];
   }
   if (acknowledged && !fb.moving)
   {
     double err = 0.0;
     for (std::size_t j = 0; j < fb.state.q.size(); ++j)
-      err = std::max(err, std::abs(fb.state.q[j] - pieces_[piece_][1].q[j]));
+      err = std::max(err, std::abs(fb.state.q[j] - pieces_.back()[1].q[j]));
     if (!fb.stopped_by.empty())
     {
       // the arm ran into something the world model did not have where it is: find it in the world model
-      Contact c;
       pieceFree(piece_, &fb.state, &c);
       const std::string blocker = blockerOf(c);
       const std::string what = blocker.empty() ? fb.stopped_by : blocker;
@@ -855,18 +933,10 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
     }
     else if (err <= params_.goal_tolerance)
     {
-      ++piece_;
-      if (piece_ == pieces_.size())
-        phase_ = Phase::NEXT_STEP;
-      else if (ahead_)
-      {
-        const Blocked b = *ahead_;
-        fail(fb, TaskReport::COLLISION, b.blocker,
-             cmd_.object + ": " + b.detail + " in the next piece; the arm was stopped before it", out, false);
-      }
-      else
-        sendPiece(fb, now, out);
+      piece_ = pieces_.size() - 1;
+      phase_ = Phase::NEXT_STEP;
     }
+    // else: the joint states lag the status; the next tick sees the arm at the end
   }
   if (phase_ == Phase::MOVING && !acknowledged && now > piece_sent_at_ + 1.0 && resent_ < 3)
   {
@@ -876,7 +946,12 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
     ArmCommand again;
     again.kind = ArmCommand::TRAJECTORY;
     again.points.push_back(TrajectoryPoint{ fb.state.q, 0.0 });
-    again.points.push_back(TrajectoryPoint{ pieces_[piece_][1].q, durations_[piece_] });
+    double t = 0.0;
+    for (std::size_t k = piece_; k < pieces_.size(); ++k)
+    {
+      t += durations_[k];
+      again.points.push_back(TrajectoryPoint{ pieces_[k][1].q, t });
+    }
     out->push_back(again);
     traj_base_ = fb.trajectories + 1;
     piece_sent_at_ = now;

@@ -271,12 +271,22 @@ private:
     std::string why;
     if (!tlrps_.joints(msg.name, msg.position, &why, msg.header.stamp.toSec()))
       ROS_ERROR_THROTTLE(5.0, "tlrps: /joint_states has %s; ignored", why.c_str());
+    else if (kick_)
+    {
+      kick_ = false;
+      step();  // the arm's state just after its status changed: the step may end on it
+    }
   }
 
   void onStatus(const workcell_msgs::ArmStatus& msg)
   {
     std::lock_guard<std::mutex> lock(mutex_);
     tlrps_.status(msg.moving, msg.force_switch, msg.stopped_by, msg.trajectories, msg.gripper_commands);
+    // a motion or the gripper ended (or began): the executor goes on at once rather than at its next
+    // tick, so the arm does not stand still for a tick between steps (far faster than real time a tick
+    // is a large part of a second of plant time)
+    step();
+    kick_ = true;
   }
 
   void onHealth(const workcell_msgs::WorkcellHealth& msg)
@@ -393,6 +403,12 @@ private:
   void onTimer(const ros::TimerEvent&)
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    step();
+  }
+
+  /** @brief One turn of the executor (mutex_ held). */
+  void step()
+  {
     const double now = ros::Time::now().toSec();
     if (!restore_tried_)
     {
@@ -451,6 +467,7 @@ private:
   std::optional<Tlrps::StateRevision> written_revision_;  // of the state file last written
   workcell_description::ComponentTypes types_;
   std::mutex mutex_;  // the LCM thread and the ROS callbacks
+  bool kick_ = false;  // the next joint state after a status change runs a step of the executor
   Tlrps tlrps_;
   unsigned long malformed_ = 0;
   ros::Publisher update_pub_, report_pub_, traj_pub_, gripper_pub_, marker_pub_, control_pub_;

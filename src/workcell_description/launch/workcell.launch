@@ -34,7 +34,9 @@
     <arg name="hold" value="$(arg hold)"/>
   </include>
   <!-- the arm's tf and the static frames (the camera's pose among them) -->
-  <include file="$(find workcell_description)/launch/description.launch"/>
+  <include file="$(find workcell_description)/launch/description.launch">
+    <arg name="joint_states" value="/arm_sim/display_joint_states"/>
+  </include>
   <include if="$(eval vision == 'camera')" file="$(find workcell_sim)/launch/camera_sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="seed" value="$(arg sensor_seed)"/>

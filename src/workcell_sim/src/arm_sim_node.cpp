@@ -32,8 +32,10 @@ struct ArmSimParams
   std::string scenario_file;      // optional: its initial objects are spawned at start
   double step = 0.005;            // s of plant time per step
   double real_time_factor = 1.0;  // with use_sim_time: plant seconds per wall second; 0 = as fast as possible
-  double joint_state_rate = 50.0;
-  double objects_rate = 10.0;
+  double joint_state_rate = 50.0;  // Hz of plant time: /joint_states, the arm's feedback to TLRPS
+  double display_rate = 30.0;      // Hz of wall time, at most: ~display_joint_states (robot_state_publisher's
+                                   // input, for rviz): far faster than real time the feedback rate would drown it
+  double objects_rate = 2.0;       // Hz of plant time, and at once whenever an object is taken, put or changed
   double health_rate = 1.0;
   double clock_period = 0.001;    // s of wall time between /clock messages, at most
   double hold = 0.0;              // s of wall time to hold the plant at t = 0 while other nodes connect
@@ -51,6 +53,7 @@ ArmSimParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("real_time_factor", p.real_time_factor, p.real_time_factor);
   pnh.param("joint_state_rate", p.joint_state_rate, p.joint_state_rate);
   pnh.param("objects_rate", p.objects_rate, p.objects_rate);
+  pnh.param("display_rate", p.display_rate, p.display_rate);
   pnh.param("health_rate", p.health_rate, p.health_rate);
   pnh.param("clock_period", p.clock_period, p.clock_period);
   pnh.param("hold", p.hold, p.hold);
@@ -66,6 +69,7 @@ public:
   {
     names_ = plant_->model().jointNames();
     joints_pub_ = nh.advertise<sensor_msgs::JointState>("/joint_states", 10);
+    display_pub_ = ros::NodeHandle("~").advertise<sensor_msgs::JointState>("display_joint_states", 1);
     status_pub_ = nh.advertise<workcell_msgs::ArmStatus>("/arm/status", 10, true);
     health_pub_ = nh.advertise<workcell_msgs::WorkcellHealth>("/workcell/health", 10, true);
     objects_pub_ = nh.advertise<workcell_msgs::SimState>("/sim/objects", 10, true);
@@ -285,6 +289,12 @@ private:
     js.name = names_;
     js.position = plant_->model().jointPositions(plant_->arm());
     joints_pub_.publish(js);
+    const ros::WallTime wall = ros::WallTime::now();
+    if (params_.display_rate > 0.0 && (wall - last_display_).toSec() >= 1.0 / params_.display_rate)
+    {
+      display_pub_.publish(js);
+      last_display_ = wall;
+    }
   }
 
   void publishObjects()
@@ -353,8 +363,9 @@ private:
   bool own_clock_;
   double start_offset_ = 0.0;
   ros::WallTime last_clock_;
+  ros::WallTime last_display_;
   std::vector<std::string> names_;
-  ros::Publisher joints_pub_, status_pub_, health_pub_, objects_pub_, clock_pub_;
+  ros::Publisher joints_pub_, display_pub_, status_pub_, health_pub_, objects_pub_, clock_pub_;
   ros::Subscriber traj_sub_, gripper_sub_;
   std::vector<ros::ServiceServer> services_;
   std::vector<std::pair<std::string, bool>> last_health_;

@@ -45,7 +45,8 @@ struct ExecutorParams
   // neither the bin nor the staging and scrap areas from the camera
   std::vector<double> home{ 0.02, 0.125, 0.10 };
   double home_opening_deg = 0.0;
-  double piece_duration = 0.25;   // s of motion per piece sent to the arm
+  double piece_duration = 0.25;   // s of motion per piece of a path (the unit the simulation one step ahead checks)
+  double lookahead = 1.0;         // s of motion ahead checked again against a changed world model
   double goal_tolerance = 0.003;  // rad: a piece has ended when every axis is this close to its end
   double timeout_margin = 10.0;   // s beyond a piece's (or the gripper's) expected duration
   double gripper_speed = 0.02;    // m/s of each finger, for the gripper's timeout
@@ -202,13 +203,6 @@ private:
     bool after_escape = false;  // PLAN: the arm already rose out of a contact it started in
   };
 
-  /** @brief The next piece of the motion would collide: stop before it. */
-  struct Blocked
-  {
-    std::string blocker;  // the world model's object in the way ("" if none of its objects)
-    std::string detail;
-  };
-
   TaskReport reject(const TaskCommand& cmd, const std::string& detail,
                     TaskReport::Rejection why = TaskReport::WRONG) const;
   TaskReport result(TaskReport::Outcome outcome, const std::string& detail) const;
@@ -243,6 +237,10 @@ private:
   bool startMotion(const ArmFeedback& fb, const std::vector<ArmState>& waypoints, const std::vector<double>& times,
                    double now, std::vector<ArmCommand>* out);
   void sendPiece(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out);
+  /** @brief Seconds of motion from the piece the arm is in to the end of the path. */
+  double remaining() const;
+  /** @brief Moves piece_ on to the piece the arm is in (at: its joint state). */
+  void follow(const ArmState& at);
   bool pieceFree(std::size_t k, const ArmState* from, Contact* c);
   std::string blockerOf(const Contact& c) const;
   void syncWorld();
@@ -283,13 +281,16 @@ private:
   std::vector<std::vector<ArmState>> pieces_;  // each: start, end
   std::vector<double> durations_;
   std::size_t piece_ = 0;
-  std::optional<Blocked> ahead_;  // the piece after this one would collide: stop when this one ends
+  std::size_t checked_to_ = 0;   // the pieces up to this one are free in the world model of checked_revision_
   ArmState piece_start_;
   std::uint32_t traj_base_ = 0;  // the arm's trajectory count that acknowledges the piece sent
   std::uint32_t grip_base_ = 0;  // the arm's gripper count that acknowledges the gripper command
   double deadline_ = 0.0;
   double piece_sent_at_ = 0.0;
   int resent_ = 0;              // times the piece under way was sent again, unacknowledged
+  bool acked_ = false;          // the arm has acknowledged the piece (or gripper command) under way: its
+                                // deadline then runs from when it was seen to start, not from when it went
+                                // (far faster than real time, the message's transport is seconds of plant time)
   unsigned long synced_revision_ = ~0ul;
   unsigned long checked_revision_ = ~0ul;
   std::string grasped_;        // object the fingers may touch in this motion (the one being grasped)
