@@ -263,7 +263,8 @@ double Scene::restHeight(const std::string& id, const Eigen::Isometry3d& from)
 {
   Bullet& b = *bullet_;
   const btCollisionObject* self = b.objects.at(id).get();
-  const btCollisionObject* held = attached_.empty() ? nullptr : b.objects.at(attached_).get();
+  const auto it = b.objects.find(attached_);
+  const btCollisionObject* held = it == b.objects.end() ? nullptr : it->second.get();
   const std::string& type = b.types.at(id);
   Eigen::Isometry3d to = from;
   to.translation().z() = -0.2;
@@ -297,9 +298,10 @@ void Scene::pose(const ArmState& /*s*/, const LinkPoses& poses)
     entry.second->setWorldTransform(toBt(poses.at(entry.first.link) * entry.first.origin));
     b.world.updateSingleAabb(entry.second.get());
   }
-  if (!attached_.empty())
+  const auto it = b.objects.find(attached_);
+  if (it != b.objects.end())  // (an attached object the scene does not have is not carried along)
   {
-    btCollisionObject* o = b.objects.at(attached_).get();
+    btCollisionObject* o = it->second.get();
     o->setWorldTransform(toBt(poses.at(arm_.finger().parent) * in_hand_));
     b.world.updateSingleAabb(o);
   }
@@ -310,7 +312,8 @@ bool Scene::check(const ArmState& s, Contact* contact, const std::string& graspe
   Bullet& b = *bullet_;
   const LinkPoses poses = linkPoses(s);
   pose(s, poses);
-  const btCollisionObject* held = attached_.empty() ? nullptr : b.objects.at(attached_).get();
+  const auto it = b.objects.find(attached_);
+  const btCollisionObject* held = it == b.objects.end() ? nullptr : it->second.get();
   const btCollisionObject* candidate = grasped.empty() || !b.objects.count(grasped) ? nullptr : b.objects.at(grasped).get();
   for (std::size_t li = 0; li < b.links.size(); ++li)
   {

@@ -32,12 +32,12 @@ struct ArmSimParams
   std::string scenario_file;      // optional: its initial objects are spawned at start
   double step = 0.005;            // s of plant time per step
   double real_time_factor = 1.0;  // with use_sim_time: plant seconds per wall second; 0 = as fast as possible
-  double joint_state_rate = 50.0;  // Hz of plant time: /joint_states, the arm's feedback to TLRPS
+  double joint_state_rate = 25.0;  // Hz of plant time: /joint_states, the arm's feedback to TLRPS
   double display_rate = 30.0;      // Hz of wall time, at most: ~display_joint_states (robot_state_publisher's
                                    // input, for rviz): far faster than real time the feedback rate would drown it
   double objects_rate = 2.0;       // Hz of plant time, and at once whenever an object is taken, put or changed
   double health_rate = 1.0;
-  double clock_period = 0.001;    // s of wall time between /clock messages, at most
+  double clock_period = 0.002;    // s of wall time between /clock messages, at most (each goes to every node)
   double hold = 0.0;              // s of wall time to hold the plant at t = 0 while other nodes connect
 };
 

@@ -1,9 +1,11 @@
 // camera_sim: the fixed overhead camera, simulated. Renders the plant's ground truth (/sim/objects)
 // with the arm's links (their collision shapes from the URDF) as occluders, through the pinhole model
 // of camera.yaml, and publishes /camera/image_raw (mono8) and /camera/camera_info. A picture is one
-// instant, as a camera's is: the objects as of the ground truth's stamp and the arm as /joint_states
-// had it then (not as tf has it when the picture is drawn, which at a high real-time factor lags by
-// seconds of simulated time), stamped with that instant.
+// instant, as a camera's is: that of the latest /joint_states (not tf, which at a high real-time factor
+// lags by seconds of simulated time), the arm as it was then, the objects as the ground truth has them
+// (it is sent on every change, and a held object moves with the hand since), stamped with that instant.
+// A scene that did not change since the last picture is not drawn again: the same picture goes out
+// with the new stamp (and the classifier, seeing the same picture, does not classify it again).
 #include <ros/package.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -105,43 +107,102 @@ private:
     truth_ = m;
   }
 
+  /** @brief The last joint state at or before t (the first, if all are later); null if none. */
+  const workcell_geometry::ArmState* stateAt(const ros::Time& t) const
+  {
+    if (joints_.empty())
+      return nullptr;
+    const workcell_geometry::ArmState* state = &joints_.front().second;
+    for (const auto& j : joints_)
+      if (j.first <= t)
+        state = &j.second;
+    return state;
+  }
+
+  static bool same(const workcell_geometry::ArmState& a, const workcell_geometry::ArmState& b)
+  {
+    return a.q == b.q && a.finger == b.finger;
+  }
+
+  static bool sameTruth(const workcell_msgs::SimState::ConstPtr& a, const workcell_msgs::SimState::ConstPtr& b)
+  {
+    if (a == b)
+      return true;
+    if (!a || !b || a->objects.size() != b->objects.size())
+      return false;
+    for (std::size_t i = 0; i < a->objects.size(); ++i)
+    {
+      const auto &p = a->objects[i], &q = b->objects[i];
+      if (p.id != q.id || p.type != q.type || p.x != q.x || p.y != q.y || p.z != q.z || p.theta != q.theta ||
+          p.held != q.held)
+        return false;
+    }
+    return true;
+  }
+
   void onTimer(const ros::TimerEvent&)
   {
-    std::vector<RenderObject> objects;
-    if (truth_)
-      for (const auto& o : truth_->objects)
-      {
-        const auto ty = types_.find(o.type);
-        if (ty == types_.end())
-          continue;
-        objects.push_back(objectOf(ty->second, o.x, o.y, o.theta, o.z - ty->second.height() / 2.0));
-      }
-    // one instant: the objects as of the ground truth's stamp, the arm as it was then
+    // the instant of the picture: the latest joint state's
     ros::Time taken = ros::Time::now();
-    if (truth_ && !truth_->header.stamp.isZero())
-      taken = std::min(taken, truth_->header.stamp);
-    std::vector<RenderSolid> arm;
-    if (joints_.empty())
+    if (!joints_.empty())
+      taken = std::min(taken, joints_.back().first);
+    const workcell_geometry::ArmState* state = stateAt(taken);
+    if (!state)
       ROS_WARN_THROTTLE(10.0, "camera_sim: no /joint_states yet: the arm is not drawn");
-    else
+    if (!truth_)
+      ROS_WARN_THROTTLE(10.0, "camera_sim: no ground truth on /sim/objects yet: an empty table");
+    sensor_msgs::Image& msg = last_;
+    const bool unchanged = drawn_ && sameTruth(truth_, drawn_truth_) && state && same(*state, drawn_state_);
+    if (!unchanged)
     {
-      // the last joint state at or before that instant (the first, if all are later)
-      const workcell_geometry::ArmState* state = &joints_.front().second;
-      for (const auto& j : joints_)
-        if (j.first <= taken)
-          state = &j.second;
-      arm = armSolids(arm_, base_, *state);
+      // a held object moves with the hand from the ground truth's instant to the picture's
+      Eigen::Isometry3d carry = Eigen::Isometry3d::Identity();
+      const workcell_geometry::ArmState* then = truth_ ? stateAt(truth_->header.stamp) : nullptr;
+      if (state && then)
+      {
+        const auto now_poses = arm_.forward(*state);
+        const auto then_poses = arm_.forward(*then);
+        const auto a = now_poses.find("tool_link"), b = then_poses.find("tool_link");
+        if (a != now_poses.end() && b != then_poses.end())
+          carry = (base_ * a->second) * (base_ * b->second).inverse();
+      }
+      std::vector<RenderObject> objects;
+      if (truth_)
+        for (const auto& o : truth_->objects)
+        {
+          const auto ty = types_.find(o.type);
+          if (ty == types_.end())
+            continue;
+          double x = o.x, y = o.y, z = o.z, theta = o.theta;
+          if (o.held)
+          {
+            const Eigen::Vector3d at = carry * Eigen::Vector3d(o.x, o.y, o.z);
+            const double th = o.theta * M_PI / 180.0;  // degrees, as SimObject has it
+            const Eigen::Vector3d axis = carry.linear() * Eigen::Vector3d(std::cos(th), std::sin(th), 0.0);
+            x = at.x();
+            y = at.y();
+            z = at.z();
+            theta = std::atan2(axis.y(), axis.x()) * 180.0 / M_PI;
+          }
+          objects.push_back(objectOf(ty->second, x, y, theta, z - ty->second.height() / 2.0));
+        }
+      std::vector<RenderSolid> arm;
+      if (state)
+        arm = armSolids(arm_, base_, *state);
+      const cv::Mat img = renderer_.render(objects, arm, p_.look, rng_);
+      msg.height = img.rows;
+      msg.width = img.cols;
+      msg.encoding = "mono8";
+      msg.step = img.cols;
+      msg.data.assign(img.data, img.data + img.total());
+      drawn_ = true;
+      drawn_truth_ = truth_;
+      if (state)
+        drawn_state_ = *state;
+      ++drawn_count_;
     }
-    const cv::Mat img = renderer_.render(objects, arm, p_.look, rng_);
-    const ros::Time stamp = taken;
-    sensor_msgs::Image msg;
-    msg.header.stamp = stamp;
+    msg.header.stamp = taken;
     msg.header.frame_id = p_.frame_id;
-    msg.height = img.rows;
-    msg.width = img.cols;
-    msg.encoding = "mono8";
-    msg.step = img.cols;
-    msg.data.assign(img.data, img.data + img.total());
     image_pub_.publish(msg);
     sensor_msgs::CameraInfo info;
     info.header = msg.header;
@@ -153,8 +214,8 @@ private:
     info.R = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
     info.P = { cam_.fx, 0, cam_.cx, 0, 0, cam_.fy, cam_.cy, 0, 0, 0, 1, 0 };
     info_pub_.publish(info);
-    if (!truth_)
-      ROS_WARN_THROTTLE(10.0, "camera_sim: no ground truth on /sim/objects yet: an empty table");
+    ++frames_;
+    ROS_DEBUG_THROTTLE(10.0, "camera_sim: %lu pictures, %lu of them drawn", frames_, drawn_count_);
   }
 
   void onJoints(const sensor_msgs::JointState& m)
@@ -196,6 +257,12 @@ private:
   ros::Subscriber truth_sub_, joints_sub_;
   ros::Timer timer_;
   workcell_msgs::SimState::ConstPtr truth_;
+  // the last picture drawn, and what it showed
+  sensor_msgs::Image last_;
+  bool drawn_ = false;
+  workcell_msgs::SimState::ConstPtr drawn_truth_;
+  workcell_geometry::ArmState drawn_state_;
+  unsigned long frames_ = 0, drawn_count_ = 0;
 };
 }  // namespace
 

@@ -25,7 +25,7 @@ struct TruthVisionParams
 {
   std::string component_types_file;
   std::string scenario_file;        // given: its component types replace component_types_file
-  double rate = 10.0;               // Hz of ROS time, like the camera
+  double rate = 2.0;                // Hz of ROS time, like the camera (camera.yaml)
   double position_noise = 0.0;      // m, standard deviation of x and y
   double theta_noise = 0.0;         // degrees, standard deviation
   int seed = 1;
