@@ -98,6 +98,7 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
     e.camera = { cam.x, cam.y, cam.z };
   }
   pnh.param("piece_duration", e.piece_duration, e.piece_duration);
+  pnh.param("lookahead", e.lookahead, e.lookahead);
   pnh.param("timeout_margin", e.timeout_margin, e.timeout_margin);
   pnh.param("approach_height", e.pick_place.approach_height, e.pick_place.approach_height);
   pnh.param("grasp_below_top", e.pick_place.grasp_below_top, e.pick_place.grasp_below_top);
