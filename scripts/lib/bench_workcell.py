@@ -38,7 +38,8 @@ def row(vision, speed, seed, r):
     return {'vision': vision, 'speed': speed, 'seed': seed, 'status': r.get('status'), 'error': r.get('error'),
             'real_time_factor': r.get('real_time_factor'), 'FAILED_GRASP': rep.get('FAILED_GRASP', 0),
             'COLLISION': rep.get('COLLISION', 0), 'REJECTED': rep.get('REJECTED', 0), 'DONE': rep.get('DONE', 0),
-            'availability': m.get('availability'), 'put_in_s': (r.get('command_seconds') or {}).get('put-in')}
+            'availability': m.get('availability'), 'put_in_s': (r.get('command_seconds') or {}).get('put-in'),
+            'cycle_ratio': (r.get('cycle') or {}).get('mean_ratio')}
 
 
 def main():
@@ -50,8 +51,9 @@ def main():
     seeds = [int(s) for s in a.seeds.split(',')]
     rows = []
     tmp = tempfile.mkdtemp(prefix='bench_workcell.')
-    print('%-7s %6s %5s %8s %6s %6s %6s %6s %7s %8s  %s' % (
-        'vision', 'asked', 'seed', 'reached', 'FGRASP', 'COLL', 'REJ', 'DONE', 'avail', 'put-in s', 'goal'))
+    print('%-7s %6s %5s %8s %6s %6s %6s %6s %7s %8s %7s  %s' % (
+        'vision', 'asked', 'seed', 'reached', 'FGRASP', 'COLL', 'REJ', 'DONE', 'avail', 'put-in s', 'cycle/b',
+        'goal (x real time; cycle over its bound at most 1.3)'))
     for seed in seeds:
         for vision, speed, goal in CASES:
             r = row(vision, speed, seed, run(vision, speed, seed, a.seconds,
@@ -62,9 +64,13 @@ def main():
             mark = '' if goal is None else ('at least %g x: %s' % (goal, 'met' if reached >= 0.97 * goal else 'MISSED'))
             if r['status']:
                 mark = 'FAILED: %s' % (r['error'] or 'status %s' % r['status'])
-            print('%-7s %6g %5d %8.1f %6d %6d %6d %6d %7.3f %8s  %s' % (
+            ratio = r['cycle_ratio']
+            if ratio is not None:
+                mark += '%scycle %s' % ('; ' if mark else '', 'met' if ratio <= 1.3 else 'MISSED')
+            print('%-7s %6g %5d %8.1f %6d %6d %6d %6d %7.3f %8s %7s  %s' % (
                 vision, speed, seed, reached, r['FAILED_GRASP'], r['COLLISION'], r['REJECTED'], r['DONE'],
-                r['availability'] or 0.0, '%.1f' % r['put_in_s'] if r['put_in_s'] else '-', mark))
+                r['availability'] or 0.0, '%.1f' % r['put_in_s'] if r['put_in_s'] else '-',
+                '%.2f' % ratio if ratio is not None else '-', mark))
             sys.stdout.flush()
     # the fast runs against the 10 x reference of the same seed: no more exceptions
     print('exceptions (FAILED_GRASP + COLLISION + REJECTED) against 10 x with the camera, same seed:')

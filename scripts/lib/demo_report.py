@@ -20,6 +20,10 @@ def main(out):
     print('  %d commands; reports %s; real-time factor reached %.1f' % (
         r['commands'], ', '.join('%s %d' % kv for kv in sorted(r['reports'].items())) or 'none',
         r['real_time_factor'] or 0.0))
+    cy = r.get('cycle') or {}
+    if cy.get('commands'):
+        print('  the arm: a DONE command took %.2f times the bound of its motions on average (%.1f s against '
+              '%.1f s, %d commands)' % (cy['mean_ratio'], cy['mean_seconds'], cy['mean_bound'], cy['commands']))
     c = r['churn']
     print('  ids: %d Delete-then-Add of an object that never left, %d REJECTED "unknown object"' % (
         c['delete_then_add'], c['rejected_unknown_object']))

@@ -56,6 +56,7 @@ class Watch(object):
         self.last_event = ''
         self.until = float('inf')
         self.issued_at = {}      # command id -> when it was sent
+        self.cycles = []         # /tlrps/cycle: each command's plant seconds against its bound
         self.spare_times = []    # when the spare supply brought a spare
         self.recent_adds = []    # (t, TLRPS id, ground-truth id) of the Adds of the last REDETECT s
         self.seen_full = False   # a full update has come (the later ones restate what it said)
@@ -340,7 +341,8 @@ def main():
             time.sleep(0.1)
         import rospy
         from rosgraph_msgs.msg import Clock
-        from workcell_msgs.msg import SimEvent, SimState, TaskCommand, TaskReport, WorkcellMetrics, WorldUpdate
+        from workcell_msgs.msg import (CycleTime, SimEvent, SimState, TaskCommand, TaskReport, WorkcellMetrics,
+                                       WorldUpdate)
         rospy.init_node('workcell_run', anonymous=True, disable_signals=True)
         rospy.Subscriber('/clock', Clock, watch.on_clock)
         rospy.Subscriber('/sim/objects', SimState, watch.on_objects)
@@ -348,6 +350,7 @@ def main():
         rospy.Subscriber('/tlrps/update', WorldUpdate, watch.on_update, queue_size=100)
         rospy.Subscriber('/tlrps/command', TaskCommand, watch.on_command, queue_size=100)
         rospy.Subscriber('/tlrps/report', TaskReport, watch.on_report, queue_size=100)
+        rospy.Subscriber('/tlrps/cycle', CycleTime, watch.cycles.append, queue_size=100)
         rospy.Subscriber('/metrics', WorkcellMetrics, watch.on_metrics)
         from workcell_msgs.msg import WorkcellState
         belief = [None]
@@ -447,6 +450,12 @@ def main():
         c = watch.commands.get(r.command_id)
         if c is not None and r.outcome == 0 and r.command_id in watch.issued_at:
             took[VERBS.get(c.verb, str(c.verb))].append(r.header.stamp.to_sec() - watch.issued_at[r.command_id])
+    # the arm's cycle time against the bound of the motions TLRPS chose (issue #12), DONE commands
+    done = [c for c in watch.cycles if c.outcome == 0 and c.bound > 0.0]
+    cycle = {'commands': len(done),
+             'mean_ratio': round(sum(c.seconds / c.bound for c in done) / len(done), 3) if done else None,
+             'mean_seconds': round(sum(c.seconds for c in done) / len(done), 2) if done else None,
+             'mean_bound': round(sum(c.bound for c in done) / len(done), 2) if done else None}
     result = {
         'scenario': scenario, 'policy': args.policy, 'seed': args.seed, 'seconds': args.seconds,
         'speed': args.speed, 'vision': args.vision, 'recovery': args.recovery,
@@ -456,6 +465,7 @@ def main():
         'reports': dict(by_outcome),
         'exceptions': dict((k, v) for k, v in by_outcome.items() if k != 'DONE'),
         'command_seconds': dict((k, round(sum(v) / len(v), 2)) for k, v in took.items() if v),
+        'cycle': cycle,
         'failure_times': [t for t, kind, _ in watch.events if kind == 'failure' and t <= args.seconds],
         'spare_times': [t for t in watch.spare_times if t <= args.seconds],
         'churn': {'delete_then_add': len(watch.churn), 'false_deletes': len(watch.false_deletes) + len(watch.churn),

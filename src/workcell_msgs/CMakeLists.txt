@@ -22,6 +22,7 @@ add_message_files(
   SimState.msg
   SimEvent.msg
   WorkcellMetrics.msg
+  CycleTime.msg
 )
 add_service_files(FILES SetControl.srv SpawnObject.srv MoveObject.srv ObjectCommand.srv)
 generate_messages(DEPENDENCIES std_msgs)

@@ -298,7 +298,6 @@ bool Executor::goHome(const ArmFeedback& fb, double now)
 
 bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now, TaskReport* report)
 {
-  (void)now;
   if (!validate(cmd, report))
     return true;
   if (!fb.valid)
@@ -308,6 +307,8 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
     return true;
   }
   cmd_ = cmd;
+  started_at_ = now;
+  bound_ = 0.0;
   const bool carry = !held_.empty();  // put-down, or put-in / put-at of the object in the hand
   if (carry)
     cmd_.object = held_;
@@ -509,6 +510,14 @@ bool Executor::startMotion(const ArmFeedback& fb, const std::vector<ArmState>& w
   path_ = waypoints;
   pieces_.clear();
   durations_.clear();
+  for (std::size_t i = 1; i < waypoints.size(); ++i)
+  {
+    double t = 0.0;  // the segment's shortest time: its largest joint move over that joint's limit
+    for (std::size_t j = 0; j < waypoints[i].q.size() && j < arm_.axes().size(); ++j)
+      if (arm_.axes()[j].velocity > 0.0)
+        t = std::max(t, std::abs(waypoints[i].q[j] - waypoints[i - 1].q[j]) / arm_.axes()[j].velocity);
+    bound_ += t;
+  }
   for (std::size_t i = 1; i < waypoints.size(); ++i)
   {
     const double dt = times[i] - times[i - 1];
@@ -719,6 +728,7 @@ Executor::Phase Executor::startGripper(const Step& step, const ArmFeedback& fb, 
   out->push_back(g);
   finger_ = step.kind == Step::OPEN ? std::min(step.width / 2.0, arm_.finger().upper) : -1.0;
   grip_base_ = fb.gripper_commands + 1;
+  grip_from_ = fb.state.finger;
   acked_ = false;
   deadline_ = now + arm_.finger().upper / params_.gripper_speed + params_.timeout_margin;
   return Phase::GRIPPING;
@@ -859,7 +869,11 @@ void Executor::tickGripper(const ArmFeedback& fb, double now, std::vector<ArmCom
     deadline_ = std::max(deadline_, now + arm_.finger().upper / params_.gripper_speed + params_.timeout_margin);
   }
   if (acknowledged && !fb.moving)
+  {
+    if (arm_.finger().velocity > 0.0)
+      bound_ += std::abs(fb.state.finger - grip_from_) / arm_.finger().velocity;
     phase_ = Phase::NEXT_STEP;
+  }
   else if (now > deadline_)
   {
     phase_ = Phase::NEXT_STEP;
@@ -967,6 +981,8 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
 
 bool Executor::finish(const ArmFeedback& fb, TaskReport* report)
 {
+  if (!homing_)
+    cycle_ = Cycle{ cmd_.id, last_now_ - started_at_, bound_ };
   if (outcome_)
   {
     *report = *outcome_;
@@ -1004,6 +1020,7 @@ bool Executor::finish(const ArmFeedback& fb, TaskReport* report)
 bool Executor::tick(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out, TaskReport* report,
                     std::vector<Change>* changes)
 {
+  last_now_ = now;
   switch (phase_)
   {
     case Phase::IDLE:

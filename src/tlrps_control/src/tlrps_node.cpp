@@ -11,6 +11,7 @@
 #include <trajectory_msgs/JointTrajectory.h>
 #include <visualization_msgs/MarkerArray.h>
 #include <workcell_msgs/ArmStatus.h>
+#include <workcell_msgs/CycleTime.h>
 #include <workcell_msgs/SetControl.h>
 #include <workcell_msgs/TaskCommand.h>
 #include <workcell_msgs/TaskReport.h>
@@ -204,6 +205,7 @@ public:
         });
     // no queue limit, in or out: exactly one report per command however many come at once
     report_pub_ = nh.advertise<workcell_msgs::TaskReport>("/tlrps/report", 0);
+    cycle_pub_ = nh.advertise<workcell_msgs::CycleTime>("/tlrps/cycle", 10);
     traj_pub_ = nh.advertise<trajectory_msgs::JointTrajectory>("/arm/trajectory", 10);
     gripper_pub_ = nh.advertise<std_msgs::Float64>("/arm/gripper", 10);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("/tlrps/markers", 2);
@@ -350,6 +352,18 @@ private:
   void report(const TaskReport& r)
   {
     report_pub_.publish(toMsg(r));
+    const auto& cycle = tlrps_.executor().lastCycle();
+    if (cycle.command_id == r.command_id && r.outcome != TaskReport::REJECTED)
+    {
+      // the command's time against the bound of the motions it took (issue #12)
+      workcell_msgs::CycleTime c;
+      c.header.stamp = ros::Time::now();
+      c.command_id = cycle.command_id;
+      c.outcome = static_cast<std::uint8_t>(r.outcome);
+      c.seconds = cycle.seconds;
+      c.bound = cycle.bound;
+      cycle_pub_.publish(c);
+    }
     if (r.outcome == TaskReport::DONE)
       ROS_INFO("tlrps: command %u DONE: %s", r.command_id, r.detail.c_str());
     else if (r.outcome == TaskReport::REJECTED)
@@ -471,7 +485,7 @@ private:
   bool kick_ = false;  // the next joint state after a status change runs a step of the executor
   Tlrps tlrps_;
   unsigned long malformed_ = 0;
-  ros::Publisher update_pub_, report_pub_, traj_pub_, gripper_pub_, marker_pub_, control_pub_;
+  ros::Publisher update_pub_, report_pub_, cycle_pub_, traj_pub_, gripper_pub_, marker_pub_, control_pub_;
   ros::Subscriber command_sub_, health_sub_, joints_sub_, status_sub_, vision_sub_;
   ros::ServiceServer control_srv_;
   ros::Timer timer_, marker_timer_;

@@ -211,6 +211,13 @@ TEST(Executor, PutInCarriesAComponentFromTheTableIntoItsCompartment)
   EXPECT_EQ(c.changes.back().object, id);
   EXPECT_EQ(c.exec->held(), "");
   EXPECT_FALSE(c.exec->busy());
+  // its cycle time against the bound of the motions chosen: the plant cannot beat the bound (the same
+  // velocity limits), and the command took it within the executor's own overheads
+  const auto& cycle = c.exec->lastCycle();
+  EXPECT_EQ(cycle.command_id, r.command_id);
+  EXPECT_GT(cycle.bound, 1.0) << "a put-in moves the arm for seconds";
+  EXPECT_GE(cycle.seconds, cycle.bound * 0.98) << "no command beats the velocity limits";
+  EXPECT_LT(cycle.seconds, cycle.bound * 4.0) << "seconds " << cycle.seconds << ", bound " << cycle.bound;
 }
 
 TEST(Executor, APieceTheArmNeverHeardOfIsSentAgain)

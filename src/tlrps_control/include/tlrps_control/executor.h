@@ -174,6 +174,20 @@ public:
   {
     return world_;
   }
+  /** @brief The last command carried out (reported): its plant seconds from acceptance to report, and
+   *  a lower bound for the motions chosen (each segment no shorter than its largest joint move over
+   *  that joint's velocity limit; each gripper motion the fingers' travel over their speed). */
+  struct Cycle
+  {
+    std::uint32_t command_id = 0;
+    double seconds = 0.0;
+    double bound = 0.0;
+  };
+  const Cycle& lastCycle() const
+  {
+    return cycle_;
+  }
+
   /** @brief Pieces re-checked against a changed world model so far (the one-step-ahead simulation). */
   long rechecks() const
   {
@@ -281,6 +295,9 @@ private:
   std::vector<std::vector<ArmState>> pieces_;  // each: start, end
   std::vector<double> durations_;
   std::size_t piece_ = 0;
+  // the cycle time of the command under way
+  double started_at_ = 0.0, last_now_ = 0.0, bound_ = 0.0, grip_from_ = 0.0;
+  Cycle cycle_;
   std::size_t checked_to_ = 0;   // the pieces up to this one are free in the world model of checked_revision_
   ArmState piece_start_;
   std::uint32_t traj_base_ = 0;  // the arm's trajectory count that acknowledges the piece sent
