@@ -33,6 +33,8 @@ struct CameraSimParams
   std::string scenario_file;  // given: its component types and workcell replace the two files
   std::string frame_id = "camera";
   double rate = 0.0;  // Hz of ROS time; 0 = camera.yaml's rate
+  double max_wall_rate = 150.0;  // pictures per wall second at most: far faster than real time, pictures are
+                                 // dropped (as a driver drops what the machine cannot take), not queued
   int seed = 1;
   RenderParams look;
 };
@@ -49,6 +51,7 @@ CameraSimParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("urdf_file", p.urdf_file, desc + "/urdf/alpha1.urdf");
   pnh.param("frame_id", p.frame_id, p.frame_id);
   pnh.param("rate", p.rate, p.rate);
+  pnh.param("max_wall_rate", p.max_wall_rate, p.max_wall_rate);
   pnh.param("seed", p.seed, p.seed);
   pnh.param("noise", p.look.noise, p.look.noise);
   pnh.param("blur", p.look.blur, p.look.blur);
@@ -142,6 +145,10 @@ private:
 
   void onTimer(const ros::TimerEvent&)
   {
+    const ros::WallTime wall = ros::WallTime::now();
+    if (p_.max_wall_rate > 0.0 && (wall - last_picture_).toSec() < 1.0 / p_.max_wall_rate)
+      return;
+    last_picture_ = wall;
     // the instant of the picture: the latest joint state's
     ros::Time taken = ros::Time::now();
     if (!joints_.empty())
@@ -263,6 +270,7 @@ private:
   workcell_msgs::SimState::ConstPtr drawn_truth_;
   workcell_geometry::ArmState drawn_state_;
   unsigned long frames_ = 0, drawn_count_ = 0;
+  ros::WallTime last_picture_;
 };
 }  // namespace
 

@@ -25,7 +25,9 @@ struct TruthVisionParams
 {
   std::string component_types_file;
   std::string scenario_file;        // given: its component types replace component_types_file
-  double rate = 2.0;                // Hz of ROS time, like the camera (camera.yaml)
+  double rate = 10.0;               // Hz of ROS time, like the camera
+  double max_wall_rate = 150.0;     // frames per wall second at most: far faster than real time, frames are
+                                    // dropped (as a driver drops what the machine cannot take), not queued
   double position_noise = 0.0;      // m, standard deviation of x and y
   double theta_noise = 0.0;         // degrees, standard deviation
   int seed = 1;
@@ -41,6 +43,7 @@ TruthVisionParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("scenario_file", p.scenario_file, p.scenario_file);
   workcell_description::useScenarioFiles(p.scenario_file, &p.component_types_file, nullptr);
   pnh.param("rate", p.rate, p.rate);
+  pnh.param("max_wall_rate", p.max_wall_rate, p.max_wall_rate);
   pnh.param("position_noise", p.position_noise, p.position_noise);
   pnh.param("theta_noise", p.theta_noise, p.theta_noise);
   pnh.param("seed", p.seed, p.seed);
@@ -70,6 +73,10 @@ private:
 
   void onTimer(const ros::TimerEvent&)
   {
+    const ros::WallTime wall = ros::WallTime::now();
+    if (p_.max_wall_rate > 0.0 && (wall - last_frame_).toSec() < 1.0 / p_.max_wall_rate)
+      return;
+    last_frame_ = wall;
     if (!truth_)
     {
       ROS_WARN_THROTTLE(10.0, "truth_vision: no ground truth on /sim/objects yet (is arm_sim running?)");
@@ -109,6 +116,7 @@ private:
   ros::Publisher pub_;
   ros::Subscriber sub_;
   ros::Timer timer_;
+  ros::WallTime last_frame_;
   workcell_msgs::SimState::ConstPtr truth_;
   std::uint32_t frame_ = 0;
 };
