@@ -493,6 +493,32 @@ class TestControlAndHold(unittest.TestCase):
         self.assertLessEqual(len(puts), 2 * (span / h.csr.params.retry_period + 1), 'no loop: %r' % puts)
         self.assertEqual(h.errors, [])
 
+    def test_when_every_command_collides_csr_waits_between_commands(self):
+        # the arm stuck against something the world model lacks: every command, on whatever object, ends
+        # in a COLLISION CSR cannot clear (at 100 x, 808 of them in 900 s)
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21), add('box-9', 0.10, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        h.update(100.0, [m.Change(m.FAIL, 'compartment-2-3')])
+        t, sent = 100.0, []
+        while t < 400.0:
+            t += 1.0
+            if cmd is not None:
+                sent.append(t)
+                cmd = h.report(t, cmd, m.COLLISION, object_in_path='')
+            else:
+                cmd = h.tick(t)
+        streak = h.csr.params.collision_streak
+        gaps = [b - a for a, b in zip(sent, sent[1:])]
+        self.assertTrue(all(g >= h.csr.params.retry_period - 1.0 for g in gaps[streak:]),
+                        'after %d in a row, one command a retry period: %r' % (streak, gaps))
+        self.assertTrue(any('COLLISIONs in a row' in line for line in h.lines))
+        # a DONE ends the wait
+        cmd = h.tick(t + h.csr.params.retry_period)
+        self.assertIsNotNone(cmd)
+        h.report(t + 31.0, cmd)
+        self.assertIsNone(h.csr.hold_until)
+
 
 class TestNoPingPong(unittest.TestCase):
 

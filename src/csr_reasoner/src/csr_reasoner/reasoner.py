@@ -43,13 +43,16 @@ class Params(object):
     """The reasoner's parameters (the node fills them from ~ parameters)."""
 
     def __init__(self, policy='csr', command_timeout=60.0, grasp_retry_timeout=20.0, max_grasp_failures=3,
-                 retry_period=30.0, max_retries=3, busy_retry=2.0, resync_timeout=10.0):
+                 retry_period=30.0, max_retries=3, busy_retry=2.0, resync_timeout=10.0, collision_streak=3):
         self.policy = policies.policy(policy)   # ValueError for an unknown name
         self.command_timeout = command_timeout          # s without a report before CSR warns
         self.grasp_retry_timeout = grasp_retry_timeout  # s after FAILED_GRASP before a retry without news
         self.max_grasp_failures = max_grasp_failures    # then the object is unreachable until it moves
         self.retry_period = retry_period                # s before retrying after a COLLISION it cannot clear
         self.max_retries = max_retries
+        # COLLISIONs in a row, on whatever command, that CSR could not clear: the arm itself is stuck (or
+        # the world model lacks what it hits), and CSR waits a retry_period before each next command
+        self.collision_streak = collision_streak
         self.busy_retry = busy_retry                    # s before a command refused as busy or not ready is sent again
         self.resync_timeout = resync_timeout            # s to wait for the full update once control is back
 
@@ -93,6 +96,8 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         self.awaiting_full = None     # since when control came back, until TLRPS's full update
         self.in_hand = ''             # what TLRPS's hand holds after the last report
         self._held_put_downs = {}     # component -> when CSR last made a put-down of it in the hand
+        self.collisions_in_a_row = 0  # COLLISION reports CSR could not clear since the last other outcome
+        self.hold_until = None        # no command before this (after collision_streak of them in a row)
         self._prims = {}              # compartment or component id -> ids of primitive tasks on it
         clearance = max(t.footprint for t in types.values()) + 0.01
         self.clearance = clearance
@@ -136,6 +141,8 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
                 return None           # control came back: first the world as TLRPS sees it now
             self.warn('no full update %.0f s after control came back; carrying on' % self.params.resync_timeout)
             self.awaiting_full = None
+        if self.hold_until is not None and self.now < self.hold_until:
+            return None               # every command collides: one a retry_period
         while True:
             task = self._next_executable()
             if task is None:

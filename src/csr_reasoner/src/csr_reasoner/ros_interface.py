@@ -30,6 +30,7 @@ class NodeParams(object):
         self.command_timeout = 60.0
         self.cycle_period = 0.5
         self.grasp_retry_timeout = 20.0
+        self.collision_streak = 3      # COLLISIONs in a row CSR cannot clear before it waits between commands
         self.tlrps_node = '/tlrps'    # the node that must hear a command before it is sent
         self.tlrps_publisher = ''     # the only node whose updates and reports are taken ('': tlrps_node; '*': any)
 
@@ -37,7 +38,7 @@ class NodeParams(object):
     def from_ros(cls):
         p = cls()
         for name in ('component_types', 'workcell', 'scenario_file', 'policy', 'command_timeout', 'cycle_period',
-                     'grasp_retry_timeout', 'tlrps_node', 'tlrps_publisher'):
+                     'grasp_retry_timeout', 'collision_streak', 'tlrps_node', 'tlrps_publisher'):
             setattr(p, name, rospy.get_param('~' + name, getattr(p, name)))
         return p
 
@@ -100,7 +101,8 @@ class CsrNode(object):
         types = config.load_component_types(params.component_types)          # step (0)
         workcell = config.load_workcell(params.workcell, types)
         core = CoreParams(policy=params.policy, command_timeout=params.command_timeout,
-                          grasp_retry_timeout=params.grasp_retry_timeout)
+                          grasp_retry_timeout=params.grasp_retry_timeout,
+                          collision_streak=params.collision_streak)
         # A rospy log call costs about 1 ms and the whole-state messages grow with the workcell: both
         # are handed, in order, to one writer thread, so that neither delays a command nor holds the
         # lock that the next update or report waits for.
