@@ -12,7 +12,10 @@
       driven by stepper motors through gears and cables, no joint feedback; the only sensor is a
       spring-loaded contact switch in the gripper that closes on a large force between the fingers.
   Joint ranges are the manual's approximate travel, rounded inwards; velocities are the slow, safe
-  speeds of the stepper drives (about 0.6 rad/s for the large axes). Masses are estimates for an
+  speeds of the stepper drives (about 0.6 rad/s for the large axes): this project's choice within the
+  0.15 to 2 rad/s that the TeachMover II manual gives by joint and load (as issue #12 quotes it), not
+  a measured figure: base 0.8, shoulder and elbow 0.6, wrist pitch and roll 1.0 rad/s, each finger
+  0.02 m/s. The plant moves at these limits and TLRPS's cycle-time bound (/tlrps/cycle) uses them. Masses are estimates for an
   aluminium arm of this size and are used only for the inertia tags (the plant is kinematic).
 
   Conventions: the base_link origin is the centre of the base plate on the tabletop, x forward, z up.
