@@ -518,6 +518,33 @@ TEST(Executor, AContactTheWorldModelDidNotKnowIsACollisionToo)
   EXPECT_LT(c.fromHome(), 0.01) << r.detail;
 }
 
+TEST(Executor, TheCommandsObjectLeavingTheWorldModelDuringTheGraspIsNoCrash)
+{
+  // far faster than real time the world model once deleted the object being fetched (pictures that
+  // missed it) while the arm went down to it; the fingers still closed on the real one, and attaching
+  // an object the collision world no longer had threw (tlrps_node died with map::at)
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  c.run(1.0);
+  const std::string id = c.modelId(p);
+  ASSERT_FALSE(id.empty());
+  bool gone = false;
+  TaskReport r;
+  ASSERT_NO_THROW(r = c.command(TaskCommand::PUT_AT, id, "", 0.12, -0.22, 90.0, [&] {
+    if (gone || c.toolZ() > 0.08)
+      return;
+    // the arm is on its way down: frames without the cylinder, nothing hidden, delete it
+    c.camera = false;
+    std::vector<Detection> none;
+    for (int k = 0; k < 20 && c.model.find(id); ++k)
+      c.model.update(none, {});
+    gone = c.model.find(id) == nullptr;
+  }));
+  ASSERT_TRUE(gone) << "the script deleted it from the world model";
+  EXPECT_NE(r.detail, "the test timed out") << "a report came: " << r.detail;
+  EXPECT_FALSE(c.exec->busy());
+}
+
 TEST(Executor, AGraspOnAnObjectThatWasMovedIsAFailedGrasp)
 {
   Cell c;
