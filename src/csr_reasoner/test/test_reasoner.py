@@ -495,7 +495,7 @@ class TestControlAndHold(unittest.TestCase):
 
     def test_when_every_command_collides_csr_waits_between_commands(self):
         # the arm stuck against something the world model lacks: every command, on whatever object, ends
-        # in a COLLISION CSR cannot clear (at 100 x, 808 of them in 900 s)
+        # in a COLLISION (at 100 x, 808 of them in 900 s)
         h = Harness()
         h.initial(extra=[add('cylinder-3', 0.05, 0.21), add('box-9', 0.10, 0.21)])
         cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
@@ -513,6 +513,21 @@ class TestControlAndHold(unittest.TestCase):
         self.assertTrue(all(g >= h.csr.params.retry_period - 1.0 for g in gaps[streak:]),
                         'after %d in a row, one command a retry period: %r' % (streak, gaps))
         self.assertTrue(any('COLLISIONs in a row' in line for line in h.lines))
+        # the same when the report names a blocker CSR knows, whose move collides in turn
+        h2 = Harness()
+        h2.initial(extra=[add('cylinder-3', 0.05, 0.21), add('box-9', 0.10, 0.21)])
+        c2 = h2.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        t2, sent2 = 100.0, []
+        while t2 < 400.0:
+            t2 += 1.0
+            if c2 is not None:
+                sent2.append(t2)
+                c2 = h2.report(t2, c2, m.COLLISION, object_in_path='box-9')
+            else:
+                c2 = h2.tick(t2)
+        gaps2 = [b - a for a, b in zip(sent2, sent2[1:])]
+        self.assertTrue(all(g >= h2.csr.params.retry_period - 1.0 for g in gaps2[streak:]),
+                        'with a known blocker too: %r' % gaps2)
         # a DONE ends the wait
         cmd = h.tick(t + h.csr.params.retry_period)
         self.assertIsNotNone(cmd)

@@ -71,13 +71,13 @@ class TlrpsExceptions(object):
             # nothing to retry: the component left the domain, or the task this move cleared the way for
             self._drop(task, '%s, and %s' % (name, 'its component is gone' if gone else 'its supertask is gone'))
             return
-        if report.outcome == m.COLLISION and not self.components.get(report.object_in_path):
+        if report.outcome == m.COLLISION:
+            # moving a blocker out of the way that collides in turn counts too (at 300 x: 146 in a row)
             self.collisions_in_a_row += 1
             if self.collisions_in_a_row >= self.params.collision_streak:
                 self.hold_until = self.now + self.params.retry_period
-                self.warn('%d COLLISIONs in a row that CSR cannot clear (%s): the arm may be stuck; the next '
-                          'command in %.0f s' % (self.collisions_in_a_row, report.detail or 'no detail',
-                                                 self.params.retry_period))
+                self.warn('%d COLLISIONs in a row (%s): the arm may be stuck; the next command in %.0f s' % (
+                    self.collisions_in_a_row, report.detail or 'no detail', self.params.retry_period))
         elif report.outcome != m.REJECTED:
             self.collisions_in_a_row = 0
             self.hold_until = None

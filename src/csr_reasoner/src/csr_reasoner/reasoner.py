@@ -50,8 +50,9 @@ class Params(object):
         self.max_grasp_failures = max_grasp_failures    # then the object is unreachable until it moves
         self.retry_period = retry_period                # s before retrying after a COLLISION it cannot clear
         self.max_retries = max_retries
-        # COLLISIONs in a row, on whatever command, that CSR could not clear: the arm itself is stuck (or
-        # the world model lacks what it hits), and CSR waits a retry_period before each next command
+        # COLLISIONs in a row, on whatever command (moves of a blocker out of the way included): the arm
+        # itself is stuck (or the world model lacks what it hits), and CSR waits a retry_period before
+        # each next command until another outcome
         self.collision_streak = collision_streak
         self.busy_retry = busy_retry                    # s before a command refused as busy or not ready is sent again
         self.resync_timeout = resync_timeout            # s to wait for the full update once control is back
@@ -96,7 +97,7 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         self.awaiting_full = None     # since when control came back, until TLRPS's full update
         self.in_hand = ''             # what TLRPS's hand holds after the last report
         self._held_put_downs = {}     # component -> when CSR last made a put-down of it in the hand
-        self.collisions_in_a_row = 0  # COLLISION reports CSR could not clear since the last other outcome
+        self.collisions_in_a_row = 0  # COLLISION reports since the last other outcome (REJECTED aside)
         self.hold_until = None        # no command before this (after collision_streak of them in a row)
         self._prims = {}              # compartment or component id -> ids of primitive tasks on it
         clearance = max(t.footprint for t in types.values()) + 0.01
