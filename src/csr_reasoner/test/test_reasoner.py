@@ -493,46 +493,40 @@ class TestControlAndHold(unittest.TestCase):
         self.assertLessEqual(len(puts), 2 * (span / h.csr.params.retry_period + 1), 'no loop: %r' % puts)
         self.assertEqual(h.errors, [])
 
-    def test_when_every_command_collides_csr_waits_between_commands(self):
-        # the arm stuck against something the world model lacks: every command, on whatever object, ends
-        # in a COLLISION (at 100 x, 808 of them in 900 s)
-        h = Harness()
-        h.initial(extra=[add('cylinder-3', 0.05, 0.21), add('box-9', 0.10, 0.21)])
-        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
-        h.update(100.0, [m.Change(m.FAIL, 'compartment-2-3')])
-        t, sent = 100.0, []
-        while t < 400.0:
+    @staticmethod
+    def collide_until(h, cmd, t, end, **kw):
+        """Every command ends in a COLLISION (kw: the report's fields) until plant time end; the times
+        commands were sent, and the last time."""
+        sent = []
+        while t < end:
             t += 1.0
             if cmd is not None:
                 sent.append(t)
-                cmd = h.report(t, cmd, m.COLLISION, object_in_path='')
+                cmd = h.report(t, cmd, m.COLLISION, **kw)
             else:
                 cmd = h.tick(t)
-        streak = h.csr.params.collision_streak
-        gaps = [b - a for a, b in zip(sent, sent[1:])]
-        self.assertTrue(all(g >= h.csr.params.retry_period - 1.0 for g in gaps[streak:]),
-                        'after %d in a row, one command a retry period: %r' % (streak, gaps))
-        self.assertTrue(any('COLLISIONs in a row' in line for line in h.lines))
-        # the same when the report names a blocker CSR knows, whose move collides in turn
-        h2 = Harness()
-        h2.initial(extra=[add('cylinder-3', 0.05, 0.21), add('box-9', 0.10, 0.21)])
-        c2 = h2.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
-        t2, sent2 = 100.0, []
-        while t2 < 400.0:
-            t2 += 1.0
-            if c2 is not None:
-                sent2.append(t2)
-                c2 = h2.report(t2, c2, m.COLLISION, object_in_path='box-9')
-            else:
-                c2 = h2.tick(t2)
-        gaps2 = [b - a for a, b in zip(sent2, sent2[1:])]
-        self.assertTrue(all(g >= h2.csr.params.retry_period - 1.0 for g in gaps2[streak:]),
-                        'with a known blocker too: %r' % gaps2)
-        # a DONE ends the wait
-        cmd = h.tick(t + h.csr.params.retry_period)
-        self.assertIsNotNone(cmd)
-        h.report(t + 31.0, cmd)
-        self.assertIsNone(h.csr.hold_until)
+        return sent, t
+
+    def test_when_every_command_collides_csr_waits_between_commands(self):
+        # the arm stuck against something the world model lacks: every command, on whatever object, ends
+        # in a COLLISION (at 100 x, 808 of them in 900 s); the same when the report names a blocker CSR
+        # knows, whose move out of the way collides in turn (at 300 x, 146 in a row)
+        for blocker in ('', 'box-9'):
+            h = Harness()
+            h.initial(extra=[add('cylinder-3', 0.05, 0.21), add('box-9', 0.10, 0.21)])
+            cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+            h.update(100.0, [m.Change(m.FAIL, 'compartment-2-3')])
+            sent, t = self.collide_until(h, cmd, 100.0, 400.0, object_in_path=blocker)
+            streak = h.csr.params.collision_streak
+            gaps = [b - a for a, b in zip(sent, sent[1:])]
+            self.assertTrue(all(g >= h.csr.params.retry_period - 1.0 for g in gaps[streak:]),
+                            'blocker %r: after %d in a row, one command a retry period: %r' % (blocker, streak, gaps))
+            self.assertTrue(any('COLLISIONs in a row' in line for line in h.lines))
+            # a DONE ends the wait
+            cmd = h.tick(t + h.csr.params.retry_period)
+            self.assertIsNotNone(cmd)
+            h.report(t + 31.0, cmd)
+            self.assertIsNone(h.csr.hold_until)
 
 
 class TestNoPingPong(unittest.TestCase):
