@@ -371,6 +371,29 @@ def full_scene(*extra):
 
 class TestControlAndHold(unittest.TestCase):
 
+    @staticmethod
+    def held_after_a_collision():
+        """cylinder-1 fails; its deinstall collides with cylinder-1 kept in the hand (~recovery:=hold):
+        the harness and CSR's next command."""
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        return h, h.report(110.0, cmd, m.COLLISION, object_in_path='box-9', held='cylinder-1')
+
+    @staticmethod
+    def collide_until(h, cmd, t, end, **kw):
+        """Every command ends in a COLLISION (kw: the report's fields) until plant time end, a tick a
+        second; the (time, command) of each command sent, and the last time."""
+        sent = []
+        while t < end:
+            t += 1.0
+            if cmd is not None:
+                sent.append((t, cmd))
+                cmd = h.report(t, cmd, m.COLLISION, **kw)
+            else:
+                cmd = h.tick(t)
+        return sent, t
+
     def test_while_a_user_controls_tlrps_csr_issues_nothing_and_carries_on_after_a_full_update(self):
         h = Harness()
         h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
@@ -417,10 +440,7 @@ class TestControlAndHold(unittest.TestCase):
         self.assertEqual(h.errors, [])
 
     def test_a_put_down_that_collides_too_is_tried_again_later_not_at_once(self):
-        h = Harness()
-        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
-        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
-        down = h.report(110.0, cmd, m.COLLISION, object_in_path='box-9', held='cylinder-1')
+        h, down = self.held_after_a_collision()
         self.assertEqual(down.verb, m.PUT_DOWN)
         # TLRPS cannot put it down either: CSR does not loop on put-downs
         self.assertIsNone(h.report(111.0, down, m.COLLISION, object_in_path='triangle-1', held='cylinder-1'))
@@ -428,23 +448,13 @@ class TestControlAndHold(unittest.TestCase):
         again = h.tick(111.0 + h.csr.params.retry_period + 1.0)
         self.assertEqual((again.verb, again.object), (m.PUT_DOWN, 'cylinder-1'))
         # every attempt collides for 300 s: attempts come once a retry_period, not one after another
-        commands, t = 1, 200.0
-        for _ in range(300):
-            t += 1.0
-            if again is not None:
-                again = h.report(t, again, m.COLLISION, object_in_path='triangle-1', held='cylinder-1')
-            else:
-                again = h.tick(t)
-            commands += again is not None
-        self.assertLessEqual(commands, 2 * (300 / h.csr.params.retry_period + 1), 'at most two a retry period')
+        sent, _ = self.collide_until(h, again, 200.0, 500.0, object_in_path='triangle-1', held='cylinder-1')
+        self.assertLessEqual(len(sent), 2 * (300 / h.csr.params.retry_period + 1), 'at most two a retry period')
 
     def test_while_the_hand_holds_an_object_only_its_put_down_goes(self):
         # seen at 100 x: a put-down timed out, the hand still held the box, and CSR sent four commands
         # on other objects that TLRPS refused ("the hand holds ..."), dropping their tasks for good
-        h = Harness()
-        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
-        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
-        down = h.report(110.0, cmd, m.COLLISION, object_in_path='box-9', held='cylinder-1')
+        h, down = self.held_after_a_collision()
         self.assertIsNone(h.report(111.0, down, m.COLLISION, held='cylinder-1'))
         # another compartment fails meanwhile: its repair waits for the hand to be free
         self.assertIsNone(h.update(112.0, [m.Change(m.FAIL, 'compartment-2-3')]))
@@ -473,39 +483,17 @@ class TestControlAndHold(unittest.TestCase):
         self.assertEqual(h.errors, [])
 
     def test_a_held_object_whose_tasks_keep_failing_is_tried_once_a_retry_period(self):
-        h = Harness()
-        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
-        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
-        down = h.report(110.0, cmd, m.COLLISION, object_in_path='box-9', held='cylinder-1')
+        h, down = self.held_after_a_collision()
         # every command on it collides: after max_retries CSR drops the task, yet the hand still holds it
-        t, puts = 110.0, []
-        while len(puts) <= h.csr.params.max_retries + 3 and t < 5000.0:
-            t += 1.0
-            if down is not None:
-                puts.append(t)
-                down = h.report(t, down, m.COLLISION, held='cylinder-1')
-            else:
-                down = h.tick(t)
-            if down is not None:
-                self.assertEqual(down.object, 'cylinder-1', 'nothing else while it is held')
+        sent, _ = self.collide_until(h, down, 110.0, 110.0 + (h.csr.params.max_retries + 4) * h.csr.params.retry_period,
+                                     held='cylinder-1')
+        self.assertEqual(set(c.object for _, c in sent), {'cylinder-1'}, 'nothing else while it is held')
+        puts = [t for t, _ in sent]
         self.assertGreater(len(puts), h.csr.params.max_retries + 1, 'a put-down again after the dropped one')
         span = puts[-1] - puts[0]
         self.assertLessEqual(len(puts), 2 * (span / h.csr.params.retry_period + 1), 'no loop: %r' % puts)
         self.assertEqual(h.errors, [])
 
-    @staticmethod
-    def collide_until(h, cmd, t, end, **kw):
-        """Every command ends in a COLLISION (kw: the report's fields) until plant time end; the times
-        commands were sent, and the last time."""
-        sent = []
-        while t < end:
-            t += 1.0
-            if cmd is not None:
-                sent.append(t)
-                cmd = h.report(t, cmd, m.COLLISION, **kw)
-            else:
-                cmd = h.tick(t)
-        return sent, t
 
     def test_when_every_command_collides_csr_waits_between_commands(self):
         # the arm stuck against something the world model lacks: every command, on whatever object, ends
@@ -518,7 +506,7 @@ class TestControlAndHold(unittest.TestCase):
             h.update(100.0, [m.Change(m.FAIL, 'compartment-2-3')])
             sent, t = self.collide_until(h, cmd, 100.0, 400.0, object_in_path=blocker)
             streak = h.csr.params.collision_streak
-            gaps = [b - a for a, b in zip(sent, sent[1:])]
+            gaps = [b[0] - a[0] for a, b in zip(sent, sent[1:])]
             self.assertTrue(all(g >= h.csr.params.retry_period - 1.0 for g in gaps[streak:]),
                             'blocker %r: after %d in a row, one command a retry period: %r' % (blocker, streak, gaps))
             self.assertTrue(any('COLLISIONs in a row' in line for line in h.lines))

@@ -159,6 +159,13 @@ struct Cell
     return reports.back();
   }
 
+  /** @brief The world model's id of the plant object `plant_id` once the camera has seen it for a second. */
+  std::string seen(const std::string& plant_id)
+  {
+    run(1.0);
+    return modelId(plant_id);
+  }
+
   /** @brief The world model's id of the plant object `plant_id`: the nearest object of its type. */
   std::string modelId(const std::string& plant_id) const
   {
@@ -195,8 +202,7 @@ TEST(Executor, PutInCarriesAComponentFromTheTableIntoItsCompartment)
 {
   Cell c;
   const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
-  c.run(1.0);
-  const std::string id = c.modelId(p);
+  const std::string id = c.seen(p);
   ASSERT_FALSE(id.empty());
   const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1");
   EXPECT_EQ(r.outcome, TaskReport::DONE) << r.detail;
@@ -525,8 +531,7 @@ TEST(Executor, TheCommandsObjectLeavingTheWorldModelDuringTheGraspIsNoCrash)
   // an object the collision world no longer had threw (tlrps_node died with map::at)
   Cell c;
   const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
-  c.run(1.0);
-  const std::string id = c.modelId(p);
+  const std::string id = c.seen(p);
   ASSERT_FALSE(id.empty());
   bool gone = false;
   TaskReport r;
