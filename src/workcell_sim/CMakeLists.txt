@@ -16,7 +16,7 @@ pkg_check_modules(URDFDOM REQUIRED urdfdom)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES workcell_plant
+  LIBRARIES workcell_plant workcell_camera_scene
   CATKIN_DEPENDS workcell_description workcell_geometry
 )
 
@@ -28,6 +28,12 @@ target_include_directories(workcell_plant PUBLIC include ${workcell_geometry_INC
 target_link_libraries(workcell_plant ${workcell_geometry_LIBRARIES} ${workcell_description_LIBRARIES})
 target_compile_options(workcell_plant PRIVATE -Wall -Wextra -fvisibility-inlines-hidden)
 
+# The ROS-free core of camera_sim: what a picture shows, whether it changed, a held object carried.
+add_library(workcell_camera_scene src/camera_scene.cpp)
+target_include_directories(workcell_camera_scene PUBLIC include ${workcell_geometry_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(workcell_camera_scene ${workcell_geometry_LIBRARIES})
+target_compile_options(workcell_camera_scene PRIVATE -Wall -Wextra -fvisibility-inlines-hidden)
+
 # arm_sim: the plant as a node (the hardware stand-in, on its own /clock).
 add_executable(arm_sim src/arm_sim_node.cpp)
 target_link_libraries(arm_sim workcell_plant ${catkin_LIBRARIES})
@@ -36,7 +42,7 @@ add_dependencies(arm_sim ${catkin_EXPORTED_TARGETS})
 # camera_sim: the overhead camera, rendering the ground truth with vision_classifier's renderer.
 add_executable(camera_sim src/camera_sim_node.cpp)
 target_include_directories(camera_sim PRIVATE ${URDFDOM_INCLUDE_DIRS})
-target_link_libraries(camera_sim ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES})
+target_link_libraries(camera_sim workcell_camera_scene ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES})
 add_dependencies(camera_sim ${catkin_EXPORTED_TARGETS})
 
 # truth_vision: perfect perception from the ground truth (a stand-in for camera and classifier).
@@ -49,7 +55,7 @@ add_dependencies(truth_vision ${catkin_EXPORTED_TARGETS})
 add_executable(plant_bench src/plant_bench.cpp)
 target_link_libraries(plant_bench workcell_plant)
 
-install(TARGETS workcell_plant arm_sim camera_sim truth_vision plant_bench
+install(TARGETS workcell_plant workcell_camera_scene arm_sim camera_sim truth_vision plant_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -61,6 +67,11 @@ if(CATKIN_ENABLE_TESTING)
   if(TARGET plant_test)
     target_compile_definitions(plant_test PRIVATE DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../workcell_description")
     target_link_libraries(plant_test workcell_plant)
+  endif()
+  catkin_add_gtest(camera_scene_test test/camera_scene_test.cpp)
+  if(TARGET camera_scene_test)
+    target_compile_definitions(camera_scene_test PRIVATE DESCRIPTION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../workcell_description")
+    target_link_libraries(camera_scene_test workcell_camera_scene workcell_plant)
   endif()
   find_package(rostest REQUIRED)
   add_rostest(test/arm_sim.test DEPENDENCIES arm_sim)

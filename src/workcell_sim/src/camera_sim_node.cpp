@@ -16,6 +16,9 @@
 #include <workcell_geometry/arm_model.h>
 
 #include "vision_classifier/render.h"
+#include "workcell_sim/camera_scene.h"
+
+#include <boost/optional.hpp>
 
 #include <cmath>
 #include <deque>
@@ -122,25 +125,14 @@ private:
     return state;
   }
 
-  static bool same(const workcell_geometry::ArmState& a, const workcell_geometry::ArmState& b)
+  /** @brief The ground truth's objects, as the scene core takes them. */
+  static std::vector<workcell_sim::SeenObject> seen(const workcell_msgs::SimState::ConstPtr& truth)
   {
-    return a.q == b.q && a.finger == b.finger;
-  }
-
-  static bool sameTruth(const workcell_msgs::SimState::ConstPtr& a, const workcell_msgs::SimState::ConstPtr& b)
-  {
-    if (a == b)
-      return true;
-    if (!a || !b || a->objects.size() != b->objects.size())
-      return false;
-    for (std::size_t i = 0; i < a->objects.size(); ++i)
-    {
-      const auto &p = a->objects[i], &q = b->objects[i];
-      if (p.id != q.id || p.type != q.type || p.x != q.x || p.y != q.y || p.z != q.z || p.theta != q.theta ||
-          p.held != q.held)
-        return false;
-    }
-    return true;
+    std::vector<workcell_sim::SeenObject> out;
+    if (truth)
+      for (const auto& o : truth->objects)
+        out.push_back(workcell_sim::SeenObject{ o.id, o.type, o.x, o.y, o.z, o.theta, o.held != 0 });
+    return out;
   }
 
   void onTimer(const ros::TimerEvent&)
@@ -159,40 +151,23 @@ private:
     if (!truth_)
       ROS_WARN_THROTTLE(10.0, "camera_sim: no ground truth on /sim/objects yet: an empty table");
     sensor_msgs::Image& msg = last_;
-    const bool unchanged = drawn_ && sameTruth(truth_, drawn_truth_) && state && same(*state, drawn_state_);
-    if (!unchanged)
+    workcell_sim::CameraScene scene;
+    scene.objects = seen(truth_);
+    scene.has_arm = state != nullptr;
+    if (state)
+      scene.arm = *state;
+    if (!drawn_ || !workcell_sim::sameScene(scene, *drawn_))
     {
       // a held object moves with the hand from the ground truth's instant to the picture's
-      Eigen::Isometry3d carry = Eigen::Isometry3d::Identity();
       const workcell_geometry::ArmState* then = truth_ ? stateAt(truth_->header.stamp) : nullptr;
-      if (state && then)
-      {
-        const auto now_poses = arm_.forward(*state);
-        const auto then_poses = arm_.forward(*then);
-        const auto a = now_poses.find("tool_link"), b = then_poses.find("tool_link");
-        if (a != now_poses.end() && b != then_poses.end())
-          carry = (base_ * a->second) * (base_ * b->second).inverse();
-      }
+      const workcell_sim::CameraScene now = workcell_sim::sceneAt(scene.objects, arm_, base_, then, state);
       std::vector<RenderObject> objects;
-      if (truth_)
-        for (const auto& o : truth_->objects)
-        {
-          const auto ty = types_.find(o.type);
-          if (ty == types_.end())
-            continue;
-          double x = o.x, y = o.y, z = o.z, theta = o.theta;
-          if (o.held)
-          {
-            const Eigen::Vector3d at = carry * Eigen::Vector3d(o.x, o.y, o.z);
-            const double th = o.theta * M_PI / 180.0;  // degrees, as SimObject has it
-            const Eigen::Vector3d axis = carry.linear() * Eigen::Vector3d(std::cos(th), std::sin(th), 0.0);
-            x = at.x();
-            y = at.y();
-            z = at.z();
-            theta = std::atan2(axis.y(), axis.x()) * 180.0 / M_PI;
-          }
-          objects.push_back(objectOf(ty->second, x, y, theta, z - ty->second.height() / 2.0));
-        }
+      for (const auto& o : now.objects)
+      {
+        const auto ty = types_.find(o.type);
+        if (ty != types_.end())
+          objects.push_back(objectOf(ty->second, o.x, o.y, o.theta, o.z - ty->second.height() / 2.0));
+      }
       std::vector<RenderSolid> arm;
       if (state)
         arm = armSolids(arm_, base_, *state);
@@ -202,10 +177,7 @@ private:
       msg.encoding = "mono8";
       msg.step = img.cols;
       msg.data.assign(img.data, img.data + img.total());
-      drawn_ = true;
-      drawn_truth_ = truth_;
-      if (state)
-        drawn_state_ = *state;
+      drawn_ = std::move(scene);
       ++drawn_count_;
     }
     msg.header.stamp = taken;
@@ -266,9 +238,7 @@ private:
   workcell_msgs::SimState::ConstPtr truth_;
   // the last picture drawn, and what it showed
   sensor_msgs::Image last_;
-  bool drawn_ = false;
-  workcell_msgs::SimState::ConstPtr drawn_truth_;
-  workcell_geometry::ArmState drawn_state_;
+  boost::optional<workcell_sim::CameraScene> drawn_;
   unsigned long frames_ = 0, drawn_count_ = 0;
   ros::WallTime last_picture_;
 };
