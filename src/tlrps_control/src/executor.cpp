@@ -549,28 +549,36 @@ void Executor::sendPiece(const ArmFeedback& fb, double now, std::vector<ArmComma
   // pieces would cost the arm's cycle time, and far faster than real time seconds of plant time); the
   // simulation one step ahead watches it as it goes (tickMotion) and stops the arm before a piece
   // that a changed world model blocks. The path was free in the world model it was planned in.
+  // acknowledged once the arm has received this and every trajectory sent before it in this tick (a stop)
+  std::uint32_t before = 0;
+  for (const auto& c : *out)
+    before += c.kind == ArmCommand::GRIPPER ? 0 : 1;
+  const double t = sendRest(pieces_[piece_][0], out);
+  piece_start_ = pieces_[piece_][0];
+  traj_base_ = fb.trajectories + before + 1;
+  piece_sent_at_ = now;
+  sent_wall_ = fb.wall;
+  sent_from_ = fb.state;
+  resent_ = 0;
+  acked_ = false;
+  deadline_ = now + t + params_.timeout_margin;
+  checked_revision_ = model_.revision();
+  checked_to_ = pieces_.size() - 1;  // the whole path was free in the world model it was planned in
+}
+
+double Executor::sendRest(const ArmState& from, std::vector<ArmCommand>* out) const
+{
   ArmCommand cmd;
   cmd.kind = ArmCommand::TRAJECTORY;
-  cmd.points.push_back(TrajectoryPoint{ pieces_[piece_][0].q, 0.0 });
+  cmd.points.push_back(TrajectoryPoint{ from.q, 0.0 });
   double t = 0.0;
   for (std::size_t k = piece_; k < pieces_.size(); ++k)
   {
     t += durations_[k];
     cmd.points.push_back(TrajectoryPoint{ pieces_[k][1].q, t });
   }
-  // acknowledged once the arm has received this and every trajectory sent before it in this tick (a stop)
-  std::uint32_t before = 0;
-  for (const auto& c : *out)
-    before += c.kind == ArmCommand::GRIPPER ? 0 : 1;
   out->push_back(cmd);
-  piece_start_ = pieces_[piece_][0];
-  traj_base_ = fb.trajectories + before + 1;
-  piece_sent_at_ = now;
-  resent_ = 0;
-  acked_ = false;
-  deadline_ = now + t + params_.timeout_margin;
-  checked_revision_ = model_.revision();
-  checked_to_ = pieces_.size() - 1;  // the whole path was free in the world model it was planned in
+  return t;
 }
 
 double Executor::remaining() const
@@ -730,6 +738,7 @@ Executor::Phase Executor::startGripper(const Step& step, const ArmFeedback& fb, 
   grip_base_ = fb.gripper_commands + 1;
   grip_from_ = fb.state.finger;
   acked_ = false;
+  sent_wall_ = fb.wall;
   deadline_ = now + arm_.finger().upper / params_.gripper_speed + params_.timeout_margin;
   return Phase::GRIPPING;
 }
@@ -874,6 +883,19 @@ void Executor::tickGripper(const ArmFeedback& fb, double now, std::vector<ArmCom
       bound_ += std::abs(fb.state.finger - grip_from_) / arm_.finger().velocity;
     phase_ = Phase::NEXT_STEP;
   }
+  else if (!acknowledged && fb.wall >= 0.0 && sent_wall_ >= 0.0)
+  {
+    // not yet heard of: given up in wall-clock time, as an unanswered trajectory is
+    if (fb.wall - sent_wall_ > 4.0 * params_.resend_after)
+    {
+      phase_ = Phase::NEXT_STEP;
+      fail(fb, TaskReport::FAILED_GRASP, "", cmd_.object + ": the arm did not acknowledge the gripper command within " +
+                                                 num(4.0 * params_.resend_after) +
+                                                 " s of wall-clock time (is the arm running?)",
+           out, false);
+      steps_.clear();
+    }
+  }
   else if (now > deadline_)
   {
     phase_ = Phase::NEXT_STEP;
@@ -952,25 +974,41 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
     }
     // else: the joint states lag the status; the next tick sees the arm at the end
   }
-  if (phase_ == Phase::MOVING && !acknowledged && now > piece_sent_at_ + 1.0 && resent_ < 3)
+  // the arm not answering: in wall-clock time when it is known (far faster than real time a second of
+  // plant time is less than a busy machine's delay), else in plant time
+  const bool wall_known = fb.wall >= 0.0 && sent_wall_ >= 0.0;
+  const double unheard = wall_known ? fb.wall - sent_wall_ : now - piece_sent_at_;
+  if (phase_ == Phase::MOVING && !acknowledged && unheard > params_.resend_after && resent_ < 3)
   {
-    // the arm has not heard of the piece a second after it went (a message lost as a connection
-    // came up): send it again from where the arm is
-    ++resent_;
-    ArmCommand again;
-    again.kind = ArmCommand::TRAJECTORY;
-    again.points.push_back(TrajectoryPoint{ fb.state.q, 0.0 });
-    double t = 0.0;
-    for (std::size_t k = piece_; k < pieces_.size(); ++k)
+    double moved = 0.0;
+    for (std::size_t j = 0; j < fb.state.q.size() && j < sent_from_.q.size(); ++j)
+      moved = std::max(moved, std::abs(fb.state.q[j] - sent_from_.q[j]));
+    if (moved > params_.goal_tolerance)
     {
-      t += durations_[k];
-      again.points.push_back(TrajectoryPoint{ pieces_[k][1].q, t });
+      // the arm follows it: the status saying so is only late (a second copy would make the count of
+      // the first look like the second's acknowledgement, and the arm go back along the path)
+      traj_base_ = fb.trajectories;
     }
-    out->push_back(again);
-    traj_base_ = fb.trajectories + 1;
-    piece_sent_at_ = now;
+    else
+    {
+      // the arm has not heard of it (a message lost as a connection came up): send it again from where
+      // the arm is, which is where it was
+      ++resent_;
+      sendRest(fb.state, out);
+      traj_base_ = fb.trajectories + 1;
+      piece_sent_at_ = now;
+      sent_wall_ = fb.wall;
+    }
   }
-  if (phase_ == Phase::MOVING && now > deadline_)
+  else if (phase_ == Phase::MOVING && !acknowledged && wall_known && unheard > params_.resend_after)
+  {
+    fail(fb, TaskReport::COLLISION, "", cmd_.object + ": the arm did not acknowledge the trajectory, sent " +
+                                            std::to_string(resent_ + 1) + " times, " +
+                                            num(params_.resend_after) + " s of wall-clock time apart (is the arm running?)",
+         out, true);
+    steps_.clear();  // an arm that does not answer cannot be recovered
+  }
+  else if (phase_ == Phase::MOVING && (acknowledged || !wall_known) && now > deadline_)
   {
     fail(fb, TaskReport::COLLISION, "", cmd_.object + ": the arm did not finish its motion within " +
                                             num(params_.timeout_margin) + " s of its time (is the arm running?)",

@@ -199,17 +199,18 @@ void Tlrps::status(bool moving, bool force_switch, const std::string& stopped_by
   have_status_ = true;
 }
 
-ArmFeedback Tlrps::feedback(bool arm_connected) const
+ArmFeedback Tlrps::feedback(bool arm_connected, double wall) const
 {
   ArmFeedback fb = feedback_;
+  fb.wall = wall;
   // the arm must hear us too: a message published before its subscription connects is lost
   fb.valid = have_joints_ && have_status_ && arm_connected;
   return fb;
 }
 
-bool Tlrps::command(const TaskCommand& cmd, bool arm_connected, double now, TaskReport* report)
+bool Tlrps::command(const TaskCommand& cmd, bool arm_connected, double now, TaskReport* report, double wall)
 {
-  ArmFeedback fb = feedback(arm_connected);
+  ArmFeedback fb = feedback(arm_connected, wall);
   fb.valid = fb.valid && homed_;
   return exec_.submit(cmd, fb, now, report);
 }
@@ -380,9 +381,10 @@ bool Tlrps::restore(const std::string& text, double now, double max_age, const s
   return true;
 }
 
-bool Tlrps::tick(double now, bool arm_connected, std::vector<ArmCommand>* out, TaskReport* report, UpdateOut* update)
+bool Tlrps::tick(double now, bool arm_connected, std::vector<ArmCommand>* out, TaskReport* report, UpdateOut* update,
+                 double wall)
 {
-  const ArmFeedback fb = feedback(arm_connected);
+  const ArmFeedback fb = feedback(arm_connected, wall);
   bool restart_report = false;
   if ((restored_hand_ || interrupted_) && fb.valid)
   {

@@ -101,6 +101,7 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("piece_duration", e.piece_duration, e.piece_duration);
   pnh.param("lookahead", e.lookahead, e.lookahead);
   pnh.param("timeout_margin", e.timeout_margin, e.timeout_margin);
+  pnh.param("resend_after", e.resend_after, e.resend_after);
   pnh.param("approach_height", e.pick_place.approach_height, e.pick_place.approach_height);
   pnh.param("grasp_below_top", e.pick_place.grasp_below_top, e.pick_place.grasp_below_top);
   pnh.param("grasp_below_top_min", e.pick_place.grasp_below_top_min, e.pick_place.grasp_below_top_min);
@@ -324,7 +325,7 @@ private:
       report(r);
       return;
     }
-    if (tlrps_.command(fromMsg(msg), armConnected(), ros::Time::now().toSec(), &r))
+    if (tlrps_.command(fromMsg(msg), armConnected(), ros::Time::now().toSec(), &r, ros::WallTime::now().toSec()))
       report(r);
   }
 
@@ -434,7 +435,7 @@ private:
     std::vector<ArmCommand> out;
     TaskReport r;
     UpdateOut u;
-    const bool ended = tlrps_.tick(now, armConnected(), &out, &r, &u);
+    const bool ended = tlrps_.tick(now, armConnected(), &out, &r, &u, ros::WallTime::now().toSec());
     for (const auto& c : out)
       send(c);
     if (u.seq > 0)

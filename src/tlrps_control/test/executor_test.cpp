@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <random>
@@ -43,6 +44,12 @@ struct Cell
   std::vector<Change> changes;
   int stops = 0;
   int drop_trajectories = 0;  // the next n trajectories are lost on the way (the arm never hears of them)
+  double trajectory_delay = 0.0;  // s of plant time each trajectory takes to reach the arm (a busy machine)
+  double wall_per_second = -1.0;  // wall-clock s per s of plant time (0.01: 100 x real time); < 0: unknown
+  std::deque<std::pair<double, ArmCommand>> in_flight;  // trajectories on their way, by when they arrive
+  std::vector<ArmCommand> delivered;                    // every trajectory the arm received, in order
+  double status_lag = 0.0;  // s of plant time by which the arm's count of trajectories reaches TLRPS late
+  std::deque<std::pair<double, std::uint32_t>> counts;  // the count as it was, by time
 
   explicit Cell(const ExecutorParams& params = ExecutorParams(), const std::string& scenario = "") : d(scenario)
   {
@@ -59,8 +66,25 @@ struct Cell
     fb.force_switch = plant.forceSwitch();
     fb.stopped_by = plant.stoppedBy().object;
     fb.trajectories = trajectories;
+    for (const auto& k : counts)
+      if (k.first <= t - status_lag + 1e-9)
+        fb.trajectories = k.second;
     fb.gripper_commands = gripper_commands;
+    fb.wall = wall_per_second >= 0.0 ? t * wall_per_second : -1.0;
     return fb;
+  }
+
+  void deliver(const ArmCommand& c)
+  {
+    ++trajectories;
+    delivered.push_back(c);
+    if (c.kind == ArmCommand::STOP)
+    {
+      ++stops;
+      plant.stop();
+    }
+    else
+      plant.followTrajectory(c.points);
   }
 
   void apply(const std::vector<ArmCommand>& out)
@@ -78,14 +102,10 @@ struct Cell
         --drop_trajectories;
         continue;
       }
-      ++trajectories;
-      if (c.kind == ArmCommand::STOP)
-      {
-        ++stops;
-        plant.stop();
-      }
+      if (trajectory_delay > 0.0)
+        in_flight.emplace_back(t + trajectory_delay, c);
       else
-        plant.followTrajectory(c.points);
+        deliver(c);
     }
   }
 
@@ -114,6 +134,17 @@ struct Cell
       plant.step(0.005);
       t += 0.005;
       ++k;
+      while (!in_flight.empty() && in_flight.front().first <= t + 1e-9)
+      {
+        deliver(in_flight.front().second);
+        in_flight.pop_front();
+      }
+      if (status_lag > 0.0)
+      {
+        counts.emplace_back(t, trajectories);
+        while (counts.size() > 1 && counts[1].first <= t - status_lag)
+          counts.pop_front();
+      }
       if (script)
         script();
       if (camera && k % 20 == 0)
@@ -236,6 +267,67 @@ TEST(Executor, APieceTheArmNeverHeardOfIsSentAgain)
   EXPECT_EQ(r.outcome, TaskReport::DONE) << r.detail;
   EXPECT_EQ(c.drop_trajectories, 0);
   EXPECT_EQ(c.plant.objects().at(p).compartment, "compartment-1-1");
+}
+
+TEST(Executor, ATrajectoryLateInPlantTimeButNotInWallTimeIsNotSentAgain)
+{
+  // at 100 x real time, a machine busy for 40 ms holds a trajectory back 4 s of plant time: the arm gets
+  // each one late, and its status says so later still; sent again, the first copy's count looked like
+  // the second's, the arm went back up the line it had just come down while the gripper closed
+  std::vector<std::size_t> sent;
+  for (const double delay : { 0.0, 4.0 })
+  {
+    Cell c;
+    c.wall_per_second = 0.01;
+    const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+    const std::string id = c.seen(p);
+    c.delivered.clear();
+    c.trajectory_delay = delay;
+    c.status_lag = delay;
+    const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1", 0.0, 0.0, 200.0);
+    EXPECT_EQ(r.outcome, TaskReport::DONE) << "delay " << delay << ": " << r.detail;
+    EXPECT_EQ(c.plant.objects().at(p).compartment, "compartment-1-1") << delay;
+    EXPECT_EQ(c.stops, 0) << delay;
+    sent.push_back(c.delivered.size());
+  }
+  EXPECT_EQ(sent[1], sent[0]) << "each step's trajectory went once, late or not";
+
+  // in real time, the arm follows each trajectory at once but says so 1.5 s later, past the second
+  // of wall-clock time after which an unanswered trajectory goes again: the arm moving is its answer
+  Cell c;
+  c.wall_per_second = 1.0;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  const std::string id = c.seen(p);
+  c.delivered.clear();
+  c.status_lag = 1.5;
+  const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1", 0.0, 0.0, 200.0);
+  EXPECT_EQ(r.outcome, TaskReport::DONE) << r.detail;
+  EXPECT_EQ(c.delivered.size(), sent[0]) << "the late status did not make a trajectory go again";
+}
+
+TEST(Executor, APieceLostInWallTimeIsSentAgainAndAnArmThatNeverAnswersIsGivenUp)
+{
+  // at 10 x real time, the second of wall-clock time after which a trajectory goes again is 10 s of
+  // plant time: longer than the timeout of the motion in plant time, which waits for it
+  Cell c;
+  c.wall_per_second = 0.1;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  const std::string id = c.seen(p);
+  c.drop_trajectories = 1;
+  TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1", 0.0, 0.0, 200.0);
+  EXPECT_EQ(r.outcome, TaskReport::DONE) << r.detail;
+  EXPECT_EQ(c.drop_trajectories, 0);
+  EXPECT_EQ(c.plant.objects().at(p).compartment, "compartment-1-1");
+
+  c.run(1.0);
+  c.drop_trajectories = 1000;  // the arm hears nothing any more
+  const double t0 = c.t;
+  r = c.command(TaskCommand::PUT_AT, id, "", 0.10, -0.22, 200.0);
+  EXPECT_EQ(r.outcome, TaskReport::COLLISION) << r.detail;
+  EXPECT_NE(r.detail.find("did not acknowledge the trajectory, sent 4 times"), std::string::npos) << r.detail;
+  EXPECT_NEAR((c.t - t0) * c.wall_per_second, 4.0, 0.1) << "4 s of wall-clock time: 1 s apart, 3 times again";
+  EXPECT_EQ(c.drop_trajectories, 1000 - 4) << "4 copies";
+  EXPECT_EQ(c.stops, 1) << "then the stop";
 }
 
 TEST(Executor, EveryShapeGoesInAndComesOutAgain)

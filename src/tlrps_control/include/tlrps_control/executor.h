@@ -49,6 +49,10 @@ struct ExecutorParams
   double lookahead = 1.0;         // s of motion ahead checked again against a changed world model
   double goal_tolerance = 0.003;  // rad: a piece has ended when every axis is this close to its end
   double timeout_margin = 10.0;   // s beyond a piece's (or the gripper's) expected duration
+  // wall-clock s after which a trajectory the arm has not acknowledged (and has not begun to follow)
+  // goes again: a message lost as a connection comes up is lost in wall time, not in plant time (far
+  // faster than real time a second of plant time is milliseconds, less than a busy machine's delay)
+  double resend_after = 1.0;
   double gripper_speed = 0.02;    // m/s of each finger, for the gripper's timeout
   double check_resolution = 0.01; // rad between the states checked along a piece
   double safety_margin = 0.001;   // m: TLRPS keeps the arm this far from everything it has not to touch
@@ -73,6 +77,7 @@ struct ArmFeedback
   std::string stopped_by;       // the last trajectory stopped at contact (what the controller says it hit)
   std::uint32_t trajectories = 0;     // trajectories the arm has received so far
   std::uint32_t gripper_commands = 0; // gripper commands the arm has received so far
+  double wall = -1.0;  // wall-clock s when this feedback is used (< 0: unknown, the plant's clock stands in)
 };
 
 /** @brief One thing to send to the arm. */
@@ -251,6 +256,9 @@ private:
   bool startMotion(const ArmFeedback& fb, const std::vector<ArmState>& waypoints, const std::vector<double>& times,
                    double now, std::vector<ArmCommand>* out);
   void sendPiece(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out);
+  /** @brief Append the trajectory from `from` along the rest of the path (the piece under way on);
+   *  its duration. */
+  double sendRest(const ArmState& from, std::vector<ArmCommand>* out) const;
   /** @brief Seconds of motion from the piece the arm is in to the end of the path. */
   double remaining() const;
   /** @brief Moves piece_ on to the piece the arm is in (at: its joint state). */
@@ -304,6 +312,8 @@ private:
   std::uint32_t grip_base_ = 0;  // the arm's gripper count that acknowledges the gripper command
   double deadline_ = 0.0;
   double piece_sent_at_ = 0.0;
+  double sent_wall_ = -1.0;  // wall-clock s the trajectory or gripper command under way went (< 0: unknown)
+  ArmState sent_from_;             // where the arm was when it went
   int resent_ = 0;              // times the piece under way was sent again, unacknowledged
   bool acked_ = false;          // the arm has acknowledged the piece (or gripper command) under way: its
                                 // deadline then runs from when it was seen to start, not from when it went

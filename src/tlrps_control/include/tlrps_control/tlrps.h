@@ -84,8 +84,9 @@ public:
               std::uint32_t gripper_commands);
 
   /** @brief A task-level command. arm_connected: the arm subscribes to what TLRPS sends. True when it
-   *  ended at once (report filled), false when under way. */
-  bool command(const TaskCommand& cmd, bool arm_connected, double now, TaskReport* report);
+   *  ended at once (report filled), false when under way. wall: the wall-clock time (s; < 0 unknown),
+   *  for the timeouts of messages to the arm, which are lost or late in wall time. */
+  bool command(const TaskCommand& cmd, bool arm_connected, double now, TaskReport* report, double wall = -1.0);
   /** @brief The REJECTED (WRONG) report of a command refused before it reached the executor (a node
    *  speaking as CSR that is not it), naming what the hand holds; nothing changes. */
   TaskReport refuse(const TaskCommand& cmd, const std::string& detail) const;
@@ -101,8 +102,9 @@ public:
 
   /** @brief One tick of the loop at time now (s): homing at start, the executor, the update to send.
    *  Appends the commands for the arm to `out`; fills `update` when one is due (returns it in
-   *  update->seq > 0). True when a command ended: `report` is filled. */
-  bool tick(double now, bool arm_connected, std::vector<ArmCommand>* out, TaskReport* report, UpdateOut* update);
+   *  update->seq > 0). True when a command ended: `report` is filled. wall: as for command(). */
+  bool tick(double now, bool arm_connected, std::vector<ArmCommand>* out, TaskReport* report, UpdateOut* update,
+            double wall = -1.0);
 
   /** @brief What a restarted TLRPS needs to carry on under the same names (the node writes it to its
    *  state file at every change): the objects and their id counters, what the hand holds, the command
@@ -150,7 +152,7 @@ public:
   }
 
 private:
-  ArmFeedback feedback(bool arm_connected) const;
+  ArmFeedback feedback(bool arm_connected, double wall) const;
 
   ArmModel arm_;
   workcell_description::ComponentTypes types_;
