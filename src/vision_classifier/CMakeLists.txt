@@ -23,7 +23,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS} ${OpenCV_
 set(DESCRIPTION_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../workcell_description)
 
 # The ROS-free core: camera model, renderer, classifier, data set.
-add_library(vision_core src/camera_model.cpp src/render.cpp src/classifier.cpp src/dataset.cpp)
+add_library(vision_core src/camera_model.cpp src/render.cpp src/classifier.cpp src/dataset.cpp src/picture_memo.cpp)
 target_link_libraries(vision_core ${OpenCV_LIBS} yaml-cpp ${workcell_description_LIBRARIES})
 target_compile_options(vision_core PRIVATE -Wall -Wextra -fvisibility-inlines-hidden)
 

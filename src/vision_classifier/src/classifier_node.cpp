@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision_classifier/classifier.h"
+#include "vision_classifier/picture_memo.h"
 #include <workcell_lcm/ros.h>
 
 #include <memory>
@@ -139,28 +140,22 @@ private:
       return;
     }
     // a picture identical to the last one (a scene that did not change: camera_sim sends it again rather
-    // than drawing it again) seen from the same camera is not classified again
-    const bool again = img.data == last_data_ && img.width == last_width_ && img.height == last_height_ &&
-                       img.encoding == last_encoding_ &&
-                       cam.fx == last_cam_.fx && cam.fy == last_cam_.fy && cam.cx == last_cam_.cx &&
-                       cam.cy == last_cam_.cy && cam.table_T_camera.matrix() == last_cam_.table_T_camera.matrix();
-    if (!again)
-    {
-      cv::Mat gray;
-      std::string why;
-      if (!toGray(img, &gray, &why))
-      {
-        ROS_ERROR_THROTTLE(10.0, "classifier_node: image dropped: %s", why.c_str());
-        return;
-      }
-      last_dets_ = classifier_.detect(gray, cam, types_);
-      last_data_ = img.data;
-      last_width_ = img.width;
-      last_height_ = img.height;
-      last_encoding_ = img.encoding;
-      last_cam_ = cam;
-    }
-    const auto& dets = last_dets_;
+    // than drawing it again) seen through the same camera is not classified again
+    const std::vector<ShapeDetection>* found =
+        memo_.detections(img.data, img.width, img.height, img.encoding, cam, [&](std::vector<ShapeDetection>* out) {
+          cv::Mat gray;
+          std::string why;
+          if (!toGray(img, &gray, &why))
+          {
+            ROS_ERROR_THROTTLE(10.0, "classifier_node: image dropped: %s", why.c_str());
+            return false;
+          }
+          *out = classifier_.detect(gray, cam, types_);
+          return true;
+        });
+    if (!found)
+      return;
+    const auto& dets = *found;
     workcell_lcm::Workspace ws;
     ws.utime = static_cast<std::int64_t>(img.header.stamp.toNSec() / 1000);
     ws.frame = ++frame_;
@@ -184,12 +179,7 @@ private:
   ros::Subscriber info_sub_, image_sub_;
   sensor_msgs::CameraInfo::ConstPtr info_;
   std::uint32_t frame_ = 0;
-  // the last picture classified, and what was found in it
-  std::vector<std::uint8_t> last_data_;
-  std::uint32_t last_width_ = 0, last_height_ = 0;
-  std::string last_encoding_;
-  CameraModel last_cam_;
-  std::vector<ShapeDetection> last_dets_;
+  PictureMemo memo_;  // the last picture classified, and what was found in it
 };
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "vision_classifier/dataset.h"
+#include "vision_classifier/picture_memo.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -216,6 +217,71 @@ TEST(Classifier, ADrawingThatIsNotOurRenderIsReadToo)
   EXPECT_EQ(n["box"], 1);
   EXPECT_EQ(n["triangle"], 1);
   EXPECT_EQ(n["unknown"], 0);
+}
+
+TEST(PictureMemo, TheSamePictureThroughTheSameCameraIsClassifiedOnce)
+{
+  const World w;
+  std::mt19937 rng(3);
+  const cv::Mat img = w.renderer.render({ objectOf(w.types.at("box"), 0.10, 0.20, 30.0) }, {}, RenderParams(), rng);
+  const std::vector<std::uint8_t> pixels(img.data, img.data + img.total());
+  int calls = 0;
+  const PictureMemo::Classify classify = [&](std::vector<ShapeDetection>* out) {
+    ++calls;
+    const cv::Mat view(img.rows, img.cols, CV_8UC1, const_cast<std::uint8_t*>(pixels.data()));
+    *out = w.classifier.detect(view, w.cam, w.types);
+    return true;
+  };
+  PictureMemo memo;
+  const std::uint32_t W = img.cols, H = img.rows;
+  const auto* first = memo.detections(pixels, W, H, "mono8", w.cam, classify);
+  ASSERT_NE(first, nullptr);
+  ASSERT_EQ(first->size(), 1u);
+  const ShapeDetection box = first->front();
+  EXPECT_EQ(box.type, "box");
+  const auto* again = memo.detections(pixels, W, H, "mono8", w.cam, classify);
+  ASSERT_NE(again, nullptr);
+  EXPECT_EQ(calls, 1) << "the same picture again is not classified again";
+  ASSERT_EQ(again->size(), 1u);
+  EXPECT_EQ(again->front().x, box.x);
+  EXPECT_EQ(memo.classified(), 1u);
+  EXPECT_EQ(memo.reused(), 1u);
+
+  // any change is another picture: one pixel, the encoding, the size, the camera's intrinsics or pose
+  std::vector<std::uint8_t> one_pixel = pixels;
+  one_pixel[one_pixel.size() / 2] ^= 1;
+  memo.detections(one_pixel, W, H, "mono8", w.cam, classify);
+  EXPECT_EQ(calls, 2);
+  memo.detections(pixels, W, H, "mono8", w.cam, classify);
+  EXPECT_EQ(calls, 3) << "only the last picture is remembered";
+  memo.detections(pixels, W, H, "8UC1", w.cam, classify);
+  EXPECT_EQ(calls, 4);
+  memo.detections(pixels, H, W, "8UC1", w.cam, classify);
+  EXPECT_EQ(calls, 5);
+  CameraModel moved = w.cam;
+  moved.table_T_camera.translation().x() += 1e-6;
+  memo.detections(pixels, H, W, "8UC1", moved, classify);
+  EXPECT_EQ(calls, 6);
+  CameraModel zoomed = moved;
+  zoomed.fx += 1e-9;
+  memo.detections(pixels, H, W, "8UC1", zoomed, classify);
+  EXPECT_EQ(calls, 7);
+  EXPECT_TRUE(sameCamera(w.cam, w.cam));
+  EXPECT_FALSE(sameCamera(w.cam, moved));
+
+  // a picture that cannot be read finds nothing, and what was remembered stays
+  memo.detections(pixels, W, H, "mono8", w.cam, classify);
+  EXPECT_EQ(calls, 8);
+  const PictureMemo::Classify unreadable = [&](std::vector<ShapeDetection>*) {
+    ++calls;
+    return false;
+  };
+  EXPECT_EQ(memo.detections(one_pixel, W, H, "yuv422", w.cam, unreadable), nullptr);
+  EXPECT_EQ(calls, 9);
+  const auto* kept = memo.detections(pixels, W, H, "mono8", w.cam, classify);
+  EXPECT_EQ(calls, 9);
+  ASSERT_NE(kept, nullptr);
+  EXPECT_EQ(kept->size(), 1u);
 }
 
 TEST(DataSet, TheSameSeedGivesTheSameSamplesAndModel)
