@@ -111,6 +111,11 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
   pending_.insert(pending_.end(), changes.begin(), changes.end());
   snapshot_utime_ = ws.utime;
   ++frames_;
+  // a picture counts toward the first update when it was taken with the arm home, and the arm's poses
+  // before (which hide what is under them in it) are the home pose too
+  const double settled = homed_at_ + (params_.home_at_start ? params_.occlusion_before : 0.0);
+  if (homed_ && (taken < 0.0 || taken >= settled))
+    ++frames_at_home_;
 }
 
 bool Tlrps::health(const std::vector<std::string>& compartments, const std::vector<bool>& operating, std::string* why)
@@ -431,7 +436,8 @@ bool Tlrps::tick(double now, bool arm_connected, std::vector<ArmCommand>* out, T
   if (homing_started_ && !homed_ && !exec_.busy())
   {
     homed_ = true;
-    frames_at_home_ = frames_;
+    homed_at_ = now;
+    frames_at_home_ = 0;
     log_.info("the arm is home");
   }
   std::vector<Change> own;
@@ -445,7 +451,7 @@ bool Tlrps::tick(double now, bool arm_connected, std::vector<ArmCommand>* out, T
 
   update->seq = 0;
   // the first update waits until the world model has seen the scene with the arm home
-  const bool ready = homed_ && frames_ >= frames_at_home_ + static_cast<unsigned long>(params_.initial_frames);
+  const bool ready = homed_ && frames_at_home_ >= static_cast<unsigned long>(params_.initial_frames);
   const bool periodic = sent_full_ && !resync_ && params_.full_update_period > 0.0 &&
                         (now - last_full_ >= params_.full_update_period || now < last_full_);
   const bool full = !sent_full_ || resync_ || periodic;

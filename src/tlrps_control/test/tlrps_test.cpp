@@ -10,6 +10,7 @@
 #include "tlrps_control/tlrps.h"
 
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <set>
 
@@ -27,6 +28,8 @@ struct Harness
   std::vector<TaskReport> reports;
   std::uint32_t trajectories = 0, gripper_commands = 0, frame = 0;
   double t = 0.0;
+  double picture_latency = 0.0;  // s from a picture's instant until TLRPS has it (camera and classifier)
+  std::deque<workcell_lcm::Workspace> pictures;  // taken, not yet arrived
 
   explicit Harness(TlrpsParams p = TlrpsParams())
   {
@@ -75,7 +78,12 @@ struct Harness
       plant.step(0.005);
       t += 0.005;
       if (camera && k % 20 == 0)
-        tlrps->frame(picture());
+        pictures.push_back(picture());
+      while (!pictures.empty() && pictures.front().utime * 1e-6 <= t - picture_latency + 1e-9)
+      {
+        tlrps->frame(pictures.front());
+        pictures.pop_front();
+      }
       if (k % 2 == 0)
       {
         feedback();
@@ -136,6 +144,31 @@ TEST(Tlrps, TheFirstUpdateIsFullAndComesOnlyOnceTheArmIsHomeAndTheSceneWasSeen)
   EXPECT_EQ(h.count(Change::ADD, first), 3) << "the workcell and the two objects";
   EXPECT_GT(first.stamp_utime, 0) << "stamped with the frame it describes";
   EXPECT_TRUE(h.reports.empty()) << "homing is the executor's own: nobody is told";
+}
+
+TEST(Tlrps, PicturesTakenBeforeTheArmWasHomeDoNotCountTowardTheFirstUpdate)
+{
+  // far faster than real time, pictures arrive seconds of plant time late: those that come first after
+  // the arm is home were taken while it was still over the bin, where the arm's poses hide what is
+  // under them. Counted, the first full update lacked the hidden objects, and CSR, told the
+  // compartments were empty, sent a spare into one that was full.
+  Harness h;
+  h.picture_latency = 3.0;
+  ArmState away = h.plant.arm();
+  away.q[0] = 0.6;
+  const Eigen::Vector3d under = h.d.arm.forward(away).at("tool_link").translation();
+  h.plant.addObject("box", 0.0, -0.20, 0.0);
+  h.plant.addObject("cylinder", under.x(), under.y(), 0.0);  // below the arm until it goes home
+  h.plant.setArm(away);
+  h.run(30.0);
+  ASSERT_TRUE(h.tlrps->homed());
+  ASSERT_FALSE(h.updates.empty());
+  const UpdateOut& first = h.updates.front();
+  EXPECT_TRUE(first.full);
+  EXPECT_EQ(h.count(Change::ADD, first), 3) << "the workcell and both objects, the one the arm hid included";
+  for (const auto& u : h.updates)
+    if (&u != &first)
+      EXPECT_EQ(h.count(Change::ADD, u), 0) << "no object comes after the first update: update " << u.seq;
 }
 
 TEST(Tlrps, NoUpdateWithoutAChangeAndAFullOneOnRequest)

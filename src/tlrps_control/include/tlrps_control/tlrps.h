@@ -2,7 +2,9 @@
 // workspace descriptions, the executor, and the update protocol with CSR.
 //
 // The update protocol: at start the arm goes home first (out of the camera's view), and the first
-// update waits until the world model has interpreted initial_frames frames with the arm home; it is
+// update waits until the world model has interpreted initial_frames frames taken with the arm home (a
+// picture arrives late: far faster than real time, seconds of plant time late, and the arm's poses of
+// occlusion_before before it hide what is under them; a picture taken before that is not counted); it is
 // a full update (the workcell, every object as an Add, a Fail for each broken compartment). After it,
 // each tick sends the changes gathered since the last update (the world model's, the compartments'
 // health, the executor's own put-downs), or nothing when there are none. requestFull() (a new
@@ -30,7 +32,7 @@ namespace tlrps_control
 /** @brief Parameters of TLRPS's core, with their defaults. */
 struct TlrpsParams
 {
-  int initial_frames = 4;     // frames interpreted before the first (full) update
+  int initial_frames = 4;     // frames taken with the arm home, interpreted before the first (full) update
   double occlusion_before = 2.0;  // s before a picture's stamp from which the arm's poses hid things in
                                   // it (the camera draws the arm as tf had it, which lags)
   double occlusion_after = 0.3;   // s after it
@@ -185,7 +187,8 @@ private:
   bool homing_started_ = false, homed_ = false;
   std::optional<Executor::Hand> restored_hand_;  // a previous TLRPS's hand, until the arm confirms it
   std::optional<TaskCommand> interrupted_;       // a previous TLRPS's command under way, to be reported
-  unsigned long frames_at_home_ = 0;
+  double homed_at_ = -1.0;          // when the arm was home at start
+  unsigned long frames_at_home_ = 0;  // frames interpreted that were taken with the arm home
 };
 
 }  // namespace tlrps_control
