@@ -69,7 +69,7 @@ Executor::Executor(const ArmModel& arm, const workcell_description::ComponentTyp
   , ik_(arm, baseOf(workcell))
   , world_(arm, types, workcell, -params.safety_margin)
   , pick_place_(arm, ik_, types, workcell, world_, params.pick_place)
-  , planner_(world_, arm, params.planner)
+  , planner_(world_, arm, params.planner, &ik_)
 {
   if (params_.home.size() != 3)
     throw std::runtime_error("executor: home must be [x, y, z]");

@@ -65,9 +65,11 @@ std::vector<std::string> plannerNames()
   return names;
 }
 
-Planner::Planner(CollisionWorld& world, const ArmModel& arm, const PlannerParams& params)
+Planner::Planner(CollisionWorld& world, const ArmModel& arm, const PlannerParams& params, const Kinematics* ik)
   : world_(world), arm_(arm), params_(params), make_(plannerNamed(params.planner))
 {
+  if (ik)
+    ik_.emplace(*ik);
   std::call_once(seeded, [&] {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // its "may slightly touch" warning: we re-check every path
     ompl::RNG::setSeed(params.seed);  // OMPL takes one seed per process, before its first generator
@@ -85,6 +87,60 @@ std::vector<double> Planner::timeParameterise(const std::vector<ArmState>& w) co
     times.push_back(times.back() + t);
   }
   return times;
+}
+
+bool Planner::lineUp(const ArmState& s, double h, std::vector<ArmState>* out) const
+{
+  const Eigen::Isometry3d tool = ik_->tool(s);
+  if (tool.linear().col(0).z() > -0.99)
+    return false;  // the hand does not point down
+  const double x = tool.translation().x(), y = tool.translation().y(), z = tool.translation().z();
+  if (z >= h)
+    return true;
+  const double opening = std::atan2(tool.linear()(1, 1), tool.linear()(0, 1)) * 180.0 / M_PI;
+  const int n = std::max(1, static_cast<int>(std::ceil((h - z) / params_.line_step)));
+  const std::size_t roll = s.q.size() - 1;
+  for (int k = 1; k <= n; ++k)
+  {
+    IkResult r = ik_->topDown(x, y, z + (h - z) * k / n, opening, s.finger);
+    if (!r.ok)
+      return false;
+    // the fingers are alike: of the two wrist rolls that open them along the line, the one the start has
+    for (const double turn : { M_PI, -M_PI })
+    {
+      ArmState t = r.state;
+      t.q[roll] += turn;
+      if (std::abs(t.q[roll] - s.q[roll]) < std::abs(r.state.q[roll] - s.q[roll]) && arm_.withinLimits(t))
+        r.state = t;
+    }
+    out->push_back(r.state);
+  }
+  return true;
+}
+
+bool Planner::upOverDown(const ArmState& start, const ArmState& goal, const std::string& grasped, Plan* p)
+{
+  if (!ik_)
+    return false;
+  for (const double h : params_.transit_heights)
+  {
+    std::vector<ArmState> up, down;
+    if (!lineUp(start, h, &up) || !lineUp(goal, h, &down))
+      continue;
+    std::vector<ArmState> path{ start };
+    path.insert(path.end(), up.begin(), up.end());
+    path.insert(path.end(), down.rbegin(), down.rend());
+    path.push_back(goal);
+    bool free = true;
+    for (std::size_t i = 1; i < path.size() && free; ++i)
+      free = world_.motionValid(path[i - 1], path[i], params_.resolution, nullptr, nullptr, grasped);
+    if (free)
+    {
+      p->waypoints = std::move(path);
+      return true;
+    }
+  }
+  return false;
 }
 
 Plan Planner::plan(const ArmState& start, const ArmState& goal, const std::string& grasped)
@@ -115,6 +171,11 @@ Plan Planner::plan(const ArmState& start, const ArmState& goal, const std::strin
   {
     p.ok = p.direct = true;
     p.waypoints = { start, g };
+    return done(p);
+  }
+  if (upOverDown(start, g, grasped, &p))
+  {
+    p.ok = p.transit = true;
     return done(p);
   }
 

@@ -77,7 +77,7 @@ int main(int argc, char** argv)
     seen.update(scene_dets, {});
   CollisionWorld world(arm, sc.component_types, sc.workcell);
   world.sync(seen);
-  Planner planner(world, arm);
+  Planner planner(world, arm, PlannerParams(), &ik);
   std::vector<std::pair<double, double>> places;
   for (const auto& c : sc.workcell.compartments)
     places.emplace_back(c.x, c.y);
@@ -105,13 +105,17 @@ int main(int argc, char** argv)
   std::sort(plan_ms.begin(), plan_ms.end());
 
   // hard queries: from the hand down inside one compartment (fingers 32 mm apart, at 25 mm) to inside
-  // another, in an empty bin: the straight joint-space path goes through the walls, so OMPL plans
+  // another, in an empty bin: the straight joint-space path goes through the walls. TLRPS's planner
+  // (up, over and down, then OMPL), and OMPL alone on the same queries
   CollisionWorld empty_world(arm, sc.component_types, sc.workcell);
   empty_world.sync(WorldModel());
-  Planner hard_planner(empty_world, arm);
+  Planner hard_planner(empty_world, arm, PlannerParams(), &ik);
+  PlannerParams ompl_params;
+  ompl_params.transit_heights.clear();
+  Planner ompl_planner(empty_world, arm, ompl_params);
   std::uniform_int_distribution<std::size_t> cpt(0, sc.workcell.compartments.size() - 1);
-  std::vector<double> hard_ms;
-  int hard_ok = 0, hard_direct = 0, hard_queries = 0;
+  std::vector<double> hard_ms, ompl_ms;
+  int hard_ok = 0, hard_direct = 0, hard_transit = 0, hard_queries = 0, ompl_ok = 0;
   while (hard_queries < 200)
   {
     const auto& a = sc.workcell.compartments[cpt(rng)];
@@ -127,8 +131,13 @@ int main(int argc, char** argv)
     hard_ms.push_back(1e3 * p.planning_time);
     hard_ok += p.ok ? 1 : 0;
     hard_direct += p.direct ? 1 : 0;
+    hard_transit += p.transit ? 1 : 0;
+    const Plan q = ompl_planner.plan(s0.state, s1.state);
+    ompl_ms.push_back(1e3 * q.planning_time);
+    ompl_ok += q.ok ? 1 : 0;
   }
   std::sort(hard_ms.begin(), hard_ms.end());
+  std::sort(ompl_ms.begin(), ompl_ms.end());
 
   // pick and place choice (what TLRPS does before any motion): the grasp of one of the scenario's
   // objects and the release at an empty compartment that accepts it, or a spot in the staging or
@@ -207,10 +216,14 @@ int main(int argc, char** argv)
   std::printf("%-34s %14.2f\n", "planning p95 ms", plan_ms[plan_ms.size() * 95 / 100]);
   std::printf("%-34s %13.1f%%\n", "planning success", 100.0 * planned / queries);
   std::printf("%-34s %13.1f%%\n", "  of which the direct path", 100.0 * direct / queries);
-  std::printf("%-34s %14.2f\n", "hard (OMPL) planning p50 ms", hard_ms[hard_ms.size() / 2]);
-  std::printf("%-34s %14.2f\n", "hard (OMPL) planning p95 ms", hard_ms[hard_ms.size() * 95 / 100]);
-  std::printf("%-34s %13.1f%%\n", "hard (OMPL) planning success", 100.0 * hard_ok / hard_queries);
+  std::printf("%-34s %14.2f\n", "hard planning p50 ms (200 queries)", hard_ms[hard_ms.size() / 2]);
+  std::printf("%-34s %14.2f\n", "hard planning p95 ms", hard_ms[hard_ms.size() * 95 / 100]);
+  std::printf("%-34s %13.1f%%\n", "hard planning success", 100.0 * hard_ok / hard_queries);
   std::printf("%-34s %13.1f%%\n", "  of which the direct path", 100.0 * hard_direct / hard_queries);
+  std::printf("%-34s %13.1f%%\n", "  of which up, over and down", 100.0 * hard_transit / hard_queries);
+  std::printf("%-34s %14.2f\n", "hard, OMPL alone: p50 ms", ompl_ms[ompl_ms.size() / 2]);
+  std::printf("%-34s %14.2f\n", "hard, OMPL alone: p95 ms", ompl_ms[ompl_ms.size() * 95 / 100]);
+  std::printf("%-34s %13.1f%%\n", "hard, OMPL alone: success", 100.0 * ompl_ok / hard_queries);
   std::printf("%-34s %14.2f\n", "grasp+release choice p50 ms", pp_ms[pp_ms.size() / 2]);
   std::printf("%-34s %14.2f\n", "grasp+release choice p95 ms", pp_ms[pp_ms.size() * 95 / 100]);
   std::printf("%-34s %13.1f%%\n", "grasp+release found", 100.0 * pp_ok / pp_ms.size());
@@ -229,6 +242,10 @@ int main(int argc, char** argv)
         << hard_ms[hard_ms.size() / 2] << ", \"hard_planning_p95_ms\": " << hard_ms[hard_ms.size() * 95 / 100]
         << ", \"hard_planning_success\": " << double(hard_ok) / hard_queries
         << ", \"hard_direct_fraction\": " << double(hard_direct) / hard_queries
+        << ", \"hard_transit_fraction\": " << double(hard_transit) / hard_queries
+        << ", \"hard_ompl_alone_p50_ms\": " << ompl_ms[ompl_ms.size() / 2]
+        << ", \"hard_ompl_alone_p95_ms\": " << ompl_ms[ompl_ms.size() * 95 / 100]
+        << ", \"hard_ompl_alone_success\": " << double(ompl_ok) / hard_queries
         << ", \"pick_place_choice_p50_ms\": " << pp_ms[pp_ms.size() / 2]
         << ", \"pick_place_choice_p95_ms\": " << pp_ms[pp_ms.size() * 95 / 100]
         << ", \"pick_place_found\": " << double(pp_ok) / pp_ms.size() << ", \"collision_checks_per_s\": " << checks_rate

@@ -17,7 +17,16 @@ struct Fixture : workcell_geometry::test::Description
 {
   WorldModel model;
   CollisionWorld world{ arm, types, wc };
-  Planner planner{ world, arm };
+  Planner planner{ world, arm };  // OMPL after the direct path: no kinematics, no up, over and down
+  Planner lifting{ world, arm, PlannerParams(), &ik };
+
+  double highest(const Plan& p) const
+  {
+    double z = -1.0;
+    for (const auto& s : p.waypoints)
+      z = std::max(z, ik.tool(s).translation().z());
+    return z;
+  }
 
   void see(const std::vector<Detection>& d)
   {
@@ -65,6 +74,45 @@ TEST(Planner, GoesAroundAnObstacleInTheWay)
   const Plan p = f.planner.plan(a, b);
   expectValid(f, p);
   EXPECT_FALSE(p.direct);
+}
+
+TEST(Planner, FromInsideOneCompartmentIntoAnotherGoesUpOverAndDown)
+{
+  Fixture f;
+  const auto& a = *f.wc.compartment("compartment-1-1");
+  const auto& b = *f.wc.compartment("compartment-3-3");
+  const ArmState s0 = f.at(a.x, a.y, 0.025, 0.016, 0.0), s1 = f.at(b.x, b.y, 0.025, 0.016, 90.0);
+  ASSERT_FALSE(f.world.motionValid(s0, s1, 0.01)) << "the straight path goes through the bin's walls";
+  const Plan p = f.lifting.plan(s0, s1);
+  expectValid(f, p);
+  EXPECT_FALSE(p.direct);
+  EXPECT_TRUE(p.transit);
+  EXPECT_NEAR(f.highest(p), 0.10, 1e-6) << "the lowest transit height that is free";
+  // straight up out of the first compartment and straight down into the second
+  const Eigen::Vector3d first = f.ik.tool(p.waypoints[1]).translation(), last = f.ik.tool(p.waypoints[p.waypoints.size() - 2]).translation();
+  EXPECT_NEAR(first.x(), a.x, 1e-6);
+  EXPECT_NEAR(first.y(), a.y, 1e-6);
+  EXPECT_NEAR(last.x(), b.x, 1e-6);
+  EXPECT_NEAR(last.y(), b.y, 1e-6);
+}
+
+TEST(Planner, WhereUpOverAndDownIsBlockedOmplFindsTheWay)
+{
+  Fixture f;
+  // the detour of GoesAroundAnObstacleInTheWay, with the transit heights too low to clear the boxes
+  f.see({ { "box", 0.16, 0.10, 0.0, 1.0 }, { "box", 0.12, 0.14, 0.0, 1.0 }, { "box", 0.14, 0.12, 0.0, 1.0 } });
+  PlannerParams low;
+  low.transit_heights = { 0.035 };
+  Planner planner(f.world, f.arm, low, &f.ik);
+  const Plan p = planner.plan(f.at(0.10, 0.22, 0.03), f.at(0.25, -0.17, 0.03));
+  expectValid(f, p);
+  EXPECT_FALSE(p.direct);
+  EXPECT_FALSE(p.transit);
+  // with its heights, over the boxes
+  const Plan q = f.lifting.plan(f.at(0.10, 0.22, 0.03), f.at(0.25, -0.17, 0.03));
+  expectValid(f, q);
+  EXPECT_TRUE(q.transit);
+  EXPECT_GE(f.highest(q), 0.10 - 1e-6);
 }
 
 TEST(Planner, RefusesAGoalInContactAndSaysWith)
