@@ -21,6 +21,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(evaluate.test)
   add_rostest(restart.test)
   add_rostest(soak.test)
+  add_rostest(replay.test)
   # the vision pipeline: camera_sim (workcell_sim) to classifier_node (vision_classifier) to LCM and ROS
   find_package(catkin REQUIRED COMPONENTS roscpp workcell_msgs workcell_lcm)
   find_package(PkgConfig REQUIRED)

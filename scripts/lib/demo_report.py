@@ -24,6 +24,10 @@ def main(out):
     if cy.get('commands'):
         print('  the arm: a DONE command took %.2f times the bound of its motions on average (%.1f s against '
               '%.1f s, %d commands)' % (cy['mean_ratio'], cy['mean_seconds'], cy['mean_bound'], cy['commands']))
+    cpu = r.get('cpu_share') or {}
+    if cpu:
+        print('  CPU, each node\'s share of one core while the clock ran: %s (%.2f in all, of %d cores)' % (
+            ', '.join('%s %.2f' % kv for kv in list(cpu.items())[:6]), sum(cpu.values()), os.cpu_count() or 1))
     c = r['churn']
     print('  ids: %d Delete-then-Add of an object that never left, %d REJECTED "unknown object"' % (
         c['delete_then_add'], c['rejected_unknown_object']))

@@ -10,7 +10,8 @@ would, and writes into --out:
   metrics.csv    the ground-truth metrics' time series (workcell_metrics)
   result.json    the settings, the final metrics, commands and reports by outcome, exceptions by kind,
                  the ids' churn, the real-time factor reached, CSR's belief against the ground truth
-                 at the end, and with --memory each node's resident memory as it went
+                 at the end, each node's share of one core while the clock ran (cpu_share), and with
+                 --memory each node's resident memory as it went
   run.bag        with --bag: the interface topics, the vision mirror, CSR's belief, the ground truth, /clock
   plot.png       with --plot: operating compartments over time, failures and repairs marked
 
@@ -229,6 +230,26 @@ def rss_kb(pid):
     return None
 
 
+def cpu_seconds(pid):
+    """The process's CPU time so far (user and system, all its threads), in seconds; None if gone."""
+    try:
+        with open('/proc/%d/stat' % pid) as f:
+            fields = f.read().rsplit(')', 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / float(os.sysconf('SC_CLK_TCK'))
+    except (OSError, IndexError, ValueError):
+        return None
+
+
+def cpu_sample(ros_home):
+    """{node name: CPU seconds so far} of this run's nodes."""
+    out = {}
+    for name, pid in node_processes(ros_home).items():
+        c = cpu_seconds(pid)
+        if c is not None:
+            out[name] = (pid, c)
+    return out
+
+
 def belief_against_truth(belief, truth):
     """CSR's belief (/csr/workcell) against the ground truth (/sim/objects): each object on the table or in
     the workcell, not in the hand, matched by type and position; what either has that the other has not."""
@@ -334,11 +355,24 @@ def main():
     status, died = 1, None
     wall0 = time.time()
     agreement, memory = None, {}
+    cpu_start, cpu_share = {}, {}
     try:
         import rosgraph
         deadline = time.time() + 60
-        while not rosgraph.is_master_online() and time.time() < deadline:
+        while not rosgraph.is_master_online() and time.time() < deadline and proc.poll() is None:
             time.sleep(0.1)
+        if not rosgraph.is_master_online():
+            # roslaunch refused the launch (a bad argument, a file it cannot parse) or no master came up:
+            # say what roslaunch said, rather than wait for a master that will never be
+            log.flush()
+            with open(log_path, errors='replace') as f:
+                said = [re.sub(r'\x1b\[[0-9;]*m', '', l).strip() for l in f if l.strip()]
+            reason = [l for l in said if 'Exception' in l or 'ERROR' in l or 'error' in l] or said[-3:]
+            died = 'roslaunch ended before its master came up: %s' % ' '.join(reason[-3:])
+            with open(os.path.join(out, 'result.json'), 'w') as f:
+                json.dump({'scenario': scenario, 'policy': args.policy, 'status': 3, 'error': died}, f, indent=1)
+            print('run: FAILED: %s' % died, file=sys.stderr)
+            return 3
         import rospy
         from rosgraph_msgs.msg import Clock
         from workcell_msgs.msg import (CycleTime, SimEvent, SimState, TaskCommand, TaskReport, WorkcellMetrics,
@@ -363,6 +397,7 @@ def main():
             time.sleep(0.2)
             if started is None and watch.now > 0.0:
                 started = (time.time(), watch.now)
+                cpu_start = cpu_sample(ros_home)
             died = dead_node(log_path, seen)
             if died or proc.poll() is not None:
                 break
@@ -389,6 +424,11 @@ def main():
             sys.stdout.write('\n')
         reached = watch.now >= args.seconds
         wall = time.time() - (started[0] if started else wall0)
+        # each node's share of one core while the plant's clock ran: where the time goes
+        cpu_end = cpu_sample(ros_home) if started else {}
+        for name, (pid, c) in cpu_end.items():
+            if name in cpu_start and cpu_start[name][0] == pid and wall > 0:
+                cpu_share[name] = round((c - cpu_start[name][1]) / wall, 3)
         rtf = (watch.now - (started[1] if started else 0.0)) / max(1e-6, wall)
         time.sleep(1.0)  # the last reports
         # CSR's belief against the ground truth at the end, at a quiet moment (nothing in the plant moved
@@ -473,6 +513,7 @@ def main():
                   'cases': [dict(zip(('deleted_at', 'added_at', 'old', 'new', 'object', 'where'), c)) for c in watch.churn]},
         'belief': agreement if args.policy != 'none' else None,
         'memory_kb': dict(memory) if args.memory > 0 else None,
+        'cpu_share': dict(sorted(cpu_share.items(), key=lambda kv: -kv[1])),
     }
     with open(os.path.join(out, 'result.json'), 'w') as f:
         json.dump(result, f, indent=1)

@@ -9,7 +9,9 @@
        seed: the run's random streams (agents, spare arrivals, failures, sensor noise); -1, the default,
                takes the scenario's seed
        record: true writes a bag (bag:=PATH, default ROS_HOME/workcell.bag) of /clock, the interface
-               topics, the vision mirror, CSR's agenda and belief and the ground truth
+               topics, the vision mirror, the arm's /joint_states and /arm/status (what a fresh TLRPS
+               needs to read the pictures again: scripts/replay BAG with its vision option), CSR's agenda and
+               belief and the ground truth
        scenario: every node reads it (or its component types and workcell): the plant, vision, TLRPS,
                CSR, the agents and the metrics -->
   <arg name="scenario" default="$(find workcell_description)/config/scenarios/default.yaml"/>
@@ -65,5 +67,6 @@
   </include>
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder" output="log"
         args="-O $(arg bag) /clock /tlrps/update /tlrps/command /tlrps/report /tlrps/control /vision/workspace
-              /csr/agenda /csr/workcell /sim/objects /sim/events /workcell/health /metrics"/>
+              /csr/agenda /csr/workcell /sim/objects /sim/events /workcell/health /metrics
+              /joint_states /arm/status"/>
 </launch>
