@@ -58,6 +58,7 @@ class Watch(object):
         self.until = float('inf')
         self.issued_at = {}      # command id -> when it was sent
         self.cycles = []         # /tlrps/cycle: each command's plant seconds against its bound
+        self.answered = set()    # commands with a report, the run's end or after
         self.spare_times = []    # when the spare supply brought a spare
         self.recent_adds = []    # (t, TLRPS id, ground-truth id) of the Adds of the last REDETECT s
         self.seen_full = False   # a full update has come (the later ones restate what it said)
@@ -95,11 +96,13 @@ class Watch(object):
 
     def quiet(self, seconds):
         """Nothing in the plant moved for `seconds` of its time and every command has its report."""
-        answered = set(r.command_id for r in self.reports)
-        return self.now - self.truth_changed >= seconds and all(c in answered for c in self.commands)
+        return self.now - self.truth_changed >= seconds and all(c in self.answered for c in self.commands)
 
     def on_event(self, e):
         t = e.header.stamp.to_sec()
+        if t > self.until:
+            return  # after the run's end (the nodes run on while they are stopped: far faster than real
+            # time, seconds of wall time are thousands of plant seconds): not part of the run
         if e.ok and e.action in ('move', 'remove'):
             self.moved_at[e.object].append(t)
         if e.ok and e.action == 'remove':
@@ -112,6 +115,10 @@ class Watch(object):
         if e.ok and e.action == 'spawn' and e.source == 'spares':
             self.spare_times.append(t)
         self.last_event = '%s %s' % (e.action, e.object)
+
+    def on_cycle(self, c):
+        if c.header.stamp.to_sec() <= self.until:
+            self.cycles.append(c)
 
     def on_update(self, msg):
         from workcell_msgs.msg import ObjectChange
@@ -180,6 +187,8 @@ class Watch(object):
                 return
 
     def on_command(self, c):
+        if (c.header.stamp.to_sec() or self.now) > self.until:
+            return
         self.commands[c.id] = c
         self.issued_at[c.id] = c.header.stamp.to_sec() or self.now
         arg = c.compartment if c.verb == 0 else '(%.3f, %.3f)' % (c.x, c.y)
@@ -188,6 +197,9 @@ class Watch(object):
         self.last_event = '%s %s' % (VERBS.get(c.verb, c.verb), c.object)
 
     def on_report(self, r):
+        self.answered.add(r.command_id)
+        if (r.header.stamp.to_sec() or self.now) > self.until:
+            return
         self.reports.append(r)
         name = OUTCOMES[r.outcome] if r.outcome < len(OUTCOMES) else str(r.outcome)
         self.timeline.append((r.header.stamp.to_sec() or self.now, 'TLRPS -> CSR %s [command %d]: %s' % (
@@ -384,7 +396,7 @@ def main():
         rospy.Subscriber('/tlrps/update', WorldUpdate, watch.on_update, queue_size=100)
         rospy.Subscriber('/tlrps/command', TaskCommand, watch.on_command, queue_size=100)
         rospy.Subscriber('/tlrps/report', TaskReport, watch.on_report, queue_size=100)
-        rospy.Subscriber('/tlrps/cycle', CycleTime, watch.cycles.append, queue_size=100)
+        rospy.Subscriber('/tlrps/cycle', CycleTime, watch.on_cycle, queue_size=100)
         rospy.Subscriber('/metrics', WorkcellMetrics, watch.on_metrics)
         from workcell_msgs.msg import WorkcellState
         belief = [None]

@@ -557,6 +557,40 @@ class TestExceptions(unittest.TestCase):
         h.update(151.0, [move('cylinder-3', 0.06, 0.23)])
         self.assertEqual(h.comp('cylinder-3').status, 'new')
 
+    def test_a_spare_the_arm_keeps_running_into_something_near_is_not_offered_until_it_moves(self):
+        # at 100 x (seed 2) an agent dropped a box onto the spare cylinder: the world model took the box
+        # for the cylinder, and every install of the cylinder stopped at contact with the box, which
+        # TLRPS did not know; each new task on the cylinder collided max_retries times again
+        h, cmd = self.repair()
+        self.assertEqual((cmd.verb, cmd.object, cmd.compartment), (m.PUT_IN, 'cylinder-3', 'compartment-1-1'))
+        t, tries = 110.0, 0
+        while cmd is not None and cmd.object == 'cylinder-3':
+            tries += 1
+            t += 1.0
+            cmd = h.report(t, cmd, m.COLLISION)
+            while cmd is None and t < 1000.0:
+                t += 1.0
+                cmd = h.tick(t)
+        self.assertEqual(tries, h.csr.params.max_retries + 1)
+        self.assertEqual(h.comp('cylinder-3').status, 'unreachable')
+        self.assertTrue(any('not offered until it moves' in line for line in h.lines), h.lines[-5:])
+        self.assertEqual((cmd.verb, cmd.object, cmd.compartment), (m.PUT_IN, 'cylinder-5', 'compartment-1-1'),
+                         'the other spare serves')
+        h.report(t + 10.0, cmd)
+        h.update(t + 11.0, [move('cylinder-3', 0.06, 0.24)])
+        self.assertEqual(h.comp('cylinder-3').status, 'new', 'offered again once it moved')
+        # a COLLISION that names a blocker CSR cannot move leaves the part offered
+        h2, cmd2 = self.repair()
+        t = 110.0
+        for _ in range(h2.csr.params.max_retries + 1):
+            t += 1.0
+            self.assertEqual(cmd2.object, 'cylinder-3')
+            cmd2 = h2.report(t, cmd2, m.COLLISION, object_in_path='compartment-1-1')
+            while cmd2 is None and t < 1000.0:
+                t += 1.0
+                cmd2 = h2.tick(t)
+        self.assertNotEqual(h2.comp('cylinder-3').status, 'unreachable')
+
     def test_collision_moves_the_object_in_path_now_then_retries(self):
         h, cmd = self.repair()
         move_cmd = h.report(111.0, cmd, m.COLLISION, object_in_path='cylinder-5')

@@ -73,7 +73,7 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
         then.insert(then.end(), seen_[i].discs.begin(), seen_[i].discs.end());
     }
   }
-  const auto changes = model_.update(dets, since, then.empty() ? nullptr : &then);
+  const auto changes = model_.update(dets, since, then.empty() ? nullptr : &then, taken);
   for (const auto& id : model_.newlyMissed())
   {
     // why a Delete may follow: where the arm was, as far as TLRPS knows, beside where the object is
@@ -118,7 +118,8 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
     ++frames_at_home_;
 }
 
-bool Tlrps::health(const std::vector<std::string>& compartments, const std::vector<bool>& operating, std::string* why)
+bool Tlrps::health(const std::vector<std::string>& compartments, const std::vector<bool>& operating, std::string* why,
+                   double stamp)
 {
   if (compartments.size() != operating.size())
   {
@@ -135,10 +136,13 @@ bool Tlrps::health(const std::vector<std::string>& compartments, const std::vect
     }
     flags[compartments[i]] = operating[i];
   }
-  model_.health(flags, [this](double x, double y) {
-    const auto* c = workcell_.compartmentAt(x, y);
-    return c ? c->id : std::string();
-  });
+  model_.health(
+      flags,
+      [this](double x, double y) {
+        const auto* c = workcell_.compartmentAt(x, y);
+        return c ? c->id : std::string();
+      },
+      stamp);
   return true;
 }
 

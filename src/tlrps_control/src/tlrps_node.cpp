@@ -298,7 +298,7 @@ private:
     const std::vector<bool> operating(msg.operating.begin(), msg.operating.end());
     std::lock_guard<std::mutex> lock(mutex_);
     std::string why;
-    if (!tlrps_.health(msg.compartments, operating, &why))
+    if (!tlrps_.health(msg.compartments, operating, &why, msg.header.stamp.toSec()))
       ROS_ERROR("tlrps: /workcell/health has %s; ignored", why.c_str());
   }
 

@@ -44,7 +44,7 @@ const WorldObject* WorldModel::find(const std::string& id) const
 }
 
 std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const std::vector<Occluder>& occluders,
-                                       const std::vector<Occluder>* add_occluders)
+                                       const std::vector<Occluder>* add_occluders, double taken)
 {
   const std::vector<Occluder>& arm_in_picture = add_occluders ? *add_occluders : occluders;
   newly_missed_.clear();
@@ -179,7 +179,8 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
       it = suspects_.erase(it);
       continue;
     }
-    if (matched_objects.count(o->first) && ++it->second.seen >= params_.fail_frames)
+    const bool after = taken < 0.0 || it->second.since < 0.0 || taken >= it->second.since;
+    if (after && matched_objects.count(o->first) && ++it->second.seen >= params_.fail_frames)
     {
       changes.push_back(Change{ Change::FAIL, it->first, "", 0.0, 0.0, 0.0 });
       it = suspects_.erase(it);
@@ -206,7 +207,7 @@ std::vector<Change> WorldModel::health(const std::map<std::string, bool>& operat
 }
 
 std::vector<Change> WorldModel::health(const std::map<std::string, bool>& operating,
-                                       const CompartmentAt& compartment_at)
+                                       const CompartmentAt& compartment_at, double stamp)
 {
   compartment_at_ = compartment_at;
   for (const auto& kv : operating)
@@ -225,7 +226,7 @@ std::vector<Change> WorldModel::health(const std::map<std::string, bool>& operat
     for (const auto& o : objects_)
       if (!o.second.held && compartment_at(o.second.x, o.second.y) == kv.first)
       {
-        suspects_[kv.first] = Suspect{ o.first, 0 };
+        suspects_[kv.first] = Suspect{ o.first, 0, stamp };
         break;
       }
   }

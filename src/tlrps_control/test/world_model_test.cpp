@@ -222,6 +222,28 @@ TEST(WorldModel, APartJustPutInIsNoFailInAFullUpdateBeforeItsCompartmentOperates
   EXPECT_EQ(full.back().object, "compartment-1-1");
 }
 
+TEST(WorldModel, PicturesTakenBeforeACompartmentStoppedDoNotMakeItsFail)
+{
+  // at 100 x a person took a working box out of its compartment at 602 s; the flag dropped at once, and
+  // the next three pictures to arrive, taken before, still showed it there: a Fail, a repair sent for
+  // a box that was gone (FAILED_GRASP). Only pictures taken after the flag dropped count.
+  const auto at = [](double x, double) { return x < 0.2 ? std::string("compartment-1-1") : std::string(); };
+  for (const bool late : { true, false })
+  {
+    WorldModel wm;
+    for (int k = 0; k < 3; ++k)
+      wm.update({ Detection{ "box", 0.1, 0.2, 0, 1 } }, {}, nullptr, 600.0 + 0.1 * k);
+    wm.health({ { "compartment-1-1", true } }, at, 600.5);
+    wm.health({ { "compartment-1-1", false } }, at, 602.0);
+    int fails = 0;
+    // pictures taken at 599.0 to 601.9 (late) or at 602.0 to 604.9 (in time), all showing the box there
+    for (int k = 0; k < 30; ++k)
+      for (const auto& c : wm.update({ Detection{ "box", 0.1, 0.2, 0, 1 } }, {}, nullptr, (late ? 599.0 : 602.0) + 0.1 * k))
+        fails += c.kind == Change::FAIL;
+    EXPECT_EQ(fails, late ? 0 : 1) << (late ? "taken before the flag dropped" : "taken after it");
+  }
+}
+
 // Property test: random scenes and random detection streams with the camera's faults (noise, missed
 // detections, misreads as another type or as an unknown blob, one-frame ghosts, the arm's shadow
 // hiding objects for many frames), 300 seeded cases of 200 frames. What must hold in every case:

@@ -37,7 +37,9 @@ struct ArmSimParams
                                    // input, for rviz): far faster than real time the feedback rate would drown it
   double objects_rate = 2.0;       // Hz of plant time, and at once whenever an object is taken, put or changed
   double health_rate = 1.0;
-  double clock_period = 0.002;    // s of wall time between /clock messages, at most (each goes to every node)
+  double clock_period = 0.005;    // s of wall time between /clock messages, at most: each goes to every node,
+                                  // and costs a rospy node a tenth of a core at 2 ms (what TLRPS and CSR do
+                                  // is driven by messages, not by the clock)
   double hold = 0.0;              // s of wall time to hold the plant at t = 0 while other nodes connect
 };
 

@@ -209,6 +209,17 @@ class TlrpsExceptions(object):
         """A COLLISION CSR cannot clear: the task goes again after retry_period, max_retries times."""
         task.retries += 1
         if task.retries > self.params.max_retries:
+            comp = self.components.get(task.component)
+            if (not report.object_in_path and comp is not None and comp.present and comp.location == TABLE
+                    and comp.status != HELD):
+                # the arm runs into something TLRPS does not see on the way to a part on the table (one
+                # dropped onto it, say): that part is not offered again until it moves, so that another
+                # spare can serve (without this, each new task on it collided max_retries times again)
+                comp.status = UNREACHABLE
+                self._reindex(comp)
+                self._drop(task, 'COLLISION with something TLRPS does not see, on the way to %s, %d times: %s is '
+                                 'not offered until it moves' % (comp.id, task.retries, comp.id))
+                return
             self._drop(task, 'COLLISION with %s, which CSR cannot move, %d times' % (report.object_in_path or '?',
                                                                                    task.retries))
             return

@@ -74,8 +74,10 @@ public:
    *  let go of something is left out whole (see staleFrames()). */
   void frame(const workcell_lcm::Workspace& ws);
   /** @brief The compartments' health flags (the workcell's telemetry). False, with the reason, when
-   *  the lists differ in length; unknown compartments are left out with an error line. */
-  bool health(const std::vector<std::string>& compartments, const std::vector<bool>& operating, std::string* why);
+   *  the lists differ in length; unknown compartments are left out with an error line. stamp: when
+   *  they were read (s; < 0 unknown): pictures taken before it do not count toward a Fail. */
+  bool health(const std::vector<std::string>& compartments, const std::vector<bool>& operating, std::string* why,
+              double stamp = -1.0);
   /** @brief The arm's joint state by name, measured at `stamp` (s of ROS time; < 0: unknown). False,
    *  with the reason, when it is malformed (nothing kept). A picture is interpreted with the poses the
    *  arm had from a little before it was taken until now hiding the table, not only the latest pose. */

@@ -97,9 +97,12 @@ public:
 
   /** @brief Interpret one frame; occluders are the places hidden from the camera in it (nothing there
    *  is deleted), add_occluders, if given, where the arm was when it was taken (nothing there is added;
-   *  else occluders). Returns the changes (empty when nothing changed). */
+   *  else occluders). taken: the picture's instant (s; < 0 unknown): a picture taken before a
+   *  compartment stopped operating does not count toward its Fail (far faster than real time the
+   *  pictures that arrive next were taken seconds of plant time earlier, before a person took the
+   *  component away). Returns the changes (empty when nothing changed). */
   std::vector<Change> update(const std::vector<Detection>& detections, const std::vector<Occluder>& occluders,
-                             const std::vector<Occluder>* add_occluders = nullptr);
+                             const std::vector<Occluder>* add_occluders = nullptr, double taken = -1.0);
 
   /** @brief The compartment holding a table point ("" for none): the workcell's geometry, which the
    *  world model does not know. */
@@ -111,8 +114,10 @@ public:
   /** @brief Compartment health with the workcell's geometry: a compartment that went from operating to
    *  not and still holds a component (not the held one) is a suspect; update() gives its Fail once
    *  the component has been seen there in fail_frames frames, and drops the suspect if the component
-   *  leaves, is held or is deleted, or the compartment operates again. Returns no change itself. */
-  std::vector<Change> health(const std::map<std::string, bool>& operating, const CompartmentAt& compartment_at);
+   *  leaves, is held or is deleted, or the compartment operates again. stamp: when the flags were
+   *  read (s; < 0 unknown). Returns no change itself. */
+  std::vector<Change> health(const std::map<std::string, bool>& operating, const CompartmentAt& compartment_at,
+                             double stamp = -1.0);
 
   /** @brief The full update: the workcell, every object as an Add, then a Fail for each compartment that
    *  is not operating and holds an object (so that a subscriber starting afresh knows what is broken). */
@@ -174,6 +179,7 @@ private:
   {
     std::string object;  // the component in the compartment when it stopped operating
     int seen = 0;        // frames that saw it there since
+    double since = -1.0; // when the compartment was seen not operating (< 0: unknown)
   };
   std::map<std::string, bool> health_;
   std::map<std::string, Suspect> suspects_;
