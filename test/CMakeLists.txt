@@ -22,6 +22,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(restart.test)
   add_rostest(soak.test)
   add_rostest(replay.test)
+  add_rostest(vision_restart.test)
   # the vision pipeline: camera_sim (workcell_sim) to classifier_node (vision_classifier) to LCM and ROS
   find_package(catkin REQUIRED COMPONENTS roscpp workcell_msgs workcell_lcm)
   find_package(PkgConfig REQUIRED)
