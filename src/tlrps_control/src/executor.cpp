@@ -704,6 +704,8 @@ Executor::Phase Executor::startLine(const Step& step, const ArmState& from, cons
     grasped_ = held_.empty() && !recovering() && !pick_.down.empty() && step.line.back().q == pick_.at.q ?
                    cmd_.object :
                    "";
+    if (grasped_.empty() && params_.blend)
+      blendNext(&wp);
   }
   else
   {
@@ -715,8 +717,13 @@ Executor::Phase Executor::startLine(const Step& step, const ArmState& from, cons
     return Phase::NEXT_STEP;
   if (step.kind == Step::LINE)
   {
+    // the line was computed when the command began (and what follows it, if blended, just now): the
+    // world model may have changed since
     Contact c;
-    if (!pieceFree(0, &from, &c))
+    bool free = true;
+    for (std::size_t k = 0; k < pieces_.size() && free; ++k)
+      free = pieceFree(k, k == 0 ? &from : nullptr, &c);
+    if (!free)
     {
       out->pop_back();  // not sent after all
       fail(fb, blockerOf(c).empty() ? TaskReport::UNREACHABLE_LOCATION : TaskReport::COLLISION, blockerOf(c),
@@ -725,6 +732,53 @@ Executor::Phase Executor::startLine(const Step& step, const ArmState& from, cons
     }
   }
   return Phase::MOVING;
+}
+
+bool Executor::blendNext(std::vector<ArmState>* wp)
+{
+  // a line followed by a motion goes as one trajectory with it: no stop and no round trip of messages
+  // between them (far faster than real time each is seconds of plant time). After a grasp, the place
+  // is chosen now, and up, across and down go as one; after a release, up and home.
+  if (steps_.empty() || recovering())
+    return false;
+  const ArmState end = wp->back();
+  if (steps_.front().kind == Step::PLAN)
+  {
+    ArmState goal = steps_.front().target;
+    goal.finger = end.finger;
+    const Plan plan = planner_.plan(end, goal);
+    if (!plan.ok)
+      return false;  // the PLAN step plans again, and reports why if it fails
+    wp->insert(wp->end(), plan.waypoints.begin() + 1, plan.waypoints.end());
+    steps_.pop_front();
+    return true;
+  }
+  if (steps_.front().kind == Step::PLACE && !held_.empty())
+  {
+    const HandPose p = pick_place_.place(held_, type_, in_hand_, held_width_, place_x_, place_y_, compartment_,
+                                         pick_.ok ? pick_.opening_deg : place_.opening_deg);
+    if (!p.ok)
+      return false;  // the PLACE step chooses again, and reports why if it fails
+    ArmState goal = p.above;
+    goal.finger = end.finger;
+    const Plan plan = planner_.plan(end, goal);
+    if (!plan.ok)
+      return false;
+    place_ = p;
+    steps_.pop_front();  // PLACE
+    wp->insert(wp->end(), plan.waypoints.begin() + 1, plan.waypoints.end());
+    const auto down = withFinger(place_.down, end.finger);
+    wp->insert(wp->end(), down.begin() + 1, down.end());
+    // what queueRelease() would queue after the line down
+    std::deque<Step> next;
+    next.push_back(Step{ Step::RELEASED, {}, {}, 0.0 });
+    next.push_back(Step{ Step::OPEN, {}, {}, place_.width });
+    std::vector<ArmState> up(place_.down.rbegin(), place_.down.rend());
+    next.push_back(Step{ Step::LINE, {}, up, 0.0 });
+    steps_.insert(steps_.begin(), next.begin(), next.end());
+    return true;
+  }
+  return false;
 }
 
 Executor::Phase Executor::startGripper(const Step& step, const ArmFeedback& fb, double now,

@@ -102,6 +102,7 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("lookahead", e.lookahead, e.lookahead);
   pnh.param("timeout_margin", e.timeout_margin, e.timeout_margin);
   pnh.param("resend_after", e.resend_after, e.resend_after);
+  pnh.param("blend", e.blend, e.blend);
   pnh.param("approach_height", e.pick_place.approach_height, e.pick_place.approach_height);
   pnh.param("grasp_below_top", e.pick_place.grasp_below_top, e.pick_place.grasp_below_top);
   pnh.param("grasp_below_top_min", e.pick_place.grasp_below_top_min, e.pick_place.grasp_below_top_min);

@@ -330,6 +330,32 @@ TEST(Executor, APieceLostInWallTimeIsSentAgainAndAnArmThatNeverAnswersIsGivenUp)
   EXPECT_EQ(c.stops, 1) << "then the stop";
 }
 
+TEST(Executor, UpAcrossAndDownGoAsOneTrajectoryAndSoDoUpAndHome)
+{
+  // a put-in: to above the part, down, grasp, [up, across, down], release, [up, home]. Blended, the
+  // arm neither stops nor waits for a round trip of messages between the bracketed motions
+  std::vector<std::size_t> sent;
+  std::vector<double> took;
+  for (const bool blend : { false, true })
+  {
+    ExecutorParams p;
+    p.blend = blend;
+    Cell c(p);
+    const std::string part = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+    const std::string id = c.seen(part);
+    c.delivered.clear();
+    const double t0 = c.t;
+    const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1");
+    EXPECT_EQ(r.outcome, TaskReport::DONE) << "blend " << blend << ": " << r.detail;
+    EXPECT_EQ(c.plant.objects().at(part).compartment, "compartment-1-1") << blend;
+    EXPECT_LT(c.fromHome(), 0.01) << "home at the end";
+    sent.push_back(c.delivered.size());
+    took.push_back(c.t - t0);
+  }
+  EXPECT_EQ(sent[1] + 3, sent[0]) << "3 trajectories fewer: across and down joined the lift, home the last lift";
+  EXPECT_LE(took[1], took[0] + 1e-9);
+}
+
 TEST(Executor, EveryShapeGoesInAndComesOutAgain)
 {
   Cell c;

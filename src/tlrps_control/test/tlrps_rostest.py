@@ -130,7 +130,10 @@ class TlrpsHarness(unittest.TestCase):
             pts = path[0].points
             if math.hypot(pts[-1].x - pts[0].x, pts[-1].y - pts[0].y) < 0.05:
                 return  # the lift, not the way across
-            p = pts[int(len(pts) * 0.6)]
+            # the middle of the way across: the point farthest from both ends (the path may begin with
+            # the lift out of the compartment and end with the line down into the other)
+            p = max(pts, key=lambda q: min(math.hypot(q.x - pts[0].x, q.y - pts[0].y),
+                                           math.hypot(q.x - pts[-1].x, q.y - pts[-1].y)))
             where.append((p.x, p.y))
             for _ in range(2):
                 stack.append(self.spawn(type='box', x=p.x, y=p.y, theta=0.0))

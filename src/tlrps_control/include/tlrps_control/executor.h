@@ -59,6 +59,9 @@ struct ExecutorParams
                                   // (the world model is a few tenths of a millimetre off the world)
   std::string mode = "csr";       // who is in control at start: csr | user
   bool home_after = true;         // go home after each command: the camera sees the whole table again
+  // a line and the motion after it go as one trajectory: up from a grasp, across and down to the
+  // release; up from a release and home (no stop, no round trip of messages between them)
+  bool blend = true;
   // after a COLLISION: "return" puts a held object back where it came from (or down nearby); "hold"
   // keeps it in the hand, as the paper's TLRPS does, for a put-down (or a put-in, put-at of it) to follow
   std::string recovery = "return";
@@ -259,6 +262,10 @@ private:
   /** @brief Append the trajectory from `from` along the rest of the path (the piece under way on);
    *  its duration. */
   double sendRest(const ArmState& from, std::vector<ArmCommand>* out) const;
+  /** @brief Append to the line in wp the motion of the next step (a PLAN, or after a grasp the
+   *  PLACE's up, across and down), planned now; the steps queue is changed to match. False: nothing
+   *  appended (the next step goes on its own). */
+  bool blendNext(std::vector<ArmState>* wp);
   /** @brief Seconds of motion from the piece the arm is in to the end of the path. */
   double remaining() const;
   /** @brief Moves piece_ on to the piece the arm is in (at: its joint state). */
