@@ -90,6 +90,17 @@ def compare_worlds(recorded, replayed, tolerance):
     return True, lines
 
 
+def join_own_master(env):
+    """Once the replay's own master is up: sim time on it, and this process a node under it."""
+    import rosgraph
+    deadline = time.time() + 30
+    while not rosgraph.is_master_online() and time.time() < deadline:
+        time.sleep(0.1)
+    subprocess.run(['rosparam', 'set', '/use_sim_time', 'true'], env=env, check=True)
+    import rospy
+    rospy.init_node('replay', disable_signals=True)
+
+
 def stop(p):
     if p is None or p.poll() is not None:
         return
@@ -154,14 +165,9 @@ def main():
     master = subprocess.Popen(['roscore', '-p', str(port)], stdout=log, stderr=subprocess.STDOUT, env=env)
     csr = player = None
     try:
-        import rosgraph
-        deadline = time.time() + 30
-        while not rosgraph.is_master_online() and time.time() < deadline:
-            time.sleep(0.1)
-        subprocess.run(['rosparam', 'set', '/use_sim_time', 'true'], env=env, check=True)
+        join_own_master(env)
         import rospy
         from workcell_msgs.msg import TaskCommand
-        rospy.init_node('replay', disable_signals=True)
         got = queue.Queue()
         sub = rospy.Subscriber('/replay/command', TaskCommand, got.put, queue_size=1000)
         cmd = ['rosrun', 'csr_reasoner', 'csr_node', '__name:=csr', '_policy:=' + policy, '_tlrps_node:=/replay',
@@ -238,14 +244,9 @@ def replay_vision(bag_path, scenario, args):
     replayed = {}
     updates = []
     try:
-        import rosgraph
-        deadline = time.time() + 30
-        while not rosgraph.is_master_online() and time.time() < deadline:
-            time.sleep(0.1)
-        subprocess.run(['rosparam', 'set', '/use_sim_time', 'true'], env=env, check=True)
+        join_own_master(env)
         import rospy
         from workcell_msgs.msg import WorldUpdate
-        rospy.init_node('replay', disable_signals=True)
         sub = rospy.Subscriber('/replay/update', WorldUpdate, updates.append, queue_size=1000)
         cmd = ['rosrun', 'tlrps_control', 'tlrps_node', '__name:=tlrps', '_vision:=ros', '_home_at_start:=false',
                '_marker_rate:=0', '/tlrps/update:=/replay/update']
