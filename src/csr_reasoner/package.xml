@@ -11,6 +11,8 @@
   <depend>workcell_description</depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-nose</test_depend>
   <test_depend>python3-hypothesis</test_depend>

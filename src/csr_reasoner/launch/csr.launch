@@ -5,6 +5,9 @@
   <arg name="tlrps_node" default="/tlrps"/>  <!-- the node that must have subscribed before a command goes -->
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
   <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
+  <!-- markers: true runs csr_markers, CSR's belief in rviz on /csr/markers (off headless: far faster
+       than real time it is one more node on the clock) -->
+  <arg name="markers" default="false"/>
   <!-- respawn: a restarted csr_node resynchronises from the full update TLRPS sends a new subscriber -->
   <node pkg="csr_reasoner" type="csr_node" name="csr" output="screen" respawn="true" respawn_delay="2">
     <param name="policy" value="$(arg policy)"/>
@@ -15,4 +18,5 @@
     <param name="command_timeout" value="60.0"/>
     <param name="cycle_period" value="0.5"/>
   </node>
+  <node if="$(arg markers)" pkg="csr_reasoner" type="csr_markers" name="csr_markers" output="screen" respawn="true"/>
 </launch>

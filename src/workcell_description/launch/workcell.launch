@@ -12,6 +12,8 @@
                topics, the vision mirror, the arm's /joint_states and /arm/status (what a fresh TLRPS
                needs to read the pictures again: scripts/replay BAG with its vision option), CSR's agenda and
                belief and the ground truth
+       markers: true runs csr_markers, CSR's belief for rviz on /csr/markers (display.launch shows it,
+               with the arm and TLRPS's world; on a recorded bag: rosrun csr_reasoner csr_markers)
        scenario: every node reads it (or its component types and workcell): the plant, vision, TLRPS,
                CSR, the agents and the metrics -->
   <arg name="scenario" default="$(find workcell_description)/config/scenarios/default.yaml"/>
@@ -22,6 +24,7 @@
   <arg name="recovery" default="return"/>
   <arg name="seed" default="-1"/>
   <arg name="record" default="false"/>
+  <arg name="markers" default="false"/>
   <arg name="bag" default="workcell.bag"/>
   <!-- the sensors' noise streams: the run's seed, or 1 as before when the scenario's own is used -->
   <arg name="sensor_seed" value="$(eval 1 if int(seed) &lt; 0 else int(seed))"/>
@@ -60,6 +63,7 @@
   <include unless="$(eval policy == 'none')" file="$(find csr_reasoner)/launch/csr.launch">
     <arg name="policy" value="$(arg policy)"/>
     <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="markers" value="$(arg markers)"/>
   </include>
   <include file="$(find disturbance_agent)/launch/disturbances.launch">
     <arg name="scenario" value="$(arg scenario)"/>
