@@ -391,11 +391,14 @@ void Executor::queuePick()
   steps_.push_back(Step{ Step::LINE, {}, up, 0.0 });
 }
 
-void Executor::queueRelease()
+void Executor::queueRelease(bool there)
 {
   std::deque<Step> next;
-  next.push_back(Step{ Step::PLAN, place_.above, {}, 0.0 });
-  next.push_back(Step{ Step::LINE, {}, place_.down, 0.0 });
+  if (!there)
+  {
+    next.push_back(Step{ Step::PLAN, place_.above, {}, 0.0 });
+    next.push_back(Step{ Step::LINE, {}, place_.down, 0.0 });
+  }
   next.push_back(Step{ Step::RELEASED, {}, {}, 0.0 });
   next.push_back(Step{ Step::OPEN, {}, {}, place_.width });
   std::vector<ArmState> up(place_.down.rbegin(), place_.down.rend());
@@ -769,13 +772,7 @@ bool Executor::blendNext(std::vector<ArmState>* wp)
     wp->insert(wp->end(), plan.waypoints.begin() + 1, plan.waypoints.end());
     const auto down = withFinger(place_.down, end.finger);
     wp->insert(wp->end(), down.begin() + 1, down.end());
-    // what queueRelease() would queue after the line down
-    std::deque<Step> next;
-    next.push_back(Step{ Step::RELEASED, {}, {}, 0.0 });
-    next.push_back(Step{ Step::OPEN, {}, {}, place_.width });
-    std::vector<ArmState> up(place_.down.rbegin(), place_.down.rend());
-    next.push_back(Step{ Step::LINE, {}, up, 0.0 });
-    steps_.insert(steps_.begin(), next.begin(), next.end());
+    queueRelease(true);  // the way there and down is this motion
     return true;
   }
   return false;

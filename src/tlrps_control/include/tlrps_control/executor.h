@@ -276,8 +276,9 @@ private:
   void fail(const ArmFeedback& fb, TaskReport::Outcome outcome, const std::string& blocker, const std::string& detail,
             std::vector<ArmCommand>* out, bool stop);
   std::vector<ArmState> withFinger(std::vector<ArmState> path, double finger) const;
-  /** @brief Queue the motions that release the object at `place_`, and the retreat. */
-  void queueRelease();
+  /** @brief Queue the release at `place_`, first: to above it and down (unless `there`: the motion
+   *  under way ends there), let go, and the retreat up. */
+  void queueRelease(bool there = false);
   /** @brief Table spots near (x y) where a held object could be put down, nearest first. */
   std::vector<std::pair<double, double>> spotsNear(double x, double y) const;
 
