@@ -54,8 +54,11 @@ class TestVisionRestart(unittest.TestCase):
         self.assertTrue(all(v == 1 for v in answered.values()), answered)
         self.assertEqual([r.detail for r in seen.reports if r.outcome != TaskReport.DONE], [],
                          'no exception: the outage changed nothing the arm relied on')
-        wait(lambda: seen.metrics is not None, 30.0, 'the metrics')
-        self.assertEqual(seen.metrics.lost_track, 0)
+        # lost_track is of each moment: just after a release, before CSR has the report, the part lies
+        # where CSR does not yet have it. What is really lost stays lost.
+        wait(lambda: seen.metrics is not None and seen.metrics.lost_track == 0, 30.0,
+             'the metrics to account for every component (lost_track %s)' %
+             (seen.metrics.lost_track if seen.metrics is not None else '-'))
 
 
 if __name__ == '__main__':
