@@ -48,7 +48,12 @@ def scenario_facts(path):
     weibull = [t for t in sc.component_types.values() if t.distribution == 'weibull']
     life_mix = [(w, sc.component_types[t].mttf, sc.component_types[t].distribution, sc.component_types[t].weibull_shape)
                 for t, w in mix.items()]
+    # compartments an outsider empties (the random removals expected, and those scheduled): each needs
+    # only an install, no deinstall first
+    removals = sc.random_rates.get('remove', 0.0)
+    scheduled_removals = [e.t for e in sc.events if e.action == 'remove']
     return {'name': sc.name, 'description': sc.description, 'compartments': n, 'installed': len(installed),
+            'removal_rate': removals, 'scheduled_removals': scheduled_removals,
             'stock': len(spares), 'spare_rate': sc.spare_rate, 'max_spares': sc.max_spares,
             'mttf': 1.0 / lam, 'weibull_shape': min(t.weibull_shape for t in weibull) if weibull else None,
             'life_mix': life_mix}
@@ -59,7 +64,10 @@ def scenario_bounds(f, horizon, cycle, runs):
     n, mttf, sigma = f['compartments'], f['mttf'], f['spare_rate']
     b = collections.OrderedDict()
     b['flow, long run'] = bounds.flow_bound(n, mttf, sigma, cycle)
-    b['flow, this horizon'] = bounds.horizon_bound(n, f['life_mix'], sigma, cycle, horizon, f['installed'], f['stock'])
+    empty0 = (n - f['installed'] + f.get('removal_rate', 0.0) * horizon +
+              len([t for t in f.get('scheduled_removals', []) if t <= horizon]))
+    b['flow, this horizon'] = bounds.horizon_bound(n, f['life_mix'], sigma, cycle, horizon, f['installed'], f['stock'],
+                                                   empty0=empty0)
     b['repairman chain'] = bounds.repairman(n, mttf, sigma, cycle, horizon, working0=f['installed'],
                                             stock0=f['stock'], max_stock=max(f['max_spares'], f['stock']))
     if f['weibull_shape'] and f['weibull_shape'] > 1.0:

@@ -407,6 +407,21 @@ class TestControlAndHold(unittest.TestCase):
         cmd = h.update(202.0, full_scene(add('cylinder-3', 0.05, 0.21)), full=True)
         self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-1'))
 
+    def test_tlrps_busy_holds_every_command_not_only_the_refused_one(self):
+        # two repairs due: the first command is refused as busy (TLRPS still at something CSR lost
+        # track of); the second must not go in its place at once (a large run under fifo sent 60
+        # commands in a row that way, each REJECTED busy)
+        for policy in ('csr', 'fifo'):
+            h = Harness(policy=policy)
+            h.initial(extra=[add('cylinder-3', 0.05, 0.21), add('cylinder-4', 0.10, 0.21)])
+            cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1'), m.Change(m.FAIL, 'compartment-2-3')])
+            self.assertEqual(cmd.verb, m.PUT_AT)
+            self.assertIsNone(h.report(101.0, cmd, m.REJECTED, rejection=m.REJECTED_BUSY), policy)
+            self.assertIsNone(h.tick(101.0 + 0.5 * h.csr.params.busy_retry), policy)
+            again = h.tick(101.0 + h.csr.params.busy_retry + 0.1)
+            self.assertIsNotNone(again, policy)
+            self.assertEqual(again.verb, m.PUT_AT)
+
     def test_a_command_refused_for_a_passing_cause_goes_again(self):
         h = Harness()
         h.initial(extra=[add('cylinder-3', 0.05, 0.21)])

@@ -34,10 +34,33 @@ class TestFlowBound(unittest.TestCase):
 
 class TestHorizonBound(unittest.TestCase):
 
-    def test_exponential_lifetimes_give_the_closed_form(self):
+    def test_spares_arriving_slower_than_the_arm_give_the_closed_form(self):
+        # nothing in stock, the arm faster than the spares: I(t) = sigma t, the flow formula's own
         mix = [(1.0, 900.0, 'exponential', 1.0)]
-        self.assertAlmostEqual(bounds.horizon_bound(9, mix, 0.004, 30.0, 900.0, 7, 3),
-                               bounds.flow_bound(9, 900.0, 0.004, 30.0, horizon=900.0, working0=7, stock0=3), places=3)
+        self.assertAlmostEqual(bounds.horizon_bound(9, mix, 0.004, 30.0, 900.0, 7, 0),
+                               bounds.flow_bound(9, 900.0, 0.004, 30.0, horizon=900.0, working0=7, stock0=0), places=3)
+
+    def test_the_stock_at_the_start_waits_for_the_arm(self):
+        # one empty compartment, one spare in stock, mu = 100 s, a 40 s cycle: the install can be
+        # done at 20 s at the soonest. I(t) = min(1, t / 20), so the installs give
+        # int_0^20 (t / 20) e^-(T - t)/mu dt + int_20^T e^-(T - t)/mu dt
+        mu, a, t = 100.0, 20.0, 300.0
+        ramp = math.exp(-t / mu) / a * mu * (math.exp(a / mu) * (a - mu) + mu)
+        rest = mu * (1.0 - math.exp(-(t - a) / mu))
+        mix = [(1.0, mu, 'exponential', 1.0)]
+        got = bounds.horizon_bound(1, mix, 0.0, 2 * a, t, 0, 1, steps=4000)
+        self.assertAlmostEqual(got, (ramp + rest) / t, places=4)
+        # at once (the old form, no arm) it would be M(T) / T: more
+        self.assertGreater(mu * (1.0 - math.exp(-t / mu)) / t, got)
+
+    def test_a_failed_compartment_takes_a_whole_cycle(self):
+        # all working at the start, spares aplenty: installs at most one a cycle from 0
+        self.assertAlmostEqual(bounds.installs_by(100.0, 1.0, 40.0, 5, 0), 100.0 / 40.0)
+        # two empty ones first at one a half cycle (20 s each), then one a cycle
+        self.assertAlmostEqual(bounds.installs_by(30.0, 1.0, 40.0, 5, 2), 1.5)
+        self.assertAlmostEqual(bounds.installs_by(80.0, 1.0, 40.0, 5, 2), 2 + 40.0 / 40.0)
+        # never more than the spares there were
+        self.assertAlmostEqual(bounds.installs_by(1000.0, 0.001, 40.0, 2, 2), 3.0)
 
     def test_wearing_components_give_more_up_time_within_a_short_horizon(self):
         # a Weibull(3) component of mean 600 s rarely fails in its first 300 s: M(300) near 300 s

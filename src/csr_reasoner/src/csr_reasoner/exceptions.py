@@ -122,6 +122,11 @@ class TlrpsExceptions(object):
                 task.blocked_until = None
             else:
                 task.blocked_until = self.now + self.params.busy_retry
+                if report.rejection == m.REJECTED_BUSY:
+                    # TLRPS is at another command: no task's command goes before busy_retry, not only
+                    # this one's (another would be refused the same way). Not ready with an object in
+                    # the hand is another matter: its put-down goes at once.
+                    self.hold_until = max(self.hold_until or 0.0, task.blocked_until)
             self.info('REJECTED %r for a passing cause (%s): it goes again' % (task, report.detail or 'no detail'))
             self.agenda.set_status(task, ag.EXECUTABLE)
         else:

@@ -26,8 +26,11 @@ replace cycle. No ROS here.
                    arriving at sigma the operating fraction is at most
                    min(m / (m + tau_p R + tau_f F), sigma m / N, m / (N tau_cycle)) at the best t0.
   horizon_bound    the same over a finite horizon for any lifetime law (a component is new when
-                   installed): (W0 + S0) M(T) + min(sigma, 1/E[tau]) int_0^T M(T - t) dt, over N T,
-                   M(x) = int_0^x R(u) du the expected up-time of a new component within x.
+                   installed): (W0 M(T) + int_0^T I(t) R(T - t) dt) / (N T), M(x) = int_0^x R(u) du
+                   the expected up-time of a new component within x, I(t) the most installs done by
+                   t: min(S0 + sigma t, the arm's), the arm installing into the E0 empty compartments
+                   at one a command (tau / 2) and then one a replace cycle (tau: a failed component
+                   comes out first).
   oracle           from a run's own failure and spare-arrival times: each failed or empty
                    compartment is refilled the instant a spare is in stock (no arm time, no
                    detection delay).
@@ -60,19 +63,37 @@ def expected_uptime(x, mttf, distribution='exponential', k=1.0, steps=400):
                 sum(survival(i * h, mttf, distribution, k) for i in range(1, steps)))
 
 
-def horizon_bound(n, mix, spare_rate, cycle, horizon, working0, stock0, steps=200):
+def installs_by(t, spare_rate, cycle, stock0, empty0):
+    """The most components the arm can have installed by t (s): no more than the spares there were
+    (stock0 + spare_rate t, their expected number), and no faster than the arm: an empty compartment
+    takes one command (half a replace cycle), a failed one a deinstall and an install (a cycle); the
+    empty ones first, as that gives the most. A fluid count, not rounded down: an upper bound."""
+    half = 0.5 * cycle
+    arm = t / half if t <= empty0 * half else empty0 + (t - empty0 * half) / cycle
+    return min(stock0 + spare_rate * t, arm)
+
+
+def horizon_bound(n, mix, spare_rate, cycle, horizon, working0, stock0, steps=400, empty0=None):
     """The flow bound over a finite horizon for any lifetime law: a component new at t gives at most
     M(T - t) of up-time before T (M as expected_uptime, averaged over the type mix: a list of
-    (weight, mttf, distribution, k)); those present at 0 give M(T), each spare from its arrival, at
-    most one installed an arm cycle."""
+    (weight, mttf, distribution, k)). The working0 there at 0 give M(T); each install, of a spare in
+    stock at the start or one that arrived since, gives M(T - t) from the moment t the arm can have
+    finished it (installs_by; empty0, the compartments empty at the start, default n - working0,
+    need no deinstall first). Integrating by parts, the installs give int_0^T I(t) R(T - t) dt for
+    I = installs_by, and no more than n T in all. I is concave in the arrivals, so by Jensen's
+    inequality the expected arrivals bound the expectation."""
     total = sum(w for w, _, _, _ in mix)
+    empty0 = (n - working0) if empty0 is None else empty0
 
     def m(x):
         return sum(w / total * expected_uptime(x, mttf, d, k) for w, mttf, d, k in mix)
-    rate = min(spare_rate, 1.0 / cycle)
+
+    def r(x):
+        return sum(w / total * survival(x, mttf, d, k) for w, mttf, d, k in mix)
     h = horizon / steps
-    arriving = rate * h * sum(m(horizon - (i + 0.5) * h) for i in range(steps))
-    return min(1.0, ((working0 + stock0) * m(horizon) + arriving) / (n * horizon))
+    installed = h * sum(installs_by((i + 0.5) * h, spare_rate, cycle, stock0, empty0) * r(horizon - (i + 0.5) * h)
+                        for i in range(steps))
+    return min(1.0, (working0 * m(horizon) + installed) / (n * horizon))
 
 
 def flow_bound(n, mttf, spare_rate, cycle, horizon=None, working0=None, stock0=0):
