@@ -53,6 +53,24 @@ TEST(VisionPipeline, CameraToRosAndLcmAgreeWithTheGroundTruth)
     std::lock_guard<std::mutex> l(seen.m);
     seen.truth = *m;
   });
+  // TLRPS's first full update comes once the arm is home and pictures were taken there: frames
+  // stamped after it show no arm passing over an object (a box cut by a link's shadow can look like
+  // a triangle: a fresh clone of 3018a4c failed that way once, the arm homing over box-4)
+  ros::Time home_since;
+  auto update_sub = nh.subscribe<workcell_msgs::WorldUpdate>("/tlrps/update", 10,
+                                                             [&](const workcell_msgs::WorldUpdate::ConstPtr& u) {
+                                                               std::lock_guard<std::mutex> l(seen.m);
+                                                               if (u->full && home_since.isZero())
+                                                                 home_since = u->header.stamp;
+                                                             });
+  auto latest_at_home = [&]() -> const workcell_msgs::WorkspaceDescription* {
+    if (home_since.isZero())
+      return nullptr;
+    for (auto it = seen.ros.rbegin(); it != seen.ros.rend(); ++it)
+      if (it->second.header.stamp > home_since)
+        return &it->second;
+    return nullptr;
+  };
   lcm::LCM lc(lcm_url);
   ASSERT_TRUE(lc.good());
   struct Handler
@@ -79,7 +97,7 @@ TEST(VisionPipeline, CameraToRosAndLcmAgreeWithTheGroundTruth)
   {
     spinFor(0.2);
     std::lock_guard<std::mutex> l(seen.m);
-    if (seen.ros.size() >= 10 && seen.lcm.size() >= 10 && !seen.truth.objects.empty())
+    if (seen.ros.size() >= 10 && seen.lcm.size() >= 10 && !seen.truth.objects.empty() && latest_at_home())
       break;
   }
   run = false;
@@ -104,9 +122,11 @@ TEST(VisionPipeline, CameraToRosAndLcmAgreeWithTheGroundTruth)
     EXPECT_EQ(kv.second.header.stamp, it->second.header.stamp);
   }
   EXPECT_GE(common, 5);
-  // the latest frame against the ground truth: every named detection is an object of that type where
-  // it is, and most objects are seen (the arm, not yet homed here, hides some)
-  const auto& last = seen.ros.rbegin()->second;
+  // the latest frame taken with the arm home against the ground truth: every named detection is an
+  // object of that type where it is, and most objects are seen
+  const workcell_msgs::WorkspaceDescription* home = latest_at_home();
+  ASSERT_TRUE(home != nullptr) << "no frame after TLRPS's first full update within 60 s";
+  const auto& last = *home;
   int matched = 0;
   for (const auto& d : last.detections)
   {

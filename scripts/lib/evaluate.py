@@ -48,6 +48,9 @@ def scenario_facts(path):
     weibull = [t for t in sc.component_types.values() if t.distribution == 'weibull']
     life_mix = [(w, sc.component_types[t].mttf, sc.component_types[t].distribution, sc.component_types[t].weibull_shape)
                 for t, w in mix.items()]
+    # each type's lifetime law and self-test period, for the age-replacement bound
+    laws = dict((t, (sc.component_types[t].mttf, sc.component_types[t].distribution,
+                     sc.component_types[t].weibull_shape, sc.component_types[t].self_test)) for t in mix)
     # compartments an outsider empties (the random removals expected, and those scheduled): each needs
     # only an install, no deinstall first
     removals = sc.random_rates.get('remove', 0.0)
@@ -56,7 +59,8 @@ def scenario_facts(path):
             'removal_rate': removals, 'scheduled_removals': scheduled_removals,
             'stock': len(spares), 'spare_rate': sc.spare_rate, 'max_spares': sc.max_spares,
             'mttf': 1.0 / lam, 'weibull_shape': min(t.weibull_shape for t in weibull) if weibull else None,
-            'life_mix': life_mix}
+            'life_mix': life_mix, 'laws': laws,
+            'self_test': max(sc.component_types[t].self_test for t in mix)}
 
 
 def scenario_bounds(f, horizon, cycle, runs):
@@ -71,15 +75,28 @@ def scenario_bounds(f, horizon, cycle, runs):
     b['repairman chain'] = bounds.repairman(n, mttf, sigma, cycle, horizon, working0=f['installed'],
                                             stock0=f['stock'], max_stock=max(f['max_spares'], f['stock']))
     if f['weibull_shape'] and f['weibull_shape'] > 1.0:
-        t0, a = bounds.age_replacement(n, mttf, f['weibull_shape'], sigma, cycle, cycle + 5.0)
-        b['age replacement (t0 %s)' % ('never' if t0 == float('inf') else '%.0f s' % t0)] = a
+        t0, a = bounds.age_replacement(n, mttf, f['weibull_shape'], sigma, cycle, cycle + 5.0 + f['self_test'] / 2.0)
+        b['age replacement, long run (t0 %s)' % ('never' if t0 == float('inf') else '%.0f s' % t0)] = a
+    # every compartment with an arm of its own and spares at hand, new at 0, down at least an install
+    # (the quickest put-in any run measured) after a planned swap or a failure, a failure also until
+    # its self-test: the best age replacement of the best type it may hold
+    installs = [r['command_seconds']['put-in'] for r in runs if (r.get('command_seconds') or {}).get('put-in')]
+    if installs:
+        tau = min(installs)
+        best = None
+        for name, (mt, dist, k, self_test) in sorted(f['laws'].items()):
+            t0, a = bounds.age_replacement_horizon(mt, dist, k, tau, tau, horizon, self_test=self_test)
+            if best is None or a > best[2]:
+                best = (name, t0, a)
+        b['age replacement, this horizon (%s, t0 %s)' % (best[0], 'never' if best[1] is None else '%.0f s' % best[1])] = best[2]
     oracles = [bounds.oracle(n, horizon, r['failure_times'], r['spare_times'], f['installed'], f['stock'],
                              max_stock=None) for r in runs if r.get('failure_times') is not None]
     if oracles:
         b['instant-refill oracle (mean of runs)'] = sum(oracles) / len(oracles)
     # the headline: the least of those no scheduler can beat over this horizon (the chain and the age
     # replacement are models of the best policy, the long-run flow a limit the horizon need not reach)
-    b['BOUND'] = min(v for k, v in b.items() if k.startswith('flow, this') or k.startswith('instant'))
+    b['BOUND'] = min(v for k, v in b.items() if k.startswith('flow, this') or k.startswith('instant')
+                     or k.startswith('age replacement, this'))
     return b
 
 
@@ -154,6 +171,8 @@ def main():
     todo = [(s, p, k, 'truth') for s in scenarios for k in seed_list for p in policies]
     if not args.no_camera:
         todo += [(s, 'csr', seed_list[0], 'camera') for s in scenarios]
+    # the longest first (the camera's, then the large breadboard's), so that the last to finish are short
+    todo.sort(key=lambda key: (key[3] != 'camera', 'large' not in os.path.basename(key[0])))
     print('evaluate: %d scenarios x %d policies x seeds %s, %.0f simulated s each at %gx (truth_vision)%s, '
           '%d at a time; under %s' % (len(scenarios), len(policies), args.seeds, args.seconds, args.speed,
                                       '' if args.no_camera else ', and one csr run per scenario with the camera at %gx'
@@ -214,7 +233,7 @@ def main():
                                                    f['mttf'], ', Weibull k=%.1f' % f['weibull_shape'] if f['weibull_shape'] else '',
                                                    sc['cycle']))
         for name, v in sc['bounds'].items():
-            print('  %-44s %.3f' % (('bound: ' + name) if name != 'BOUND' else 'BOUND (the least of flow-this-horizon and oracle)', v))
+            print('  %-44s %.3f' % (('bound: ' + name) if name != 'BOUND' else 'BOUND (the least of the three this horizon)', v))
         print('  %-16s %5s %-15s %6s %7s %7s %7s %7s %7s %7s %7s  %s' % (
             'policy', 'runs', 'availability', 'bound', 'fail', 'repair', 'routine', 'MTTR s', 'spares', 'wasted',
             'cmd/h', 'exceptions per run'))

@@ -54,6 +54,7 @@ class Watch(object):
         self.after_move = 0      # Deletes of an object an agent had just moved or taken (right, not churn)
         self.metrics = None
         self.events = []         # (t, 'failure' | 'repair', text) for the plot
+        self.hidden = set()      # components that failed hidden (their break is not another failure)
         self.last_event = ''
         self.until = float('inf')
         self.issued_at = {}      # command id -> when it was sent
@@ -110,7 +111,10 @@ class Watch(object):
         what = e.type if e.action == 'spawn' else ''
         text = '%-11s %-6s %-12s %-9s %s' % (e.source, e.action, e.object, what, 'ok' if e.ok else 'REFUSED: ' + e.detail)
         self.timeline.append((t, text))
-        if e.ok and e.action == 'break':
+        if e.ok and e.action == 'fail':
+            self.hidden.add(e.object)        # a hidden failure: it happened at t, its break comes later
+            self.events.append((t, 'failure', e.object))
+        elif e.ok and e.action == 'break' and e.object not in self.hidden:
             self.events.append((t, 'failure', e.object))
         if e.ok and e.action == 'spawn' and e.source == 'spares':
             self.spare_times.append(t)

@@ -231,6 +231,17 @@ class TestFailures(unittest.TestCase):
         self.assertIn('compartment-2-1', rr)
         self.assertAlmostEqual(rr['compartment-2-1'].due, h.csr.policy.interval(TYPES['triangle']), places=3)
 
+    def test_predictive_replaces_a_type_that_fails_hidden_sooner(self):
+        # the same wear-out law, its failures seen only at a self-test every 240 s: a failure costs
+        # 120 s more on average, so the planned replacement comes earlier
+        import copy
+        from csr_reasoner import policies
+        seen = TYPES['triangle']
+        hidden = copy.copy(seen)
+        hidden.name, hidden.self_test = 'hidden_triangle', 240.0
+        pol = policies.policy('predictive')
+        self.assertLess(pol.interval(hidden), pol.interval(seen))
+
     def test_predictive_keeps_a_scarce_spare_for_the_failures_expected_soon(self):
         # triangle-1 comes due with one spare triangle in stock; the other triangles are old, so one of
         # them will likely fail within the lookahead: predictive keeps the spare, csr spends it

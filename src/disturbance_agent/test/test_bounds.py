@@ -4,6 +4,8 @@ import os
 import sys
 import unittest
 
+import numpy as np
+
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'src'))
 from disturbance_agent import bounds  # noqa: E402
 
@@ -127,3 +129,35 @@ class TestOracle(unittest.TestCase):
 
 if __name__ == '__main__':
     unittest.main()
+
+
+class TestAgeReplacementOverAHorizon(unittest.TestCase):
+
+    def test_no_renewal_fits_in_a_horizon_shorter_than_the_downtime(self):
+        # exponential, mean 100 s, 20 s: E[min(X, 20)] = 100 (1 - e^-0.2); a repair takes 30 s
+        u = bounds.renewal_uptime(100.0, 'exponential', 1.0, None, 30.0, 30.0, 20.0, dt=0.01)
+        self.assertAlmostEqual(u, 100.0 * (1.0 - math.exp(-0.2)), places=2)
+
+    def test_the_long_run_is_the_renewal_reward_figure(self):
+        # over many lives the fraction tends to m / (m + tau_p R + tau_f F) (Barlow and Proschan)
+        t0, tp, tf = 400.0, 30.0, 150.0
+        scale = bounds.weibull_scale(600.0, 3.0)
+        ts = np.linspace(0.0, t0, 4001)
+        rs = np.exp(-(ts / scale) ** 3)
+        m = float(np.sum((rs[1:] + rs[:-1]) * 0.5 * np.diff(ts)))
+        want = m / (m + tp * rs[-1] + tf * (1.0 - rs[-1]))
+        got = bounds.renewal_uptime(600.0, 'weibull', 3.0, t0, tp, tf, 60000.0, dt=2.0) / 60000.0
+        self.assertAlmostEqual(got, want, delta=0.004)
+
+    def test_a_self_test_wait_is_a_failure_cost_that_replacing_early_avoids(self):
+        # the wait for the self-test adds half its period on average to every failure
+        a = bounds.renewal_uptime(600.0, 'weibull', 3.0, None, 30.0, 30.0, 30000.0, self_test=240.0)
+        b = bounds.renewal_uptime(600.0, 'weibull', 3.0, None, 30.0, 150.0, 30000.0)
+        self.assertAlmostEqual(a / 30000.0, b / 30000.0, delta=0.003)
+        t0, frac = bounds.age_replacement_horizon(600.0, 'weibull', 3.0, 30.0, 30.0, 3600.0, self_test=240.0)
+        self.assertIsNotNone(t0)
+        self.assertLess(t0, 600.0)
+        self.assertGreater(frac, a / 30000.0)
+        # no self-test, a planned replacement as long as a repair: never replacing is best
+        t0, _ = bounds.age_replacement_horizon(600.0, 'weibull', 3.0, 30.0, 30.0, 3600.0)
+        self.assertIsNone(t0)

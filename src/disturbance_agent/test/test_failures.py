@@ -5,7 +5,7 @@ import unittest
 
 from workcell_description import config
 
-from disturbance_agent.failures import FailureSampler, FailureSchedule, cdf, weibull_scale
+from disturbance_agent.failures import Breakdowns, FailureSampler, FailureSchedule, cdf, shows_at, weibull_scale
 
 TYPES = config.load_component_types(os.path.join(config.package_config_dir(), 'component_types.yaml'))
 N = 10000
@@ -88,3 +88,42 @@ class TestSchedule(unittest.TestCase):
 
 if __name__ == '__main__':
     unittest.main()
+
+
+class FixedSampler(object):
+    def __init__(self, life):
+        self.life = life
+
+    def draw(self, type_name, key):
+        return self.life
+
+
+class TestHiddenFailures(unittest.TestCase):
+
+    def types(self, self_test):
+        t = config.ComponentType('box', None, (0.03, 0.03, 0.04), 600.0, 'exponential', 1.0, 600.0, self_test)
+        return {'box': t}
+
+    def test_a_failure_shows_at_the_next_self_test(self):
+        self.assertEqual(shows_at(130.0, 0.0), 130.0)
+        self.assertEqual(shows_at(130.0, 120.0), 240.0)
+        self.assertEqual(shows_at(240.0, 120.0), 240.0)
+
+    def test_hidden_then_broken_at_the_self_test_wherever_it_is_and_only_once(self):
+        b = Breakdowns(FailureSchedule(FixedSampler(130.0)), self.types(120.0))
+        inside = [('box-1', 'box', 'compartment-1-1', False, 0.0)]
+        self.assertEqual(b.step(inside, 100.0), ([], []))
+        self.assertEqual(b.step(inside, 131.0), ([('box-1', 130.0, 240.0)], []))
+        self.assertEqual(b.step(inside, 135.0), ([], []), 'announced once')
+        taken_out = [('box-1', 'box', '', False, None)]           # the arm took it out, unseen
+        self.assertEqual(b.step(taken_out, 200.0), ([], []))
+        self.assertEqual(b.step(taken_out, 240.0), ([], ['box-1']))
+        self.assertEqual(b.step([('box-1', 'box', '', True, None)], 250.0), ([], []))
+
+    def test_without_a_self_test_a_failure_breaks_at_once_and_a_refused_break_goes_again(self):
+        b = Breakdowns(FailureSchedule(FixedSampler(130.0)), self.types(0.0))
+        inside = [('box-1', 'box', 'compartment-1-1', False, 0.0)]
+        self.assertEqual(b.step(inside, 131.0), ([], ['box-1']))
+        self.assertEqual(b.step(inside, 131.1), ([], []))
+        b.failed_to_break('box-1')
+        self.assertEqual(b.step(inside, 131.2), ([], ['box-1']))

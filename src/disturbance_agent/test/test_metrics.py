@@ -31,6 +31,31 @@ class TestMetrics(unittest.TestCase):
         self.assertAlmostEqual(s['mean_time_to_repair'], 7.0)
         self.assertEqual(s['routine_replacements'], 0)
 
+    def test_a_hidden_failure_is_down_from_when_it_happened_not_when_it_shows(self):
+        m = Metrics(C)
+        m.observe(0.0, [T('a', 'x', 'c1'), T('b', 'x', 'c2')])
+        m.observe(10.0, [T('a', 'x', 'c1'), T('b', 'x', 'c2')])
+        m.hidden_failure(12.0, 'b')                                              # b stops working at 12 s
+        m.observe(20.0, [T('a', 'x', 'c1'), T('b', 'x', 'c2')])                 # its flag still up
+        m.observe(30.0, [T('a', 'x', 'c1'), T('b', 'x', 'c2', failed=True)])    # the self-test shows it
+        m.observe(34.0, [T('a', 'x', 'c1'), T('b', 'x', '', failed=True)])
+        m.observe(40.0, [T('a', 'x', 'c1'), T('b', 'x', '', failed=True), T('s', 'x', 'c2')])
+        s = m.summary()
+        self.assertAlmostEqual(s['availability'], (12 * 1.0 + 28 * 0.5) / 40.0)
+        self.assertEqual((s['failures'], s['repairs'], s['routine_replacements']), (1, 1, 0))
+        self.assertAlmostEqual(s['mean_time_to_repair'], 40.0 - 12.0)
+
+    def test_a_hidden_failure_taken_out_as_routine_counts_as_a_failure_repaired(self):
+        # the arm lifts out a component that has failed unseen: a repair, not a routine replacement
+        m = Metrics(C)
+        m.observe(0.0, [T('a', 'x', 'c1'), T('b', 'x', 'c2')])
+        m.hidden_failure(5.0, 'b')
+        m.observe(8.0, [T('a', 'x', 'c1'), T('b', 'x', '')])
+        m.observe(9.0, [T('a', 'x', 'c1'), T('b', 'x', ''), T('s', 'x', 'c2')])
+        s = m.summary()
+        self.assertEqual((s['failures'], s['repairs'], s['routine_replacements']), (1, 1, 0))
+        self.assertAlmostEqual(s['availability'], (5 * 1.0 + 4 * 0.5) / 9.0)
+
     def test_routine_replacement(self):
         m = Metrics(C)
         m.observe(0.0, [T('a', 'x', 'c1'), T('b', 'x', 'c2')])

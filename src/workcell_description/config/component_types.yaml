@@ -4,7 +4,9 @@
 #   size:          cylinder: [diameter, height]; box: [x, y, z]; triangle: [side, height]  (metres)
 #   mttf:          mean time to failure, seconds of ROS time
 #   failure:       {distribution: exponential} or {distribution: weibull, shape: k}; the Weibull scale
-#                  is chosen so that the mean equals mttf
+#                  is chosen so that the mean equals mttf; optional self_test: s between the
+#                  breadboard's self-tests (a failure shows, the flag drops, only at the next one;
+#                  default 0: at once). Until then the compartment is down but looks operating.
 #   replace_after: age at which CSR schedules the routine replacement (default: mttf)
 component_types:
   cylinder:

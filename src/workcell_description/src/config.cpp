@@ -106,12 +106,12 @@ public:
   }
 
   double numberOr(const YAML::Node& node, const std::string& name, const std::string& key, double fallback,
-                  bool positive = false) const
+                  bool positive = false, bool non_negative = false) const
   {
     mapping(node, key);
     if (!has(node, name))
       return fallback;
-    return number(node, name, key, positive);
+    return number(node, name, key, positive, non_negative);
   }
 
   int integer(const YAML::Node& node, const std::string& name, const std::string& key, int minimum) const
@@ -505,6 +505,7 @@ ComponentTypes loadComponentTypes(const std::string& path)
       r.fail(fkey + ".distribution",
              "unknown distribution '" + t.distribution + "' (expected exponential or weibull)");
     t.weibull_shape = t.distribution == "weibull" ? r.number(failure, "shape", fkey, true) : 1.0;
+    t.self_test = r.numberOr(failure, "self_test", fkey, 0.0, false, true);
     t.replace_after = r.numberOr(node, "replace_after", tkey, t.mttf, true);
     types[name] = t;
   }

@@ -3,7 +3,8 @@
 
 Header header
 string source            # scripted | random | adversarial | spares | failure
-string action            # spawn | move | remove | break
+string action            # spawn | move | remove | break | fail (a hidden failure: the component stopped
+                         # working at the stamp; its flag drops, a break, at its next self-test)
 string object            # the object acted on (for spawn: the id it got)
 string type              # component type (spawn)
 float64 x                # target pose (spawn, move), table frame

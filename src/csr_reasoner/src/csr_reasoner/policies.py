@@ -75,7 +75,7 @@ class Predictive(Policy):
     exponential component is as good as new at any age, so replacing it only spends a spare), at the
     age-replacement interval that maximises a compartment's expected operating fraction by
     renewal-reward (Barlow and Proschan), an unplanned repair costing `failure_delay` s more than a
-    planned one. When it comes due it spends a spare only if, after it, the spares of that type in
+    planned one, and half the type's self-test period more when its failures are hidden. When it comes due it spends a spare only if, after it, the spares of that type in
     stock still cover the failures the installed components of that type are expected to have in
     the next `lookahead` s (from each one's age) and the compartments already waiting: a scarce
     spare goes to a repair, not to a working component."""
@@ -92,8 +92,10 @@ class Predictive(Policy):
     def interval(self, t):
         """The age-replacement interval of type t (s), or None: never before failure."""
         if t.name not in self._interval:
+            # a type that fails hidden shows it only at the next self-test: half its period more
+            hidden = 0.5 * getattr(t, 'self_test', 0.0)
             self._interval[t.name] = age_replacement_interval(t, self.replace_cycle,
-                                                              self.replace_cycle + self.failure_delay)
+                                                              self.replace_cycle + self.failure_delay + hidden)
         return self._interval[t.name]
 
     def routine_due(self, now, comp_type):

@@ -31,6 +31,12 @@ replace cycle. No ROS here.
                    t: min(S0 + sigma t, the arm's), the arm installing into the E0 empty compartments
                    at one a command (tau / 2) and then one a replace cycle (tau: a failed component
                    comes out first).
+  age_replacement_horizon  the same policy over the run's finite horizon, from a new component at 0
+                   (the renewal equation, solved on a grid): u(T) = E[min(X, t0, T)] +
+                   E[u(T - C)], C the cycle: min(X, t0) plus the downtime, tau_p after a planned
+                   replacement, tau_f plus the wait for the next self-test after a failure (a
+                   hidden failure shows only then). The best t0 (or never) for one compartment with
+                   an arm of its own and spares at hand: no scheduler of the shared arm does better.
   oracle           from a run's own failure and spare-arrival times: each failed or empty
                    compartment is refilled the instant a spare is in stock (no arm time, no
                    detection delay).
@@ -177,6 +183,61 @@ def age_replacement(n, mttf, k, spare_rate, tau_planned, tau_failed, grid=400):
         if a > best[0] + 1e-4:  # a real gain over never replacing, not the numerics of the far tail
             best = (a, t0)
     return best[1], best[0]
+
+
+def renewal_uptime(mttf, distribution, k, t0, tau_planned, tau_failed, horizon, self_test=0.0, dt=2.0):
+    """u(T): the expected up-time within [0, T] of one compartment that starts with a new component
+    at 0 and replaces it at age t0 (None: never) or at failure, down tau_planned after a planned
+    replacement and tau_failed plus the wait for the next self-test (uniform over self_test) after
+    a failure. Solved on a grid of dt seconds by the renewal equation."""
+    steps = int(round(horizon / dt))
+    grid = np.arange(steps + 2) * dt
+    if distribution == 'weibull':
+        r = np.exp(-(grid / weibull_scale(mttf, k)) ** k)
+    else:
+        r = np.exp(-grid / mttf)
+    i0 = steps + 1 if t0 is None else max(1, int(round(t0 / dt)))
+    i0 = min(i0, steps + 1)
+    p = r[:-1] - r[1:]                        # P(X in [j dt, (j + 1) dt))
+    p_fail = p[:i0].copy()                    # failures before t0 end the cycle
+    # the delay after a failure: tau_failed, then the self-test's wait, uniform over [0, self_test]
+    wait_bins = max(1, int(round(self_test / dt))) if self_test > 0 else 1
+    delay = np.full(wait_bins, 1.0 / wait_bins)
+    shift = int(round(tau_failed / dt))
+    kernel = np.zeros(steps + 1)
+    conv = np.convolve(p_fail, delay)         # failure at j, renewal at j + shift + the wait
+    for j in range(len(conv)):
+        m = j + shift + 1                     # a failure within bin j renews no sooner than its end
+        if m <= steps:
+            kernel[m] += conv[j]
+    planned_at = i0 + int(round(tau_planned / dt))
+    planned_p = r[i0] if t0 is not None and i0 <= steps else 0.0
+    # up-time of the first cycle within [0, n dt]: int_0^min(n dt, t0) R
+    up = np.concatenate([[0.0], np.cumsum(0.5 * (r[:-2] + r[1:-1]) * dt)])   # up[n] = int_0^(n dt) R
+    first = np.minimum(up, up[min(i0, steps)])
+    u = np.zeros(steps + 1)
+    for n in range(steps + 1):
+        total = first[n]
+        if n >= 1:
+            total += float(np.dot(kernel[1:n + 1], u[n - 1::-1]))
+        if planned_p > 0.0 and n >= planned_at:
+            total += planned_p * u[n - planned_at]
+        u[n] = total
+    return u[steps]
+
+
+def age_replacement_horizon(mttf, distribution, k, tau_planned, tau_failed, horizon, self_test=0.0, dt=2.0,
+                            t0s=None):
+    """The best age t0 (None: never) and the up-time fraction it gives over [0, horizon], one
+    compartment from new (renewal_uptime)."""
+    if t0s is None:
+        t0s = [mttf * f for f in np.arange(0.2, 2.01, 0.05)]
+    best_t0, best = None, renewal_uptime(mttf, distribution, k, None, tau_planned, tau_failed, horizon, self_test, dt)
+    for t0 in t0s:
+        u = renewal_uptime(mttf, distribution, k, t0, tau_planned, tau_failed, horizon, self_test, dt)
+        if u > best + 1e-6:
+            best_t0, best = t0, u
+    return best_t0, best / horizon
 
 
 def oracle(n, horizon, failures, arrivals, initially_working, stock0, max_stock=None):

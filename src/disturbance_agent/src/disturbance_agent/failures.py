@@ -1,5 +1,10 @@
 """Component failures drawn from each type's MTTF (no ROS).
 
+A type with a `self_test` period fails hidden: the component stops working at its failure time, but
+its breadboard flag drops (the plant's break, what vision sees) only at the next self-test, at a
+multiple of the period in ROS time. Breakdowns says which failures to announce as hidden and which
+components to break in the plant.
+
 Exponential: rate 1 / MTTF. Weibull with shape k: scale MTTF / Gamma(1 + 1/k), so that the mean is
 the MTTF. Every draw has its own generator seeded from (seed, component id, install time) and counts from
 the plant's install time, so a run is reproducible whatever order and delay installs are seen with.
@@ -73,3 +78,51 @@ class FailureSchedule(object):
             if oid not in seen:
                 del self.installed[oid]   # removed, moved out, or failed: its clock stops
         return sorted(due)
+
+
+def shows_at(fails_at, self_test):
+    """When a failure at fails_at shows: at once, or at the next self-test (a multiple of self_test)."""
+    if self_test <= 0.0:
+        return fails_at
+    return math.ceil(fails_at / self_test - 1e-9) * self_test
+
+
+class Breakdowns(object):
+    """component_failures' decisions each check: step() returns the failures that just happened
+    hidden, as (id, failure time, when it shows), and the ids to break in the plant now. A hidden
+    failure is broken at its self-test wherever the component is by then (taken out, in the scrap);
+    it is announced once and broken once."""
+
+    def __init__(self, schedule, types):
+        self.schedule = schedule
+        self.types = types
+        self.hidden = {}       # id -> (failure time, when it shows)
+        self.done = set()      # broken in the plant, or hidden and waiting: never drawn again
+
+    def step(self, objects, now):
+        objects = list(objects)
+        types = dict((oid, t) for oid, t, _c, _f, _i in objects)
+        due = self.schedule.observe(objects, now)
+        announced, to_break = [], []
+        for oid in due:
+            if oid in self.done:
+                continue
+            t = self.types.get(types.get(oid))
+            fails_at = self.schedule.installed[oid][1]
+            show = shows_at(fails_at, t.self_test if t is not None else 0.0)
+            if show > now:
+                self.hidden[oid] = (fails_at, show)
+                announced.append((oid, fails_at, show))
+            else:
+                to_break.append(oid)
+            self.done.add(oid)
+        for oid, (_t, show) in list(self.hidden.items()):
+            if now >= show:
+                del self.hidden[oid]
+                if oid in types:
+                    to_break.append(oid)
+        return announced, sorted(to_break)
+
+    def failed_to_break(self, oid):
+        """The plant refused to break oid (it may have left the domain): try it again at the next step."""
+        self.done.discard(oid)

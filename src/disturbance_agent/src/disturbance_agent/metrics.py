@@ -3,7 +3,9 @@ replacements, the time from a failure to the compartment operating again, spares
 objects that CSR's belief does not account for.
 
 A compartment is up when it holds an installed (so accepted), operating component. Availability is
-the time-average of the fraction of compartments up, each interval weighted by its length.
+the time-average of the fraction of compartments up, each interval weighted by its length. A hidden
+failure (hidden_failure(), the failure agent's "fail" event) takes its compartment down at once,
+though the plant shows it failed only at the component's next self-test.
 """
 import csv
 import os
@@ -52,13 +54,31 @@ class Metrics(object):
         self.spares_used = 0
         self.lost = 0
         self.rows = []
+        self.dead = set()           # components failed hidden: failed, whatever the plant shows yet
 
     def _fraction_up(self):
         return sum(1 for c in self.compartments if self.state.get(c, ('', False))[0]
                    and not self.state[c][1]) / float(len(self.compartments))
 
+    def hidden_failure(self, now, oid):
+        """oid stopped working at `now` (ROS time) though its flag still shows it operating: its
+        compartment is down from then (from the last snapshot, if that is later)."""
+        self.dead.add(oid)
+        if self.start is None:
+            return
+        now = max(now, self.last)
+        for c, (cid, failed) in list(self.state.items()):
+            if cid == oid and not failed:
+                self.up_time += self._fraction_up() * (now - self.last)
+                self.last = now
+                self._transition(c, self.state[c], (oid, True), now)
+                self.state[c] = (oid, True)
+
     def observe(self, now, objects, belief=None):
         """objects: TruthObjects of the ground truth; belief: (type, x, y) of CSR's components, if known."""
+        if self.dead:
+            objects = [o if o.failed or o.id not in self.dead else
+                       TruthObject(o.id, o.type, o.compartment, True, o.x, o.y, o.held) for o in objects]
         if self.start is None:
             self.start = self.last = now
             for c in self.compartments:

@@ -8,7 +8,7 @@ from workcell_msgs.srv import MoveObject, ObjectCommand, SpawnObject
 
 from workcell_description import config
 from disturbance_agent.agents import Action, ExternalAgent, WorldObject
-from disturbance_agent.failures import FailureSampler, FailureSchedule
+from disturbance_agent.failures import Breakdowns, FailureSampler, FailureSchedule
 from disturbance_agent.metrics import Metrics, TruthObject
 
 
@@ -140,8 +140,8 @@ def component_failures_main():
         raise SystemExit(1)
     seed = scenario.seed if p.seed < 0 else p.seed
     schedule = FailureSchedule(FailureSampler(scenario.component_types, seed))
+    breakdowns = Breakdowns(schedule, scenario.component_types)
     sim = SimClient()
-    broken = set()
 
     latest = {'objects': None}
     lock = threading.Lock()
@@ -151,9 +151,19 @@ def component_failures_main():
             if latest['objects'] is None:
                 return
             now = rospy.Time.now().to_sec()
-            for oid in schedule.observe(latest['objects'], now):
-                if oid not in broken and sim.do(Action(now, 'failure', 'break', oid)):
-                    broken.add(oid)
+            announced, to_break = breakdowns.step(latest['objects'], now)
+            for oid, fails_at, show in announced:
+                # the component stops working now; its flag drops only at the self-test: the metrics
+                # count the compartment down from here (action "fail", stamped with the failure time)
+                ev = SimEvent(source='failure', action='fail', object=oid, ok=True,
+                              detail='hidden until the self-test at %.1f s' % show)
+                ev.header.stamp = rospy.Time.from_sec(fails_at)
+                sim.events.publish(ev)
+                rospy.loginfo('component_failures: %s failed at %.1f s, hidden until the self-test at %.1f s',
+                              oid, fails_at, show)
+            for oid in to_break:
+                if not sim.do(Action(now, 'failure', 'break', oid)):
+                    breakdowns.failed_to_break(oid)
 
     def on_objects(msg):
         latest['objects'] = [(o.id, o.type, o.compartment, o.failed, o.installed_at) for o in msg.objects]
@@ -207,7 +217,12 @@ def workcell_metrics_main():
         rospy.loginfo('workcell_metrics: %s written; availability %.3f over %.0f s, %d failures, %d repairs, '
                       '%d routine replacements', csv_file, s['availability'], s['elapsed'], s['failures'],
                       s['repairs'], s['routine_replacements'])
+    def on_event(ev):
+        if ev.source == 'failure' and ev.action == 'fail' and ev.ok:
+            with lock:
+                metrics.hidden_failure(ev.header.stamp.to_sec(), ev.object)
     rospy.Subscriber('/sim/objects', SimState, on_objects, queue_size=10)
+    rospy.Subscriber('/sim/events', SimEvent, on_event, queue_size=100)
     rospy.Subscriber('/csr/workcell', WorkcellState, on_belief, queue_size=1)
     rospy.Timer(rospy.Duration(p.period), publish)
     rospy.on_shutdown(write)

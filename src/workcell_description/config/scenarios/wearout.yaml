@@ -1,9 +1,10 @@
-# Wear-out: every type fails by a Weibull law of shape 3 (component_types_wearout.yaml), with
-# spares enough (one a minute on average): replacing a component before its likely failure should
-# pay, and a policy that never does should lose compartment-hours to failures.
+# Wear-out: every type fails by a Weibull law of shape 3 (component_types_wearout.yaml), hidden until
+# the breadboard's next self-test (every 240 s), with spares enough (one a minute on average):
+# replacing a component before its likely failure should pay, and a policy that never does should
+# lose compartment-hours to failures that nobody sees for a while.
 scenario:
   name: wearout
-  description: "Weibull shape 3 lifetimes, spares enough: routine replacement should pay"
+  description: "Weibull shape 3 lifetimes, failures hidden until a self-test, spares enough: routine replacement should pay"
   component_types: ../component_types_wearout.yaml
   workcell: ../workcell.yaml
   seed: 1

@@ -67,6 +67,8 @@ struct ComponentType
   std::string distribution;   // exponential | weibull
   double weibull_shape = 1.0;
   double replace_after = 0.0;
+  /** s between the breadboard's self-tests: a failure shows only at the next one (0: at once). */
+  double self_test = 0.0;
 
   /** @brief How many numbers `size` holds for a shape. */
   static std::size_t sizeCount(Shape shape);

@@ -50,7 +50,7 @@ class ConfigError(ValueError):
 class ComponentType(object):
     """One component type: shape, size (metres), MTTF (s), failure distribution, replace_after (s)."""
 
-    def __init__(self, name, shape, size, mttf, distribution, weibull_shape, replace_after):
+    def __init__(self, name, shape, size, mttf, distribution, weibull_shape, replace_after, self_test=0.0):
         self.name = name
         self.shape = shape
         self.size = tuple(size)
@@ -58,6 +58,7 @@ class ComponentType(object):
         self.distribution = distribution
         self.weibull_shape = weibull_shape
         self.replace_after = replace_after
+        self.self_test = self_test    # s between self-tests: a failure shows only at the next (0: at once)
 
     @property
     def height(self):
@@ -353,8 +354,9 @@ def load_component_types(path):
             r.fail(fkey + '.distribution', "unknown distribution '%s' (expected exponential or weibull)"
                    % distribution)
         weibull_shape = r.number(failure, 'shape', fkey, positive=True) if distribution == 'weibull' else 1.0
+        self_test = r.number(failure, 'self_test', fkey, non_negative=True, default=0.0)
         replace_after = r.number(node, 'replace_after', tkey, positive=True, default=mttf)
-        types[name] = ComponentType(name, shape, size, mttf, distribution, weibull_shape, replace_after)
+        types[name] = ComponentType(name, shape, size, mttf, distribution, weibull_shape, replace_after, self_test)
     return types
 
 

@@ -10,6 +10,10 @@ cases:
     kind: component_types
     key: "component_types.box.mttf"
     problem: "must be positive"
+  - file: types_negative_self_test.yaml
+    kind: component_types
+    key: "component_types.box.failure.self_test"
+    problem: "must not be negative"
   - file: types_nan_mttf.yaml
     kind: component_types
     key: "component_types.triangle.mttf"
