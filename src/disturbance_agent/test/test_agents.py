@@ -111,6 +111,44 @@ class TestExternalAgent(unittest.TestCase):
         self.assertLessEqual(len(in_area), sc.max_spares)
         self.assertGreater(len(spawned), 0)
 
+    def test_the_scrap_area_is_emptied_every_collect_scrap_seconds(self):
+        sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
+        sc.events = []
+        sc.random_rates = dict((k, 0.0) for k in sc.random_rates)
+        sc.spare_rate = 0.0
+        sc.collect_scrap = 300.0
+        scrap = sc.workcell.areas['scrap']
+        agent = ExternalAgent(sc)
+        world = world_of(sc) + [WorldObject('box-9', 'box', scrap.x, scrap.y, failed=False),
+                                WorldObject('box-10', 'box', scrap.x + 0.03, scrap.y, held=True)]
+        self.assertEqual(agent.due(0.0, world), [])
+        self.assertEqual(agent.due(299.0, world), [])
+        acts = agent.due(300.0, world)
+        # what lies in the scrap goes, not what the arm holds there, nor anything elsewhere
+        self.assertEqual([(a.source, a.kind, a.object) for a in acts], [('spares', 'remove', 'box-9')])
+        self.assertEqual(agent.due(301.0, world), [])
+        self.assertEqual(len(agent.due(600.0, world)), 1)
+        sc.collect_scrap = 0.0
+        never = ExternalAgent(sc)
+        self.assertEqual(never.due(0.0, world) + never.due(10000.0, world), [])
+
+    def test_a_spot_just_given_out_is_not_given_again_before_the_world_shows_it(self):
+        # far faster than real time the world seen lags: two spares one plant second apart went to one
+        # spot, the second on top of the first
+        sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
+        sc.events = []
+        sc.random_rates = dict((k, 0.0) for k in sc.random_rates)
+        sc.spare_rate = 10.0
+        agent = ExternalAgent(sc, seed=2)
+        world = world_of(sc)                   # never updated: the snapshot is stale
+        spots = []
+        for t in (0.0, 1.0, 2.0, 3.0):
+            spots += [(a.x, a.y) for a in agent.due(t, world) if a.kind == 'spawn']
+        self.assertGreater(len(spots), 1)
+        self.assertEqual(len(spots), len(set(spots)), spots)
+        in_area = [o for o in world if sc.workcell.areas['staging'].contains(o.x, o.y)]
+        self.assertLessEqual(len(in_area) + len(spots), sc.max_spares)
+
     def test_adversarial_moves_the_object_the_arm_is_after(self):
         sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
         sc.events = []

@@ -752,6 +752,7 @@ Scenario loadScenario(const std::string& path)
     if (!wc.areas.count(sc.spare_area))
       r.fail(sup + ".area", "unknown area '" + sc.spare_area + "'");
     sc.max_spares = r.integer(supply, "max_spares", sup, 0);
+    sc.collect_scrap = r.numberOr(supply, "collect_scrap", sup, 0.0, false, true);
   }
 
   const std::string ekey = skey + ".events";

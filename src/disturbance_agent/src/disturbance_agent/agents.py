@@ -5,7 +5,9 @@ and the supply of new spares (no ROS). The node turns each Action into a /sim/ s
 - random: a Poisson process per action (rates per second from the scenario), seeded;
 - adversarial: when a command names an object, that object is moved away shortly after, as if a
   person took it from under the arm (the scenario's random_events.adversarial);
-- spares: Poisson arrivals of new spares into the scenario's area, while fewer than max_spares lie there.
+- spares: Poisson arrivals of new spares into the scenario's area, while fewer than max_spares lie there;
+  and, every collect_scrap s, whoever brings them takes away what lies in the scrap area (else, over
+  hours, the scrap fills, failed components go into the staging area and no spare can come).
 """
 import math
 import random
@@ -59,6 +61,10 @@ class ExternalAgent(object):
         self.pending = []         # adversarial actions waiting for their time
         area = scenario.workcell.areas[scenario.spare_area]
         self.area = area
+        self.scrap = scenario.workcell.areas.get('scrap')
+        self.next_collection = None
+        self.recent = []          # (x, y, time) of the spots given out lately
+        self.recent_for = 60.0    # s at most a spot given out counts as taken before the world shows it
         self.clearance = max(t.footprint for t in scenario.component_types.values()) + 0.01
         self.spots = self._grid(area)
         self.next_random = {}
@@ -76,11 +82,23 @@ class ExternalAgent(object):
     def _exp(self, kind, rate):
         return self.rngs[kind].expovariate(rate) if rate > 0.0 else float('inf')
 
-    def _free_spot(self, world):
+    def _free_spot(self, world, now=None):
+        # a spot a spare was put at in the last few seconds is taken though the world seen may not show
+        # it yet (far faster than real time a snapshot is some plant seconds old: two spares were put at
+        # one spot, the second on top of the first)
+        if now is not None:
+            # until the world seen shows something there (the snapshot caught up), or for long
+            # enough that a refused spawn frees it again
+            self.recent = [(x, y, t) for x, y, t in self.recent if now - t < self.recent_for and not any(
+                math.hypot(x - o.x, y - o.y) < 0.5 * self.clearance for o in world)]
+        taken = [(o.x, o.y) for o in world] + [(x, y) for x, y, _t in self.recent]
         for x, y in self.spots:
-            if all(math.hypot(x - o.x, y - o.y) >= self.clearance for o in world):
+            if all(math.hypot(x - ox, y - oy) >= self.clearance for ox, oy in taken):
                 return x, y
         return None
+
+    def _take(self, spot, now):
+        self.recent.append((spot[0], spot[1], now))
 
     def on_command(self, obj, now):
         """A command names obj: in adversarial mode, someone moves it away before the arm gets there."""
@@ -94,6 +112,8 @@ class ExternalAgent(object):
             for kind, rate in sorted(self.scenario.random_rates.items()):
                 self.next_random[kind] = self.start + self._exp(kind, rate)
             self.next_random['spares'] = self.start + self._exp('spares', self.scenario.spare_rate)
+            period = getattr(self.scenario, 'collect_scrap', 0.0)
+            self.next_collection = self.start + period if period > 0.0 and self.scrap is not None else None
         if now < self.start:
             return []
         t = now - self.start
@@ -110,11 +130,23 @@ class ExternalAgent(object):
                 if action is not None:
                     out.append(action)
         while self.next_random['spares'] <= now:
+            due_at = self.next_random['spares']
             self.next_random['spares'] += self._exp('spares', self.scenario.spare_rate)
             in_area = [o for o in world if self.area.contains(o.x, o.y) and not o.compartment]
-            spot = self._free_spot(world)
-            if len(in_area) < self.scenario.max_spares and spot is not None and self.scenario.spare_types:
+            # timed by when it came due, not when the agent was called: a run does not depend on that
+            spot = self._free_spot(world, due_at)
+            fresh = [r for r in self.recent if self.area.contains(r[0], r[1])
+                     and not any(math.hypot(r[0] - o.x, r[1] - o.y) < self.clearance for o in in_area)]
+            if (len(in_area) + len(fresh) < self.scenario.max_spares and spot is not None
+                    and self.scenario.spare_types):
                 out.append(Action(now, 'spares', 'spawn', type_name=self._pick_type(), x=spot[0], y=spot[1]))
+                self._take(spot, due_at)
+        if self.next_collection is not None and self.next_collection <= now:
+            while self.next_collection <= now:
+                self.next_collection += self.scenario.collect_scrap
+            for o in loose:
+                if not o.compartment and self.scrap.contains(o.x, o.y):
+                    out.append(Action(now, 'spares', 'remove', o.id))
         for a in [a for a in self.pending if a.t <= now]:
             self.pending.remove(a)
             target = [o for o in loose if o.id == a.object]

@@ -27,6 +27,7 @@ scenario:
     types: {cylinder: 0.4, box: 0.3, triangle: 0.3}
     area: staging
     max_spares: 5              # no arrival while this many new spares lie in the area
+    collect_scrap: 300.0       # s between the emptying of the scrap area by whoever brings the spares
   events:
     - {t: 300.0, action: break, object: box-2}
     - {t: 600.0, action: move, object: box-4, x: 0.06, y: 0.24, theta: 45.0}

@@ -123,6 +123,7 @@ scenario:
     types: {pin: 0.4, chip: 0.3, wedge: 0.3}
     area: staging
     max_spares: 25
+    collect_scrap: 120.0       # s between the emptying of the scrap area by whoever brings the spares
   events: []
   random_events:
     rates: {add: 0.0, move: 0.002, remove: 0.001, break: 0.002}

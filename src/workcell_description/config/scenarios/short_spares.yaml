@@ -24,6 +24,7 @@ scenario:
     types: {cylinder: 0.4, box: 0.3, triangle: 0.3}
     area: staging
     max_spares: 5
+    collect_scrap: 300.0       # s between the emptying of the scrap area by whoever brings the spares
   events: []
   random_events:
     rates: {add: 0.0, move: 0.0, remove: 0.0, break: 0.0}

@@ -206,6 +206,8 @@ struct Scenario
   std::map<std::string, double> spare_types;
   std::string spare_area = "staging";
   int max_spares = 0;
+  /** s between the scrap area's emptying by whoever brings the spares (0: never). */
+  double collect_scrap = 0.0;
   std::vector<ScenarioEvent> events;  // sorted by t
   std::map<std::string, double> random_rates;
   bool adversarial = false;

@@ -229,6 +229,7 @@ class Scenario(object):
         self.spare_types = {}
         self.spare_area = 'staging'
         self.max_spares = 0
+        self.collect_scrap = 0.0      # s between the scrap area's emptying (0: never)
         self.events = []
         self.random_rates = dict((a, 0.0) for a in ACTIONS)
         self.adversarial = False
@@ -569,6 +570,7 @@ def load_scenario(path):
         if sc.spare_area not in wc.areas:
             r.fail(sup_key + '.area', "unknown area '%s'" % sc.spare_area)
         sc.max_spares = r.integer(supply, 'max_spares', sup_key, 0)
+        sc.collect_scrap = r.number(supply, 'collect_scrap', sup_key, non_negative=True, default=0.0)
 
     events = s.get('events') or []
     ekey = skey + '.events'
