@@ -18,6 +18,7 @@ import sys
 import time
 
 from disturbance_agent import bounds
+from disturbance_agent.failures import FailureSampler
 from workcell_description import config
 from runs import seeds
 
@@ -55,7 +56,7 @@ def scenario_facts(path):
     # only an install, no deinstall first
     removals = sc.random_rates.get('remove', 0.0)
     scheduled_removals = [e.t for e in sc.events if e.action == 'remove']
-    return {'name': sc.name, 'description': sc.description, 'compartments': n, 'installed': len(installed),
+    return {'name': sc.name, 'path': path, 'description': sc.description, 'compartments': n, 'installed': len(installed),
             'removal_rate': removals, 'scheduled_removals': scheduled_removals,
             'stock': len(spares), 'spare_rate': sc.spare_rate, 'max_spares': sc.max_spares,
             'mttf': 1.0 / lam, 'weibull_shape': min(t.weibull_shape for t in weibull) if weibull else None,
@@ -63,7 +64,20 @@ def scenario_facts(path):
             'self_test': max(sc.component_types[t].self_test for t in mix)}
 
 
-def scenario_bounds(f, horizon, cycle, runs):
+def initial_uptime(path, seed, horizon):
+    """The up-time within the horizon of the components installed at the start, from the lives the
+    failure agent draws for them with this seed (each keyed by its id and install time 0)."""
+    sc = config.load_scenario(path)
+    sampler = FailureSampler(sc.component_types, seed)
+    count, total = collections.Counter(), 0.0
+    for o in sc.initial_objects:
+        count[o.type] += 1
+        if o.compartment:
+            total += min(horizon, sampler.draw(o.type, '%s-%d@%.3f' % (o.type, count[o.type], 0.0)))
+    return total
+
+
+def scenario_bounds(f, horizon, cycle, runs, seed_list=None):
     """The bounds of a scenario (see disturbance_agent/bounds.py), cycle the measured replace cycle."""
     n, mttf, sigma = f['compartments'], f['mttf'], f['spare_rate']
     b = collections.OrderedDict()
@@ -72,6 +86,23 @@ def scenario_bounds(f, horizon, cycle, runs):
               len([t for t in f.get('scheduled_removals', []) if t <= horizon]))
     b['flow, this horizon'] = bounds.horizon_bound(n, f['life_mix'], sigma, cycle, horizon, f['installed'], f['stock'],
                                                    empty0=empty0)
+    # the same for each run with the lives the components installed at the start were in fact drawn
+    # (every policy of a seed shares them) and the spares that in fact came: the runs' mean (an
+    # expectation over a few seeds is no bound for them)
+    if f.get('path') and runs:
+        lives = {}
+        per_run = []
+        for r in runs:
+            if r.get('spare_times') is None or r.get('seed') is None:
+                continue
+            if r['seed'] not in lives:
+                lives[r['seed']] = initial_uptime(f['path'], r['seed'], horizon)
+            r['_flow_bound'] = bounds.horizon_bound(n, f['life_mix'], sigma, cycle, horizon, f['installed'], f['stock'],
+                                                    empty0=empty0, initial_uptime=lives[r['seed']],
+                                                    arrivals=r['spare_times'])
+            per_run.append(r['_flow_bound'])
+        if per_run:
+            b['flow, this horizon, each run\'s own lives and spares'] = sum(per_run) / len(per_run)
     b['repairman chain'] = bounds.repairman(n, mttf, sigma, cycle, horizon, working0=f['installed'],
                                             stock0=f['stock'], max_stock=max(f['max_spares'], f['stock']))
     if f['weibull_shape'] and f['weibull_shape'] > 1.0:
@@ -89,14 +120,26 @@ def scenario_bounds(f, horizon, cycle, runs):
             if best is None or a > best[2]:
                 best = (name, t0, a)
         b['age replacement, this horizon (%s, t0 %s)' % (best[0], 'never' if best[1] is None else '%.0f s' % best[1])] = best[2]
-    oracles = [bounds.oracle(n, horizon, r['failure_times'], r['spare_times'], f['installed'], f['stock'],
-                             max_stock=None) for r in runs if r.get('failure_times') is not None]
+    oracles = []
+    for r in runs:
+        if r.get('failure_times') is not None:
+            r['_oracle'] = bounds.oracle(n, horizon, r['failure_times'], r['spare_times'], f['installed'], f['stock'],
+                                         max_stock=None)
+            oracles.append(r['_oracle'])
     if oracles:
         b['instant-refill oracle (mean of runs)'] = sum(oracles) / len(oracles)
-    # the headline: the least of those no scheduler can beat over this horizon (the chain and the age
-    # replacement are models of the best policy, the long-run flow a limit the horizon need not reach)
-    b['BOUND'] = min(v for k, v in b.items() if k.startswith('flow, this') or k.startswith('instant')
-                     or k.startswith('age replacement, this'))
+    # the headline, run by run: the least of those no scheduler can beat over this horizon with that
+    # run's lives and spares (the chain and the long-run age replacement are models of the best
+    # policy, the long-run flow a limit the horizon need not reach); a row is measured against the
+    # mean of its own runs' bounds, the scenario's BOUND the mean over all runs
+    age = [v for k, v in b.items() if k.startswith('age replacement, this')]
+    for r in runs:
+        own = [v for v in (r.get('_flow_bound'), r.get('_oracle')) if v is not None] + age
+        if own:
+            r['_bound'] = min(own)
+    per = [r['_bound'] for r in runs if '_bound' in r]
+    b['BOUND'] = sum(per) / len(per) if per else min(
+        v for k, v in b.items() if k.startswith('flow, this horizon') or k.startswith('instant') or k.startswith('age replacement, this'))
     return b
 
 
@@ -200,7 +243,7 @@ def main():
         runs = [r for (sc, p, k, v), r in results.items() if sc == s and r.get('status') == 0]
         took = [sum(r['command_seconds'].values()) / len(r['command_seconds']) for r in runs if r.get('command_seconds')]
         cycle = 2.0 * (sum(took) / len(took)) if took else 30.0   # a replacement: a deinstall and an install
-        b = scenario_bounds(f, args.seconds, cycle, runs)
+        b = scenario_bounds(f, args.seconds, cycle, runs, seed_list)
         rows = []
         for p in policies + ([] if args.no_camera else ['csr (camera)']):
             vision = 'camera' if p.endswith('(camera)') else 'truth'
@@ -210,6 +253,8 @@ def main():
             failed_runs += len(bad)
             ok = [r for r in rs if r and r.get('status') == 0 and r.get('metrics')]
             row = {'policy': p, 'runs': len(ok), 'failed_runs': [(r or {}).get('error') for r in bad]}
+            own = [r['_bound'] for r in ok if '_bound' in r]
+            row['bound'] = sum(own) / len(own) if own else b['BOUND']
             for key in ('availability', 'failures', 'repairs', 'routine_replacements', 'mean_time_to_repair',
                         'spares_used'):
                 row[key] = mean_ci([r['metrics'][key] for r in ok])
@@ -233,9 +278,10 @@ def main():
                                                    f['mttf'], ', Weibull k=%.1f' % f['weibull_shape'] if f['weibull_shape'] else '',
                                                    sc['cycle']))
         for name, v in sc['bounds'].items():
-            print('  %-44s %.3f' % (('bound: ' + name) if name != 'BOUND' else 'BOUND (the least of the three this horizon)', v))
+            print('  %-44s %.3f' % (('bound: ' + name) if name != 'BOUND' else
+                                    'BOUND (each run: the least of its flow, its oracle and the age figure; mean)', v))
         print('  %-16s %5s %-15s %6s %7s %7s %7s %7s %7s %7s %7s  %s' % (
-            'policy', 'runs', 'availability', 'bound', 'fail', 'repair', 'routine', 'MTTR s', 'spares', 'wasted',
+            'policy', 'runs', 'availability', 'of own', 'fail', 'repair', 'routine', 'MTTR s', 'spares', 'wasted',
             'cmd/h', 'exceptions per run'))
         for r in sc['rows']:
             a, h = r['availability']
@@ -244,7 +290,7 @@ def main():
             def m(key, fmt='%.1f'):
                 v = r[key][0]
                 return '-' if v is None else fmt % v
-            frac = '-' if a is None or not sc['bounds']['BOUND'] else '%.0f%%' % (100.0 * a / sc['bounds']['BOUND'])
+            frac = '-' if a is None or not r.get('bound') else '%.0f%%' % (100.0 * a / r['bound'])
             print('  %-16s %5d %-15s %6s %7s %7s %7s %7s %7s %7s %7s  %s' % (
                 r['policy'], r['runs'], avail, frac, m('failures'), m('repairs'), m('routine_replacements'),
                 m('mean_time_to_repair', '%.0f'), m('spares_used'), m('spares_wasted'), m('commands_per_hour', '%.0f'),

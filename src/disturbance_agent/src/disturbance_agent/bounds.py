@@ -69,25 +69,30 @@ def expected_uptime(x, mttf, distribution='exponential', k=1.0, steps=400):
                 sum(survival(i * h, mttf, distribution, k) for i in range(1, steps)))
 
 
-def installs_by(t, spare_rate, cycle, stock0, empty0):
+def installs_by(t, spare_rate, cycle, stock0, empty0, arrivals=None):
     """The most components the arm can have installed by t (s): no more than the spares there were
     (stock0 + spare_rate t, their expected number), and no faster than the arm: an empty compartment
     takes one command (half a replace cycle), a failed one a deinstall and an install (a cycle); the
     empty ones first, as that gives the most. A fluid count, not rounded down: an upper bound."""
     half = 0.5 * cycle
     arm = t / half if t <= empty0 * half else empty0 + (t - empty0 * half) / cycle
-    return min(stock0 + spare_rate * t, arm)
+    came = spare_rate * t if arrivals is None else sum(1 for a in arrivals if a <= t)
+    return min(stock0 + came, arm)
 
 
-def horizon_bound(n, mix, spare_rate, cycle, horizon, working0, stock0, steps=400, empty0=None):
+def horizon_bound(n, mix, spare_rate, cycle, horizon, working0, stock0, steps=400, empty0=None, initial_uptime=None,
+                  arrivals=None):
     """The flow bound over a finite horizon for any lifetime law: a component new at t gives at most
     M(T - t) of up-time before T (M as expected_uptime, averaged over the type mix: a list of
     (weight, mttf, distribution, k)). The working0 there at 0 give M(T); each install, of a spare in
     stock at the start or one that arrived since, gives M(T - t) from the moment t the arm can have
-    finished it (installs_by; empty0, the compartments empty at the start, default n - working0,
+    finished it (installs_by; arrivals, a run's own spare-arrival times, else the expected sigma t;
+    empty0, the compartments empty at the start, default n - working0,
     need no deinstall first). Integrating by parts, the installs give int_0^T I(t) R(T - t) dt for
     I = installs_by, and no more than n T in all. I is concave in the arrivals, so by Jensen's
-    inequality the expected arrivals bound the expectation."""
+    inequality the expected arrivals bound the expectation. initial_uptime, when given, replaces
+    working0 M(T): the up-time those installed at 0 give, from the lives they were in fact drawn (a run
+    of a seed shares them with every policy of that seed; expectations over a few seeds are no bound)."""
     total = sum(w for w, _, _, _ in mix)
     empty0 = (n - working0) if empty0 is None else empty0
 
@@ -97,9 +102,10 @@ def horizon_bound(n, mix, spare_rate, cycle, horizon, working0, stock0, steps=40
     def r(x):
         return sum(w / total * survival(x, mttf, d, k) for w, mttf, d, k in mix)
     h = horizon / steps
-    installed = h * sum(installs_by((i + 0.5) * h, spare_rate, cycle, stock0, empty0) * r(horizon - (i + 0.5) * h)
+    installed = h * sum(installs_by((i + 0.5) * h, spare_rate, cycle, stock0, empty0, arrivals) * r(horizon - (i + 0.5) * h)
                         for i in range(steps))
-    return min(1.0, (working0 * m(horizon) + installed) / (n * horizon))
+    first = working0 * m(horizon) if initial_uptime is None else initial_uptime
+    return min(1.0, (first + installed) / (n * horizon))
 
 
 def flow_bound(n, mttf, spare_rate, cycle, horizon=None, working0=None, stock0=0):
