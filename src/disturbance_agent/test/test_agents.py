@@ -9,6 +9,18 @@ from disturbance_agent.agents import ExternalAgent, WorldObject
 SCENARIO = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
 
 
+def default_scenario(spare_rate=0.0, events=True, random_events=False):
+    """The default scenario, fresh from its file: its scripted events or none, its random events or
+    none, and this spare rate."""
+    sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
+    if not events:
+        sc.events = []
+    if not random_events:
+        sc.random_rates = dict((k, 0.0) for k in sc.random_rates)
+    sc.spare_rate = spare_rate
+    return sc
+
+
 def world_of(scenario):
     return [WorldObject(o.id, o.type, o.x, o.y, o.compartment or '') for o in scenario.initial_objects]
 
@@ -16,9 +28,7 @@ def world_of(scenario):
 class TestExternalAgent(unittest.TestCase):
 
     def test_scripted_events_come_at_their_times(self):
-        sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
-        sc.random_rates = dict((k, 0.0) for k in sc.random_rates)
-        sc.spare_rate = 0.0
+        sc = default_scenario(spare_rate=0.0)
         agent = ExternalAgent(sc)
         world = world_of(sc)
         self.assertEqual(agent.due(100.0, world), [])          # the start: t = 0 at ROS time 100
@@ -30,9 +40,7 @@ class TestExternalAgent(unittest.TestCase):
         self.assertEqual(acts[1].type, 'cylinder')
 
     def test_start_delay_postpones_the_scenario(self):
-        sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
-        sc.random_rates = dict((k, 0.0) for k in sc.random_rates)
-        sc.spare_rate = 0.0
+        sc = default_scenario(spare_rate=0.0)
         agent = ExternalAgent(sc, start_delay=50.0)
         world = world_of(sc)
         self.assertEqual(agent.due(0.0, world), [])
@@ -40,17 +48,13 @@ class TestExternalAgent(unittest.TestCase):
         self.assertEqual([a.object for a in agent.due(350.0, world)], ['box-2'])
 
     def test_start_time_anchors_the_scenario_and_catches_up(self):
-        sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
-        sc.random_rates = dict((k, 0.0) for k in sc.random_rates)
-        sc.spare_rate = 0.0
+        sc = default_scenario(spare_rate=0.0)
         agent = ExternalAgent(sc, start_time=0.0)
         # the agent first looks at t = 650 s of plant time: the events of 300 and 600 s are due at once
         self.assertEqual([a.object for a in agent.due(650.0, world_of(sc))], ['box-2', 'box-4'])
 
     def test_random_events_are_seeded_and_follow_their_rates(self):
-        sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
-        sc.events = []
-        sc.spare_rate = 0.0
+        sc = default_scenario(spare_rate=0.0, events=False, random_events=True)
         sc.random_rates = {'add': 0.0, 'move': 0.05, 'remove': 0.0, 'break': 0.02}
         runs = []
         for _ in range(2):
@@ -70,9 +74,7 @@ class TestExternalAgent(unittest.TestCase):
                             runs[0][:len(runs[0])])
 
     def test_random_events_do_not_depend_on_how_often_the_agent_is_called(self):
-        sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
-        sc.events = []
-        sc.spare_rate = 0.0
+        sc = default_scenario(spare_rate=0.0, events=False, random_events=True)
         sc.random_rates = {'add': 0.01, 'move': 0.02, 'remove': 0.0, 'break': 0.0}
         fine, coarse = ExternalAgent(sc, seed=9, start_time=0.0), ExternalAgent(sc, seed=9, start_time=0.0)
         world = world_of(sc)
@@ -82,9 +84,7 @@ class TestExternalAgent(unittest.TestCase):
         self.assertGreater(len(a), 10)
 
     def test_breaks_only_hit_operating_installed_components(self):
-        sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
-        sc.events = []
-        sc.spare_rate = 0.0
+        sc = default_scenario(spare_rate=0.0, events=False, random_events=True)
         sc.random_rates = {'add': 0.0, 'move': 0.0, 'remove': 0.0, 'break': 1.0}
         agent = ExternalAgent(sc, seed=1)
         world = world_of(sc)
@@ -94,10 +94,7 @@ class TestExternalAgent(unittest.TestCase):
                 self.assertIn(a.object, installed)
 
     def test_spares_arrive_in_the_area_until_it_is_full(self):
-        sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
-        sc.events = []
-        sc.random_rates = dict((k, 0.0) for k in sc.random_rates)
-        sc.spare_rate = 0.1
+        sc = default_scenario(spare_rate=0.1, events=False)
         agent = ExternalAgent(sc, seed=2)
         world = world_of(sc)
         spawned = []
@@ -112,10 +109,7 @@ class TestExternalAgent(unittest.TestCase):
         self.assertGreater(len(spawned), 0)
 
     def test_the_scrap_area_is_emptied_every_collect_scrap_seconds(self):
-        sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
-        sc.events = []
-        sc.random_rates = dict((k, 0.0) for k in sc.random_rates)
-        sc.spare_rate = 0.0
+        sc = default_scenario(spare_rate=0.0, events=False)
         sc.collect_scrap = 300.0
         scrap = sc.workcell.areas['scrap']
         agent = ExternalAgent(sc)
@@ -135,10 +129,7 @@ class TestExternalAgent(unittest.TestCase):
     def test_a_spot_just_given_out_is_not_given_again_before_the_world_shows_it(self):
         # far faster than real time the world seen lags: two spares one plant second apart went to one
         # spot, the second on top of the first
-        sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
-        sc.events = []
-        sc.random_rates = dict((k, 0.0) for k in sc.random_rates)
-        sc.spare_rate = 10.0
+        sc = default_scenario(spare_rate=10.0, events=False)
         agent = ExternalAgent(sc, seed=2)
         world = world_of(sc)                   # never updated: the snapshot is stale
         spots = []
@@ -150,10 +141,7 @@ class TestExternalAgent(unittest.TestCase):
         self.assertLessEqual(len(in_area) + len(spots), sc.max_spares)
 
     def test_adversarial_moves_the_object_the_arm_is_after(self):
-        sc = config.load_scenario(os.path.join(config.package_config_dir(), 'scenarios', 'default.yaml'))
-        sc.events = []
-        sc.random_rates = dict((k, 0.0) for k in sc.random_rates)
-        sc.spare_rate = 0.0
+        sc = default_scenario(spare_rate=0.0, events=False)
         sc.adversarial = True
         agent = ExternalAgent(sc, seed=3, adversarial_delay=2.0)
         world = world_of(sc)

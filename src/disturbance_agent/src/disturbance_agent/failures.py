@@ -101,13 +101,13 @@ class Breakdowns(object):
 
     def step(self, objects, now):
         objects = list(objects)
-        types = dict((oid, t) for oid, t, _c, _f, _i in objects)
+        type_of = dict((oid, t) for oid, t, _c, _f, _i in objects)
         due = self.schedule.observe(objects, now)
         announced, to_break = [], []
         for oid in due:
             if oid in self.done:
                 continue
-            t = self.types.get(types.get(oid))
+            t = self.types.get(type_of.get(oid))
             fails_at = self.schedule.installed[oid][1]
             show = shows_at(fails_at, t.self_test if t is not None else 0.0)
             if show > now:
@@ -119,7 +119,7 @@ class Breakdowns(object):
         for oid, (_t, show) in list(self.hidden.items()):
             if now >= show:
                 del self.hidden[oid]
-                if oid in types:
+                if oid in type_of:
                     to_break.append(oid)
         return announced, sorted(to_break)
 
