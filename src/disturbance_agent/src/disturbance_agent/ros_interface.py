@@ -204,11 +204,19 @@ def workcell_metrics_main():
     pub = rospy.Publisher('/metrics', WorkcellMetrics, queue_size=10, latch=True)
 
     def publish(_event=None):
+        if rospy.is_shutdown():
+            return
         with lock:
             s = metrics.summary()
         msg = WorkcellMetrics(**s)
         msg.header.stamp = rospy.Time.now()
-        pub.publish(msg)
+        try:
+            pub.publish(msg)
+        except rospy.ROSException:
+            if not rospy.is_shutdown():
+                raise
+            # the timer fired as the node stopped: the topic is closed, nothing is lost (the soak's
+            # one exception in two simulated hours)
 
     def write():
         with lock:
