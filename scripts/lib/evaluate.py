@@ -69,12 +69,8 @@ def initial_uptime(path, seed, horizon):
     failure agent draws for them with this seed (each keyed by its id and install time 0)."""
     sc = config.load_scenario(path)
     sampler = FailureSampler(sc.component_types, seed)
-    count, total = collections.Counter(), 0.0
-    for o in sc.initial_objects:
-        count[o.type] += 1
-        if o.compartment:
-            total += min(horizon, sampler.draw(o.type, '%s-%d@%.3f' % (o.type, count[o.type], 0.0)))
-    return total
+    return sum(min(horizon, sampler.draw(o.type, '%s@%.3f' % (o.id, 0.0)))
+               for o in sc.initial_objects if o.compartment)
 
 
 def scenario_bounds(f, horizon, cycle, runs, seed_list=None):
