@@ -31,7 +31,10 @@ btTransform toBt(const Eigen::Isometry3d& t)
   return btTransform(m, btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
 }
 
-// Collects the first contact deeper than the tolerance that the filter does not ignore.
+using Touch = Scene::Touch;
+
+// Collects the first contact deeper than the tolerance that the filter does not ignore (and, asked,
+// each object's closest point).
 struct Collector : public btCollisionWorld::ContactResultCallback
 {
   const btCollisionObject* self = nullptr;
@@ -39,6 +42,7 @@ struct Collector : public btCollisionWorld::ContactResultCallback
   bool skip_table = false;  // the table is tested analytically for the arm's links
   std::function<bool(const btCollisionObject*)> ignore;
   const btCollisionObject* hit = nullptr;
+  std::map<const btCollisionObject*, Touch>* touches = nullptr;  // given: each object's closest point
 
   // pairs the filter ignores (the arm's own links, the held object, the table) are dropped here, before
   // Bullet's narrowphase: adjacent links always overlap, and their penetration depths are expensive
@@ -55,8 +59,20 @@ struct Collector : public btCollisionWorld::ContactResultCallback
   {
     const btCollisionObject* other =
         w0->getCollisionObject() == self ? w1->getCollisionObject() : w0->getCollisionObject();
-    if (!hit && cp.getDistance() < -tolerance && !ignore(other))
+    if (ignore(other))
+      return 0;
+    if (!hit && cp.getDistance() < -tolerance)
       hit = other;
+    if (touches)
+    {
+      auto it = touches->find(other);
+      if (it == touches->end() || cp.getDistance() < it->second.distance)
+      {
+        // Bullet's normal on B points from B towards A: turned, if need be, to point at this link
+        const btVector3 n = w0->getCollisionObject() == self ? cp.m_normalWorldOnB : -cp.m_normalWorldOnB;
+        (*touches)[other] = Touch{ cp.getDistance(), Eigen::Vector3d(n.x(), n.y(), n.z()), Eigen::Vector3d::Zero() };
+      }
+    }
     return 0;
   }
 };
@@ -309,6 +325,18 @@ void Scene::pose(const ArmState& /*s*/, const LinkPoses& poses)
 
 bool Scene::check(const ArmState& s, Contact* contact, const std::string& grasped)
 {
+  return probe(s, grasped, contact, nullptr);
+}
+
+Scene::Touches Scene::contacts(const ArmState& s, const std::string& grasped, double within)
+{
+  Touches all;
+  probe(s, grasped, nullptr, &all, within);
+  return all;
+}
+
+bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contact, Touches* all, double within)
+{
   Bullet& b = *bullet_;
   const LinkPoses poses = linkPoses(s);
   pose(s, poses);
@@ -325,6 +353,12 @@ bool Scene::check(const ArmState& s, Contact* contact, const std::string& graspe
     c.self = entry.second.get();
     c.tolerance = penetration_;
     c.skip_table = true;
+    std::map<const btCollisionObject*, Touch> touches;
+    if (all)
+    {
+      c.touches = &touches;
+      c.m_closestDistanceThreshold = static_cast<btScalar>(within);
+    }
     c.ignore = [&](const btCollisionObject* other) {
       if (other->getUserIndex() == LINK || other == held)
         return true;
@@ -335,7 +369,12 @@ bool Scene::check(const ArmState& s, Contact* contact, const std::string& graspe
       return false;
     };
     b.world.contactTest(entry.second.get(), c);
-    if (c.hit)
+    for (auto& t : touches)
+    {
+      t.second.origin = poses.at(link).translation();
+      (*all)[{ link, b.names.at(t.first) }] = t.second;
+    }
+    if (c.hit && !all)
     {
       if (contact)
         *contact = Contact{ link, b.names.at(c.hit) };
@@ -359,7 +398,9 @@ bool Scene::check(const ArmState& s, Contact* contact, const std::string& graspe
       const double az = std::abs(r(2, 2));
       low -= az * ls.size.y() / 2.0 + ls.size.x() * std::sqrt(std::max(0.0, 1.0 - az * az));
     }
-    if (low < -penetration_)
+    if (all && low < within)
+      (*all)[{ ls.link, "table" }] = Touch{ low, Eigen::Vector3d::UnitZ(), poses.at(ls.link).translation() };
+    if (low < -penetration_ && !all)
     {
       if (contact)
         *contact = Contact{ ls.link, "table" };
@@ -372,14 +413,34 @@ bool Scene::check(const ArmState& s, Contact* contact, const std::string& graspe
     c.self = held;
     c.tolerance = penetration_;
     c.ignore = [&](const btCollisionObject* other) { return other->getUserIndex() == LINK; };
+    std::map<const btCollisionObject*, Touch> touches;
+    if (all)
+    {
+      c.touches = &touches;
+      c.m_closestDistanceThreshold = static_cast<btScalar>(within);
+    }
     b.world.contactTest(const_cast<btCollisionObject*>(held), c);
-    if (c.hit)
+    const btVector3 o = held->getWorldTransform().getOrigin();
+    for (auto& t : touches)
+    {
+      t.second.origin = Eigen::Vector3d(o.x(), o.y(), o.z());
+      (*all)[{ attached_, b.names.at(t.first) }] = t.second;
+    }
+    if (c.hit && !all)
     {
       if (contact)
         *contact = Contact{ attached_, b.names.at(c.hit) };
       return true;
     }
   }
+  if (all)
+    for (const auto& d : *all)
+      if (d.second.distance < -penetration_)
+      {
+        if (contact)
+          *contact = Contact{ d.first.first, d.first.second };
+        return true;
+      }
   return false;
 }
 

@@ -191,6 +191,7 @@ void Plant::followTrajectory(const std::vector<TrajectoryPoint>& points)
   trajectory_ = points;
   trajectory_time_ = 0.0;
   stopped_by_ = Contact();
+  beginMotion();
 }
 
 void Plant::stop()
@@ -221,6 +222,7 @@ void Plant::setGripper(double opening)
   finger_stopped_ = false;
   // the fingers part from the object they let go: it may touch them until they have stopped
   grasping_ = released;
+  beginMotion();
 }
 
 std::string Plant::graspCandidate(const LinkPoses& poses, double finger, double* width, double* centre) const
@@ -326,8 +328,11 @@ void Plant::step(double dt)
         releasing_done = true;
     }
   }
+  // an arm that does not move cannot run into anything (what others put near it is checked as they
+  // put it there)
+  const bool still = next.q == state_.q && next.finger == state_.finger;
   Contact c;
-  if (inCollision(next, &c))
+  if (!still && inCollision(next, &c) && pressesIn(next, &c))
   {
     scene_.pose(state_);
     trajectory_.clear();
@@ -361,17 +366,66 @@ void Plant::step(double dt)
   }
 }
 
+void Plant::beginMotion()
+{
+  start_touches_ = scene_.contacts(state_, grasping_, params_.touching);
+  start_touched_.clear();
+  for (const auto& t : start_touches_)
+    start_touched_.insert(t.first.second);
+  start_poses_ = linkPoses(state_);
+  start_held_ = held_.empty() ? Eigen::Vector3d::Zero() : objects_.at(held_).position;
+}
+
+bool Plant::pressesIn(const ArmState& next, Contact* contact)
+{
+  // A real arm stopped with a finger against a part can still rise along the part's side or back
+  // away from it. Judged by the depth of the contact it could not: Bullet's penetration depth of two
+  // convex shapes, and its normal, are no geometric figures (a finger that slides up a part's side,
+  // or passes its rim, reads 1 to 10 mm deep from one step to the next, and so may the other finger
+  // behind it). So a contact with something the motion began touching is judged by whether the link
+  // (or the held object) came nearer to it than it was where the motion began: nearer to a part's
+  // centre, lower over the table, or, for the bin's walls, along the normal the motion began touching
+  // them by. Anything else is judged by the tolerance, as before.
+  for (const auto& d : scene_.contacts(next, grasping_, 0.0))
+  {
+    if (d.second.distance >= -params_.penetration)
+      continue;
+    const std::string& link = d.first.first;
+    const std::string& what = d.first.second;
+    if (start_touched_.count(what))
+    {
+      const Eigen::Vector3d was = link == held_ ? start_held_ : start_poses_.at(link).translation();
+      const Eigen::Vector3d& now = d.second.origin;
+      double approach = 1.0;  // how much nearer, m
+      const auto part = objects_.find(what);
+      const auto touch = start_touches_.find(d.first);
+      if (part != objects_.end())
+        approach = (was - part->second.position).norm() - (now - part->second.position).norm();
+      else if (what == "table")
+        approach = was.z() - now.z();
+      else if (touch != start_touches_.end())
+        approach = -touch->second.normal.dot(now - was);
+      if (approach <= params_.penetration)
+        continue;
+    }
+    *contact = Contact{ link, what };
+    return true;
+  }
+  return false;
+}
+
 std::vector<std::pair<std::string, bool>> Plant::health() const
 {
+  // once over the objects, then once over the compartments: arm_sim asks every step, and the large
+  // breadboard's 100 compartments times its objects, asked so, took half of arm_sim's time
+  std::set<std::string> operating;
+  for (const auto& kv : objects_)
+    if (!kv.second.compartment.empty() && !kv.second.failed)
+      operating.insert(kv.second.compartment);
   std::vector<std::pair<std::string, bool>> out;
+  out.reserve(workcell_.compartments.size());
   for (const auto& c : workcell_.compartments)
-  {
-    bool operating = false;
-    for (const auto& kv : objects_)
-      if (kv.second.compartment == c.id && !kv.second.failed)
-        operating = true;
-    out.emplace_back(c.id, operating);
-  }
+    out.emplace_back(c.id, operating.count(c.id) > 0);
   return out;
 }
 

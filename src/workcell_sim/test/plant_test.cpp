@@ -34,6 +34,20 @@ void moveTo(Plant& p, const ArmState& s, double seconds = 6.0)
   run(p, seconds);
 }
 
+// Along a straight line of the tool point, hand down, fingers as they are: waypoints 1 mm apart.
+void moveLine(Plant& p, const Eigen::Vector3d& from, const Eigen::Vector3d& to)
+{
+  std::vector<TrajectoryPoint> pts;
+  const int n = std::max(1, static_cast<int>(std::ceil((to - from).norm() / 0.001)));
+  for (int i = 1; i <= n; ++i)
+  {
+    const Eigen::Vector3d x = from + (to - from) * (static_cast<double>(i) / n);
+    pts.push_back(TrajectoryPoint{ topDown(x.x(), x.y(), x.z(), 0.0, p.arm().finger).q, 0.0 });
+  }
+  p.followTrajectory(pts);
+  run(p, 8.0);
+}
+
 // Up to a safe height over the current grasp point, across at that height, then down to (x y z).
 void approach(Plant& p, double x, double y, double z)
 {
@@ -193,6 +207,42 @@ TEST(Plant, TrajectoryIntoAnObstacleStopsAtContact)
   EXPECT_GT(tool.z(), 0.04 - 0.02);
   EXPECT_DOUBLE_EQ(p.objects().at(box).position.z(), before);
   EXPECT_FALSE(p.inCollision(p.arm()));
+}
+
+// Stopped with a finger against a part, the arm can still leave it: straight up (sliding along its
+// side) and straight back the way it came. (Found in a long run: a release whose finger met the
+// neighbouring part left an arm that every later motion, the rise out included, stopped at once.)
+TEST(Plant, AnArmStoppedAgainstAPartCanRiseAndBackAway)
+{
+  World w;
+  for (const std::string type : { "cylinder", "box", "triangle" })
+    for (const double theta : { 0.0, 30.0, 45.0 })
+    {
+      Plant p(w.arm, w.types, w.wc);
+      const std::string part = p.addObject(type, 0.20, 0.10, theta);
+      const double top = p.objects().at(part).position.z() + w.types.at(type).height() / 2.0;
+      // beside it, the fingers closed and their tips below its top, then sideways into it
+      moveTo(p, topDown(0.20, 0.16, 0.12, 0.0, 0.0));
+      p.setGripper(0.0);
+      run(p, 3.0);
+      moveTo(p, topDown(0.20, 0.16, top - 0.012, 0.0, 0.0));
+      ASSERT_TRUE(p.stoppedBy().empty()) << type << " " << theta << ": " << p.stoppedBy().object;
+      moveTo(p, topDown(0.20, 0.10, top - 0.012, 0.0, 0.0));
+      ASSERT_EQ(p.stoppedBy().object, part) << type << " " << theta;
+      const Eigen::Vector3d at = p.linkPoses(p.arm()).at("tool_link").translation();
+      // straight up, along its side (a line of waypoints 1 mm apart, as TLRPS's escape rises)
+      moveLine(p, at, Eigen::Vector3d(at.x(), at.y(), top + 0.03));
+      const Eigen::Vector3d up = p.linkPoses(p.arm()).at("tool_link").translation();
+      EXPECT_NEAR(up.z(), top + 0.03, 2e-3) << type << " " << theta << ": stopped by " << p.stoppedBy().object;
+      // and again: down beside it, into it, and straight back
+      moveTo(p, topDown(0.20, 0.16, top - 0.012, 0.0, 0.0));
+      moveTo(p, topDown(0.20, 0.10, top - 0.012, 0.0, 0.0));
+      const Eigen::Vector3d again = p.linkPoses(p.arm()).at("tool_link").translation();
+      moveLine(p, again, Eigen::Vector3d(0.20, 0.17, top - 0.012));
+      const Eigen::Vector3d back = p.linkPoses(p.arm()).at("tool_link").translation();
+      EXPECT_NEAR(back.y(), 0.17, 2e-3) << type << " " << theta << ": stopped by " << p.stoppedBy().object;
+      EXPECT_FALSE(p.inCollision(p.arm()));
+    }
 }
 
 TEST(Plant, NothingIsPutIntoTheWorkingHand)

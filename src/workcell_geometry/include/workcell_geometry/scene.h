@@ -68,6 +68,18 @@ public:
   void pose(const ArmState& s, const LinkPoses& poses);
   /** @brief Pose the arm at s and report the first contact; the fingers may touch `grasped`. */
   bool check(const ArmState& s, Contact* contact = nullptr, const std::string& grasped = "");
+  /** @brief How near a link (or the held object) is to one thing, at its closest point. */
+  struct Touch
+  {
+    double distance = 0.0;     // m; negative: they overlap (Bullet's depth, no exact figure)
+    Eigen::Vector3d normal;    // from the thing towards the link, at the closest point
+    Eigen::Vector3d origin;    // the link's (or the held object's) origin, table frame
+  };
+  /** @brief (link or held object, what it is near) to how near. */
+  using Touches = std::map<std::pair<std::string, std::string>, Touch>;
+  /** @brief Pose the arm at s and find everything within `within` m of a link or the held object,
+   *  overlaps however shallow included (check() ignores those within the penetration tolerance). */
+  Touches contacts(const ArmState& s, const std::string& grasped = "", double within = 1e-3);
 
   /** @brief Every arm link's pose in the table frame. */
   LinkPoses linkPoses(const ArmState& s) const;
@@ -82,6 +94,9 @@ public:
 
 private:
   struct Bullet;
+  // check() (all null: stop at the first contact deeper than the tolerance) and contacts() (all given:
+  // every overlap, whatever its depth)
+  bool probe(const ArmState& s, const std::string& grasped, Contact* contact, Touches* all, double within = 0.0);
   ArmModel arm_;
   workcell_description::ComponentTypes types_;
   double penetration_;

@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include <map>
+#include <set>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -42,7 +43,9 @@ public:
 struct PlantParams
 {
   double finger_speed = 0.02;        // m/s of each finger (half the opening speed)
-  double penetration = 2e-4;         // m: contacts deeper than this are collisions
+  double penetration = 2e-4;         // m: contacts deeper than this are collisions, unless the motion
+                                     // began touching that thing and does not move towards it
+  double touching = 1e-3;            // m: as near as this at a motion's start is touching
   double pad_overlap = 0.005;        // m of an object's height that must lie between the finger pads
   double upright_tolerance = 0.95;   // cosine: the hand must point down to grasp from above
   // objects are not added or moved where the gripper works: within this of the grasp point (m, around
@@ -149,6 +152,11 @@ private:
   void updateInstallation(PlantObject& o);
   void syncObject(const PlantObject& o);
   std::string graspCandidate(const LinkPoses& poses, double finger, double* width, double* centre) const;
+  // whether next presses into something: a new contact beyond the tolerance, or a step towards what
+  // the motion began touching; fills contact with it
+  bool pressesIn(const ArmState& next, Contact* contact);
+  // a trajectory or a gripper motion begins: what the arm touches, and where it is
+  void beginMotion();
   PlantObject& get(const std::string& id);
 
   ArmModel arm_;
@@ -170,6 +178,12 @@ private:
   double grasp_centre_ = 0.0;
   double grasp_width_ = 0.0;   // its width across the fingers  // where its outline's middle is from its centre, across the fingers
   Contact stopped_by_;
+  // what the arm touched where the current motion (trajectory or gripper) began: it may slide along
+  // those or leave them, not move towards them (see pressesIn())
+  workcell_geometry::Scene::Touches start_touches_;
+  std::set<std::string> start_touched_;  // the things in start_touches_
+  LinkPoses start_poses_;                // the links where the motion began
+  Eigen::Vector3d start_held_ = Eigen::Vector3d::Zero();  // the held object's centre then
   double time_ = 0.0;
   // finger pad geometry in the hand frame, from the URDF
   double pad_x_min_ = 0.0;
