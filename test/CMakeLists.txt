@@ -4,7 +4,16 @@ project(workcell_integration)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
+# The suites' C++ fixtures (vision_rostest, lcm_relay, shadow_test) build against the packages under
+# test; nothing here is built without testing, and the package exports nothing.
 find_package(catkin REQUIRED)
+if(CATKIN_ENABLE_TESTING)
+  find_package(catkin REQUIRED COMPONENTS roscpp std_msgs tlrps_control vision_classifier
+    workcell_description workcell_geometry workcell_lcm workcell_msgs workcell_sim)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LCM REQUIRED lcm)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+endif()
 catkin_package()
 
 if(CATKIN_ENABLE_TESTING)
@@ -23,28 +32,23 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(restart.test)
   add_rostest(soak.test)
   add_rostest(replay.test)
+  add_rostest(display_bag.test)
   add_rostest(vision_restart.test)
   # the vision pipeline: camera_sim (workcell_sim) to classifier_node (vision_classifier) to LCM and ROS
-  find_package(catkin REQUIRED COMPONENTS roscpp workcell_msgs workcell_lcm)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(LCM REQUIRED lcm)
   add_rostest_gtest(vision_rostest vision.test vision_rostest.cpp)
   if(TARGET vision_rostest)
     target_include_directories(vision_rostest PRIVATE ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
     target_link_libraries(vision_rostest ${catkin_LIBRARIES} ${LCM_LIBRARIES} ${GTEST_LIBRARIES})
     add_dependencies(vision_rostest ${catkin_EXPORTED_TARGETS})
   endif()
-  # a lossy link between two LCM groups, for lcm_loss.test
-  find_package(catkin REQUIRED COMPONENTS roscpp std_msgs)
+  # a lossy link between two LCM groups, for lcm_loss.test: a test fixture, not installed
+  #catkin_lint: ignore uninstalled_target
   add_executable(lcm_relay lcm_relay.cpp)
   target_include_directories(lcm_relay PRIVATE ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
   target_link_libraries(lcm_relay ${catkin_LIBRARIES} ${LCM_LIBRARIES})
   add_rostest(lcm_loss.test DEPENDENCIES lcm_relay)
   # the arm's shadow, no master: TLRPS's core on the simulated plant with the real renderer and
   # classifier in the loop (the cores' libraries, linked as the nodes link them)
-  find_package(catkin REQUIRED COMPONENTS tlrps_control vision_classifier workcell_sim workcell_geometry
-               workcell_description)
-  find_package(OpenCV REQUIRED COMPONENTS core imgproc)
   catkin_add_gtest(shadow_test shadow_test.cpp)
   if(TARGET shadow_test)
     target_compile_definitions(shadow_test PRIVATE

@@ -15,11 +15,13 @@
   <test_depend>rosbag</test_depend>
   <test_depend>workcell_msgs</test_depend>
   <test_depend>workcell_description</test_depend>
+  <test_depend>workcell_bringup</test_depend>
   <test_depend>csr_reasoner</test_depend>
   <test_depend>tlrps_control</test_depend>
   <test_depend>disturbance_agent</test_depend>
   <test_depend>vision_classifier</test_depend>
   <test_depend>workcell_sim</test_depend>
+  <test_depend>workcell_geometry</test_depend>
   <test_depend>workcell_lcm</test_depend>
   <test_depend>roscpp</test_depend>
   <test_depend>liblcm-dev</test_depend>

@@ -156,7 +156,9 @@ def run_all(args, root, todo):
             out = run_dir(args, key)
             cmd = [sys.executable, os.path.join(root, 'scripts/lib/workcell_run.py'), scen, '--policy', policy,
                    '--seed', str(seed), '--seconds', str(args.seconds), '--speed',
-                   str(args.speed if vision == 'truth' else args.camera_speed), '--vision', vision, '--out', out]
+                   str(args.speed if vision == 'truth' else args.camera_speed), '--vision', vision, '--out', out,
+                   # CSR's belief against the truth is no part of the figure: no waiting for a quiet moment
+                   '--settle', '0']
             running.append((key, out, subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)))
         time.sleep(0.5)
         for item in list(running):

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""One run of the whole workcell (workcell_description/launch/workcell.launch: the plant, vision, TLRPS,
+"""One run of the whole workcell (workcell_bringup/launch/workcell.launch: the plant, vision, TLRPS,
 CSR, the external agents, the failures and the ground-truth metrics), headless, under a ROS master and
 an LCM port of its own, so that several can run at once. It watches the run from outside, as a user
 would, and writes into --out:
@@ -343,6 +343,9 @@ def main():
     ap.add_argument('--plot', action='store_true', help='draw plot.png')
     ap.add_argument('--progress', action='store_true', help='one progress line while it runs')
     ap.add_argument('--print-timeline', action='store_true', help='print the timeline at the end')
+    ap.add_argument('--settle', type=float, default=30.0, metavar='SECONDS',
+                    help='wall seconds, at most, to wait at the end for a quiet moment (nothing moving, no command '
+                         'under way) at which to compare CSR\'s belief with the ground truth (0: compare at once)')
     ap.add_argument('--memory', type=float, default=0.0, metavar='SECONDS',
                     help='sample each node\'s resident memory every this many wall seconds (0: not)')
     args = ap.parse_args()
@@ -358,7 +361,7 @@ def main():
     os.environ.update(ROS_MASTER_URI=env['ROS_MASTER_URI'], ROS_HOME=ros_home)
     log_path = os.path.join(out, 'nodes.log')
     log = open(log_path, 'w')
-    launch = ['roslaunch', '-p', str(port), 'workcell_description', 'workcell.launch',
+    launch = ['roslaunch', '-p', str(port), 'workcell_bringup', 'workcell.launch',
               'scenario:=' + scenario, 'real_time_factor:=%g' % args.speed, 'hold:=3.0', 'policy:=' + args.policy,
               'seed:=%d' % args.seed, 'vision:=' + args.vision, 'recovery:=' + args.recovery,
               # LCM multicast ignores ROS masters: a port of this run's own
@@ -451,7 +454,9 @@ def main():
         # for 10 s of its time, no command under way: what just happened may not have reached CSR yet);
         # the first agreeing one within 30 s of wall time, else the last quiet one, else the last
         agreement, quiet_one = None, None
-        deadline = time.time() + 30.0
+        deadline = time.time() + args.settle
+        agreement = belief_against_truth(belief[0], watch.truth_msg)
+        agreement['quiet'] = watch.quiet(10.0)
         while time.time() < deadline and proc.poll() is None:
             a = belief_against_truth(belief[0], watch.truth_msg)
             a['quiet'] = watch.quiet(10.0)

@@ -24,7 +24,9 @@ catkin_package(
 # executor, over workcell_geometry (the arm model, IK, the Bullet scene). It links no ROS library.
 add_library(tlrps_core src/world_model.cpp src/collision_world.cpp src/planner.cpp src/pick_place.cpp
   src/executor.cpp src/tlrps.cpp)
-target_include_directories(tlrps_core PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS})
+# public: its headers and Eigen's (the workspace's packages come through catkin's include path below)
+include_directories(${catkin_INCLUDE_DIRS})
+target_include_directories(tlrps_core PUBLIC include ${EIGEN3_INCLUDE_DIR} PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(tlrps_core ${workcell_geometry_LIBRARIES} ${workcell_description_LIBRARIES} ${OMPL_LIBRARIES})
 target_compile_options(tlrps_core PRIVATE -Wall -Wextra -fvisibility-inlines-hidden)
 

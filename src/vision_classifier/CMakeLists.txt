@@ -16,6 +16,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vision_core
   CATKIN_DEPENDS workcell_description
+  DEPENDS OpenCV EIGEN3
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS}

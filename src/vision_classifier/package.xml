@@ -7,16 +7,27 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
-  <depend>roscpp</depend>
-  <depend>roslib</depend>
-  <depend>workcell_msgs</depend>
+  <!-- exported: the public headers include workcell_description's, OpenCV's and Eigen's -->
   <depend>workcell_description</depend>
-  <depend>workcell_lcm</depend>
-  <depend>sensor_msgs</depend>
-  <depend>tf2_ros</depend>
-  <depend>tf2_eigen</depend>
   <depend>libopencv-dev</depend>
-  <depend>liblcm-dev</depend>
-  <depend>yaml-cpp</depend>
   <depend>eigen</depend>
+  <!-- used by the nodes and inside the core; no public header includes them -->
+  <build_depend>roscpp</build_depend>
+  <build_depend>roslib</build_depend>
+  <build_depend>workcell_msgs</build_depend>
+  <build_depend>workcell_lcm</build_depend>
+  <build_depend>sensor_msgs</build_depend>
+  <build_depend>tf2_ros</build_depend>
+  <build_depend>tf2_eigen</build_depend>
+  <build_depend>liblcm-dev</build_depend>
+  <build_depend>yaml-cpp</build_depend>
+  <exec_depend>roscpp</exec_depend>
+  <exec_depend>roslib</exec_depend>
+  <exec_depend>workcell_msgs</exec_depend>
+  <exec_depend>workcell_lcm</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>tf2_eigen</exec_depend>
+  <exec_depend>liblcm-dev</exec_depend>
+  <exec_depend>yaml-cpp</exec_depend>
 </package>

@@ -10,7 +10,6 @@ catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES workcell_config
-  DEPENDS YAML_CPP
 )
 
 set(CMAKE_CXX_STANDARD 17)
@@ -18,7 +17,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 # The C++ loader of the description files (no ROS).
 add_library(workcell_config src/config.cpp)
-target_include_directories(workcell_config PUBLIC include ${YAML_CPP_INCLUDE_DIRS})
+# yaml-cpp stays inside the library: no public header includes it
+target_include_directories(workcell_config PUBLIC include PRIVATE ${YAML_CPP_INCLUDE_DIRS})
 target_link_libraries(workcell_config ${YAML_CPP_LIBRARIES})
 target_compile_options(workcell_config PRIVATE -Wall -Wextra -fvisibility-inlines-hidden)
 

@@ -17,14 +17,16 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES workcell_geometry
   CATKIN_DEPENDS workcell_description
-  DEPENDS BULLET URDFDOM
+  DEPENDS EIGEN3
 )
 
 # No ROS: the arm model (urdfdom), its inverse kinematics and the Bullet scene of the workcell, which
 # TLRPS (its collision world) and the simulated plant (its ground truth) both compute with.
 add_library(workcell_geometry src/arm_model.cpp src/kinematics.cpp src/scene.cpp)
-target_include_directories(workcell_geometry PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR}
-  ${BULLET_INCLUDE_DIRS} ${URDFDOM_INCLUDE_DIRS})
+# public: its headers and Eigen's (which they include); Bullet and urdfdom stay inside the library
+include_directories(${catkin_INCLUDE_DIRS})
+target_include_directories(workcell_geometry PUBLIC include ${EIGEN3_INCLUDE_DIR}
+  PRIVATE ${BULLET_INCLUDE_DIRS} ${URDFDOM_INCLUDE_DIRS})
 target_link_libraries(workcell_geometry ${catkin_LIBRARIES} ${BULLET_LIBRARIES} ${URDFDOM_LIBRARIES})
 # -fvisibility-inlines-hidden: each library keeps its own copies of Eigen's and the STL's inline code;
 # exported, the dynamic linker binds every library's calls to the first copy loaded, and the hard

@@ -21,21 +21,30 @@ add_custom_command(OUTPUT ${LCM_HEADERS}
 add_custom_target(${PROJECT_NAME}_lcm_gen ALL DEPENDS ${LCM_HEADERS})
 list(APPEND ${PROJECT_NAME}_EXPORTED_TARGETS ${PROJECT_NAME}_lcm_gen)
 
-# Header-only: codec.h (no ROS) and ros.h (the ROS mirror).
+# the generated headers' folder goes to catkin_package() as gencpp passes a message package's: in
+# ${PROJECT_NAME}_INCLUDE_DIRS (gencpp-extras.cmake, gencpp_append_include_dirs)
+# (catkin_lint: the devel space lies outside the package, as every generated header does)
+#catkin_lint: ignore_once external_directory
+include_directories(BEFORE ${LCM_GEN_DIR})
+list(APPEND ${PROJECT_NAME}_INCLUDE_DIRS ${LCM_GEN_DIR})
+
+# Header-only: codec.h (no ROS) and ros.h (the ROS mirror). The generated types include only
+# <lcm/lcm_coretypes.h>, header-only and on the system path: no LCM library or include path to export.
 catkin_package(
-  INCLUDE_DIRS include ${LCM_GEN_DIR}
+  INCLUDE_DIRS include
   CATKIN_DEPENDS workcell_msgs
-  DEPENDS LCM
 )
 
-install(DIRECTORY include/${PROJECT_NAME}/ ${LCM_GEN_DIR}/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+#catkin_lint: ignore_once external_file
+install(FILES ${LCM_HEADERS} DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY lcm DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(codec_test test/codec_test.cpp)
   if(TARGET codec_test)
     add_dependencies(codec_test ${PROJECT_NAME}_lcm_gen ${catkin_EXPORTED_TARGETS})
-    target_include_directories(codec_test PRIVATE include ${LCM_GEN_DIR} ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
+    target_include_directories(codec_test PRIVATE include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
     target_link_libraries(codec_test ${catkin_LIBRARIES} ${LCM_LIBRARIES})
   endif()
 endif()

@@ -14,6 +14,7 @@
   <build_depend>message_generation</build_depend>
   <depend>std_msgs</depend>
   <exec_depend>message_runtime</exec_depend>
+  <test_depend>roscpp</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>python3-nose</test_depend>
 </package>

@@ -24,13 +24,13 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 
 # The ROS-free core: the plant, the ground truth of the tabletop and the Alpha I moving in it.
 add_library(workcell_plant src/plant.cpp)
-target_include_directories(workcell_plant PUBLIC include ${workcell_geometry_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_include_directories(workcell_plant PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(workcell_plant ${workcell_geometry_LIBRARIES} ${workcell_description_LIBRARIES})
 target_compile_options(workcell_plant PRIVATE -Wall -Wextra -fvisibility-inlines-hidden)
 
 # The ROS-free core of camera_sim: what a picture shows, whether it changed, a held object carried.
 add_library(workcell_camera_scene src/camera_scene.cpp)
-target_include_directories(workcell_camera_scene PUBLIC include ${workcell_geometry_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_include_directories(workcell_camera_scene PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(workcell_camera_scene ${workcell_geometry_LIBRARIES})
 target_compile_options(workcell_camera_scene PRIVATE -Wall -Wextra -fvisibility-inlines-hidden)
 

@@ -7,21 +7,35 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
-  <depend>roscpp</depend>
-  <depend>roslib</depend>
-  <depend>rosgraph_msgs</depend>
-  <depend>sensor_msgs</depend>
-  <depend>trajectory_msgs</depend>
-  <depend>tf2_ros</depend>
-  <depend>tf2_eigen</depend>
-  <depend>workcell_msgs</depend>
+  <!-- exported: the public headers include workcell_geometry's, workcell_description's and Eigen's -->
   <depend>workcell_description</depend>
   <depend>workcell_geometry</depend>
-  <depend>workcell_lcm</depend>
-  <depend>vision_classifier</depend>
   <depend>eigen</depend>
-  <depend>liblcm-dev</depend>
-  <depend>liburdfdom-dev</depend>
+  <!-- used by the nodes and inside the cores; no public header includes them -->
+  <build_depend>roscpp</build_depend>
+  <build_depend>roslib</build_depend>
+  <build_depend>rosgraph_msgs</build_depend>
+  <build_depend>sensor_msgs</build_depend>
+  <build_depend>trajectory_msgs</build_depend>
+  <build_depend>tf2_ros</build_depend>
+  <build_depend>tf2_eigen</build_depend>
+  <build_depend>workcell_msgs</build_depend>
+  <build_depend>workcell_lcm</build_depend>
+  <build_depend>vision_classifier</build_depend>
+  <build_depend>liblcm-dev</build_depend>
+  <build_depend>liburdfdom-dev</build_depend>
+  <exec_depend>roscpp</exec_depend>
+  <exec_depend>roslib</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>trajectory_msgs</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>tf2_eigen</exec_depend>
+  <exec_depend>workcell_msgs</exec_depend>
+  <exec_depend>workcell_lcm</exec_depend>
+  <exec_depend>vision_classifier</exec_depend>
+  <exec_depend>liblcm-dev</exec_depend>
+  <exec_depend>liburdfdom-dev</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rospy</test_depend>

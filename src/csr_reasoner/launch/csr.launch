@@ -2,7 +2,7 @@
   <!-- The Component Space Reasoner, headless. -->
   <arg name="policy" default="csr"/>
   <arg name="scenario" default=""/>  <!-- given: its component types and workcell replace the two below -->
-  <arg name="tlrps_node" default="/tlrps"/>  <!-- the node that must have subscribed before a command goes -->
+  <arg name="tlrps_node" default="tlrps"/>  <!-- the node that must have subscribed before a command goes -->
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
   <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
   <!-- markers: true runs csr_markers, CSR's belief in rviz on /csr/markers (off headless: far faster
@@ -15,8 +15,7 @@
     <param name="tlrps_node" value="$(arg tlrps_node)"/>
     <param name="workcell" value="$(arg workcell)"/>
     <param name="component_types" value="$(arg component_types)"/>
-    <param name="command_timeout" value="60.0"/>
-    <param name="cycle_period" value="0.5"/>
+    <rosparam command="load" file="$(find csr_reasoner)/config/csr.yaml"/>
   </node>
   <node if="$(arg markers)" pkg="csr_reasoner" type="csr_markers" name="csr_markers" output="screen" respawn="true"/>
 </launch>

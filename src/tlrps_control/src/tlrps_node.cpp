@@ -27,6 +27,7 @@
 #include "tlrps_control/tlrps.h"
 
 #include <atomic>
+#include <set>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -62,64 +63,85 @@ struct TlrpsNodeParams
 TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
 {
   TlrpsNodeParams p;
+  // every parameter read goes through read(), which remembers its name: a private parameter that no
+  // read() names (a misspelt one on a command line or in a YAML file) is reported below
+  std::set<std::string> known;
+  auto read = [&](const std::string& name, auto& value, const auto& fallback) {
+    known.insert(name);
+    pnh.param(name, value, fallback);
+  };
   const std::string desc = ros::package::getPath("workcell_description");
-  pnh.param("urdf_file", p.urdf_file, desc + "/urdf/alpha1.urdf");
-  pnh.param("component_types_file", p.component_types_file, desc + "/config/component_types.yaml");
-  pnh.param("workcell_file", p.workcell_file, desc + "/config/workcell.yaml");
-  pnh.param("scenario_file", p.scenario_file, p.scenario_file);
+  read("urdf_file", p.urdf_file, desc + "/urdf/alpha1.urdf");
+  read("component_types_file", p.component_types_file, desc + "/config/component_types.yaml");
+  read("workcell_file", p.workcell_file, desc + "/config/workcell.yaml");
+  read("scenario_file", p.scenario_file, p.scenario_file);
   workcell_description::useScenarioFiles(p.scenario_file, &p.component_types_file, &p.workcell_file);
-  pnh.param("vision", p.vision, p.vision);
-  pnh.param("lcm_url", p.lcm_url, p.lcm_url);
-  pnh.param("lcm_channel", p.lcm_channel, p.lcm_channel);
-  pnh.param("rate", p.rate, p.rate);
-  pnh.param("marker_rate", p.marker_rate, p.marker_rate);
-  pnh.param("csr_node", p.csr_node, p.csr_node);
+  read("vision", p.vision, p.vision);
+  read("lcm_url", p.lcm_url, p.lcm_url);
+  read("lcm_channel", p.lcm_channel, p.lcm_channel);
+  read("rate", p.rate, p.rate);
+  read("marker_rate", p.marker_rate, p.marker_rate);
+  read("csr_node", p.csr_node, p.csr_node);
   const char* ros_home = std::getenv("ROS_HOME");
   const char* home = std::getenv("HOME");
   p.state_file = (ros_home ? std::string(ros_home) : std::string(home ? home : ".") + "/.ros") + "/tlrps_state";
-  pnh.param("state_file", p.state_file, p.state_file);
-  pnh.param("state_max_age", p.state_max_age, p.state_max_age);
+  read("state_file", p.state_file, p.state_file);
+  read("state_max_age", p.state_max_age, p.state_max_age);
   if (!p.csr_node.empty())
     p.csr_node = ros::names::resolve(p.csr_node);
-  pnh.param("full_update_period", p.core.full_update_period, p.core.full_update_period);
-  pnh.param("initial_frames", p.core.initial_frames, p.core.initial_frames);
-  pnh.param("occlusion_before", p.core.occlusion_before, p.core.occlusion_before);
-  pnh.param("occlusion_after", p.core.occlusion_after, p.core.occlusion_after);
-  pnh.param("home_at_start", p.core.home_at_start, p.core.home_at_start);
+  read("full_update_period", p.core.full_update_period, p.core.full_update_period);
+  read("initial_frames", p.core.initial_frames, p.core.initial_frames);
+  read("occlusion_before", p.core.occlusion_before, p.core.occlusion_before);
+  read("occlusion_after", p.core.occlusion_after, p.core.occlusion_after);
+  read("home_at_start", p.core.home_at_start, p.core.home_at_start);
   ExecutorParams& e = p.core.executor;
-  pnh.param("control", e.mode, e.mode);
-  pnh.param("home", e.home, e.home);
-  pnh.param("home_after", e.home_after, e.home_after);
-  pnh.param("recovery", e.recovery, e.recovery);
+  read("control", e.mode, e.mode);
+  read("home", e.home, e.home);
+  read("home_after", e.home_after, e.home_after);
+  read("recovery", e.recovery, e.recovery);
   // the overhead camera's viewpoint, for what the arm hides from it ("" = straight down)
-  pnh.param("camera_file", p.camera_file, desc + "/config/camera.yaml");
+  read("camera_file", p.camera_file, desc + "/config/camera.yaml");
   if (!p.camera_file.empty())
   {
     const auto cam = workcell_description::loadCameraViewpoint(p.camera_file);
     e.camera = { cam.x, cam.y, cam.z };
   }
-  pnh.param("piece_duration", e.piece_duration, e.piece_duration);
-  pnh.param("lookahead", e.lookahead, e.lookahead);
-  pnh.param("timeout_margin", e.timeout_margin, e.timeout_margin);
-  pnh.param("resend_after", e.resend_after, e.resend_after);
-  pnh.param("blend", e.blend, e.blend);
-  pnh.param("approach_height", e.pick_place.approach_height, e.pick_place.approach_height);
-  pnh.param("grasp_below_top", e.pick_place.grasp_below_top, e.pick_place.grasp_below_top);
-  pnh.param("grasp_below_top_min", e.pick_place.grasp_below_top_min, e.pick_place.grasp_below_top_min);
-  pnh.param("release_gap", e.pick_place.release_gap, e.pick_place.release_gap);
-  pnh.param("finger_clearance", e.pick_place.finger_clearance, e.pick_place.finger_clearance);
-  pnh.param("planner", e.planner.planner, e.planner.planner);
-  pnh.param("planning_timeout", e.planner.timeout, e.planner.timeout);
+  read("piece_duration", e.piece_duration, e.piece_duration);
+  read("lookahead", e.lookahead, e.lookahead);
+  read("timeout_margin", e.timeout_margin, e.timeout_margin);
+  read("resend_after", e.resend_after, e.resend_after);
+  read("blend", e.blend, e.blend);
+  read("approach_height", e.pick_place.approach_height, e.pick_place.approach_height);
+  read("grasp_below_top", e.pick_place.grasp_below_top, e.pick_place.grasp_below_top);
+  read("grasp_below_top_min", e.pick_place.grasp_below_top_min, e.pick_place.grasp_below_top_min);
+  read("release_gap", e.pick_place.release_gap, e.pick_place.release_gap);
+  read("finger_clearance", e.pick_place.finger_clearance, e.pick_place.finger_clearance);
+  read("planner", e.planner.planner, e.planner.planner);
+  read("planning_timeout", e.planner.timeout, e.planner.timeout);
   int seed = static_cast<int>(e.planner.seed);
-  pnh.param("planner_seed", seed, seed);
+  read("planner_seed", seed, seed);
   e.planner.seed = static_cast<unsigned>(seed);
   WorldModelParams& w = p.core.world_model;
-  pnh.param("gate", w.gate, w.gate);
-  pnh.param("move_threshold", w.move_threshold, w.move_threshold);
-  pnh.param("move_threshold_deg", w.move_threshold_deg, w.move_threshold_deg);
-  pnh.param("add_frames", w.add_frames, w.add_frames);
-  pnh.param("delete_frames", w.delete_frames, w.delete_frames);
-  pnh.param("min_confidence", w.min_confidence, w.min_confidence);
+  read("gate", w.gate, w.gate);
+  read("move_threshold", w.move_threshold, w.move_threshold);
+  read("move_threshold_deg", w.move_threshold_deg, w.move_threshold_deg);
+  read("add_frames", w.add_frames, w.add_frames);
+  read("delete_frames", w.delete_frames, w.delete_frames);
+  read("min_confidence", w.min_confidence, w.min_confidence);
+  std::vector<std::string> names;
+  ros::param::getParamNames(names);
+  const std::string prefix = pnh.getNamespace() + "/";
+  std::set<std::string> unknown;
+  for (const auto& n : names)
+    if (n.compare(0, prefix.size(), prefix) == 0)
+    {
+      const std::string first = n.substr(prefix.size(), n.find('/', prefix.size()) - prefix.size());
+      if (!first.empty() && !known.count(first))
+        unknown.insert(first);
+    }
+  for (const auto& n : unknown)
+    ROS_WARN("tlrps: ~%s is not a parameter of tlrps_node and is ignored (its parameters are listed in "
+             "tlrps_control/README.md)", n.c_str());
   return p;
 }
 
@@ -199,28 +221,28 @@ public:
     if (!(p.rate > 0.0))
       throw std::runtime_error("rate must be positive");
     update_pub_ = nh.advertise<workcell_msgs::WorldUpdate>(
-        "/tlrps/update", 10, [this](const ros::SingleSubscriberPublisher& s) {
+        "tlrps/update", 10, [this](const ros::SingleSubscriberPublisher& s) {
           // a new subscriber (a restarted CSR) resynchronises from a full update
           ROS_INFO("tlrps: %s subscribed to /tlrps/update: a full update follows", s.getSubscriberName().c_str());
           std::lock_guard<std::mutex> lock(mutex_);
           tlrps_.requestFull();
         });
     // no queue limit, in or out: exactly one report per command however many come at once
-    report_pub_ = nh.advertise<workcell_msgs::TaskReport>("/tlrps/report", 0);
-    cycle_pub_ = nh.advertise<workcell_msgs::CycleTime>("/tlrps/cycle", 10);
-    traj_pub_ = nh.advertise<trajectory_msgs::JointTrajectory>("/arm/trajectory", 10);
-    gripper_pub_ = nh.advertise<std_msgs::Float64>("/arm/gripper", 10);
-    marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("/tlrps/markers", 2);
+    report_pub_ = nh.advertise<workcell_msgs::TaskReport>("tlrps/report", 0);
+    cycle_pub_ = nh.advertise<workcell_msgs::CycleTime>("tlrps/cycle", 10);
+    traj_pub_ = nh.advertise<trajectory_msgs::JointTrajectory>("arm/trajectory", 10);
+    gripper_pub_ = nh.advertise<std_msgs::Float64>("arm/gripper", 10);
+    marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("tlrps/markers", 2);
     // who commands TLRPS, latched: CSR issues nothing while a user is in control
-    control_pub_ = nh.advertise<std_msgs::String>("/tlrps/control", 1, true);
+    control_pub_ = nh.advertise<std_msgs::String>("tlrps/control", 1, true);
     publishControl();
-    command_sub_ = nh.subscribe("/tlrps/command", 0, &TlrpsNode::onCommand, this);
-    health_sub_ = nh.subscribe("/workcell/health", 10, &TlrpsNode::onHealth, this);
-    joints_sub_ = nh.subscribe("/joint_states", 10, &TlrpsNode::onJoints, this);
-    status_sub_ = nh.subscribe("/arm/status", 10, &TlrpsNode::onStatus, this);
-    control_srv_ = nh.advertiseService("/tlrps/set_control", &TlrpsNode::onSetControl, this);
+    command_sub_ = nh.subscribe("tlrps/command", 0, &TlrpsNode::onCommand, this);
+    health_sub_ = nh.subscribe("workcell/health", 10, &TlrpsNode::onHealth, this);
+    joints_sub_ = nh.subscribe("joint_states", 10, &TlrpsNode::onJoints, this);
+    status_sub_ = nh.subscribe("arm/status", 10, &TlrpsNode::onStatus, this);
+    control_srv_ = nh.advertiseService("tlrps/set_control", &TlrpsNode::onSetControl, this);
     if (p.vision == "ros")
-      vision_sub_ = nh.subscribe("/vision/workspace", 10, &TlrpsNode::onVisionRos, this);
+      vision_sub_ = nh.subscribe("vision/workspace", 10, &TlrpsNode::onVisionRos, this);
     else
     {
       lcm_ = std::make_unique<lcm::LCM>(p.lcm_url);

@@ -70,19 +70,19 @@ public:
     : params_(params), plant_(std::move(plant)), own_clock_(own_clock)
   {
     names_ = plant_->model().jointNames();
-    joints_pub_ = nh.advertise<sensor_msgs::JointState>("/joint_states", 10);
+    joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
     display_pub_ = ros::NodeHandle("~").advertise<sensor_msgs::JointState>("display_joint_states", 1);
-    status_pub_ = nh.advertise<workcell_msgs::ArmStatus>("/arm/status", 10, true);
-    health_pub_ = nh.advertise<workcell_msgs::WorkcellHealth>("/workcell/health", 10, true);
-    objects_pub_ = nh.advertise<workcell_msgs::SimState>("/sim/objects", 10, true);
+    status_pub_ = nh.advertise<workcell_msgs::ArmStatus>("arm/status", 10, true);
+    health_pub_ = nh.advertise<workcell_msgs::WorkcellHealth>("workcell/health", 10, true);
+    objects_pub_ = nh.advertise<workcell_msgs::SimState>("sim/objects", 10, true);
     if (own_clock_)
       clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    traj_sub_ = nh.subscribe("/arm/trajectory", 10, &ArmSim::onTrajectory, this);
-    gripper_sub_ = nh.subscribe("/arm/gripper", 10, &ArmSim::onGripper, this);
-    services_.push_back(nh.advertiseService("/sim/spawn", &ArmSim::onSpawn, this));
-    services_.push_back(nh.advertiseService("/sim/move", &ArmSim::onMove, this));
-    services_.push_back(nh.advertiseService("/sim/remove", &ArmSim::onRemove, this));
-    services_.push_back(nh.advertiseService("/sim/break", &ArmSim::onBreak, this));
+    traj_sub_ = nh.subscribe("arm/trajectory", 10, &ArmSim::onTrajectory, this);
+    gripper_sub_ = nh.subscribe("arm/gripper", 10, &ArmSim::onGripper, this);
+    services_.push_back(nh.advertiseService("sim/spawn", &ArmSim::onSpawn, this));
+    services_.push_back(nh.advertiseService("sim/move", &ArmSim::onMove, this));
+    services_.push_back(nh.advertiseService("sim/remove", &ArmSim::onRemove, this));
+    services_.push_back(nh.advertiseService("sim/break", &ArmSim::onBreak, this));
   }
 
   /** @brief Step the plant and publish, until shutdown. */

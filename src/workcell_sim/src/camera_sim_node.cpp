@@ -98,10 +98,10 @@ public:
     const auto wc = workcell_description::loadWorkcell(p.workcell_file, types_);
     base_.translation() = Eigen::Vector3d(wc.base_x, wc.base_y, 0.0);
     base_.linear() = Eigen::AngleAxisd(wc.base_theta * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    image_pub_ = nh.advertise<sensor_msgs::Image>("/camera/image_raw", 2);
-    info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("/camera/camera_info", 2, true);
-    truth_sub_ = nh.subscribe("/sim/objects", 1, &CameraSim::onTruth, this);
-    joints_sub_ = nh.subscribe("/joint_states", 100, &CameraSim::onJoints, this);
+    image_pub_ = nh.advertise<sensor_msgs::Image>("camera/image_raw", 2);
+    info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/camera_info", 2, true);
+    truth_sub_ = nh.subscribe("sim/objects", 1, &CameraSim::onTruth, this);
+    joints_sub_ = nh.subscribe("joint_states", 100, &CameraSim::onJoints, this);
     const double rate = p.rate > 0.0 ? p.rate : cam_.rate;
     timer_ = nh.createTimer(ros::Duration(1.0 / rate), &CameraSim::onTimer, this);
     ROS_INFO("camera_sim: %dx%d at %.1f Hz, %zu arm link shapes", cam_.width, cam_.height, rate, arm_.shapes().size());

@@ -31,15 +31,20 @@ class NodeParams(object):
         self.cycle_period = 0.5
         self.grasp_retry_timeout = 20.0
         self.collision_streak = 3      # COLLISIONs in a row CSR cannot clear before it waits between commands
-        self.tlrps_node = '/tlrps'    # the node that must hear a command before it is sent
+        self.tlrps_node = 'tlrps'     # the node that must hear a command before it is sent
         self.tlrps_publisher = ''     # the only node whose updates and reports are taken ('': tlrps_node; '*': any)
+
+    NAMES = ('component_types', 'workcell', 'scenario_file', 'policy', 'command_timeout', 'cycle_period',
+             'grasp_retry_timeout', 'collision_streak', 'tlrps_node', 'tlrps_publisher')
 
     @classmethod
     def from_ros(cls):
         p = cls()
-        for name in ('component_types', 'workcell', 'scenario_file', 'policy', 'command_timeout', 'cycle_period',
-                     'grasp_retry_timeout', 'collision_streak', 'tlrps_node', 'tlrps_publisher'):
+        for name in cls.NAMES:
             setattr(p, name, rospy.get_param('~' + name, getattr(p, name)))
+        for name in unknown_params(rospy.get_param_names(), rospy.get_name(), cls.NAMES):
+            rospy.logwarn('csr_node: ~%s is not a parameter of csr_node and is ignored (its parameters: %s)',
+                          name, ', '.join(cls.NAMES))
         return p
 
     def use_scenario(self):
@@ -47,6 +52,19 @@ class NodeParams(object):
         if self.scenario_file:
             sc = config.load_scenario(self.scenario_file)
             self.component_types, self.workcell = sc.component_types_file, sc.workcell_file
+
+
+def unknown_params(names, node, known):
+    """The private parameters among names (the master's, fully resolved) that node does not read:
+    each first name under node's namespace (a typo in a YAML file would otherwise pass unseen)."""
+    prefix = node.rstrip('/') + '/'
+    out = set()
+    for name in names:
+        if name.startswith(prefix):
+            first = name[len(prefix):].split('/', 1)[0]
+            if first and first not in known:
+                out.add(first)
+    return sorted(out)
 
 
 def change_from_msg(c):
@@ -123,14 +141,14 @@ class CsrNode(object):
             # synchronous on purpose (queue_size=None): one small command per task goes out on the
             # wire before the node does anything else, instead of waiting for a writer thread's turn
             warnings.simplefilter('ignore', SyntaxWarning)
-            self.cmd_pub = rospy.Publisher('/tlrps/command', TaskCommand, queue_size=None)
-        self.agenda_pub = rospy.Publisher('/csr/agenda', Agenda, queue_size=1, latch=True)
-        self.workcell_pub = rospy.Publisher('/csr/workcell', WorkcellState, queue_size=1, latch=True)
+            self.cmd_pub = rospy.Publisher('tlrps/command', TaskCommand, queue_size=None)
+        self.agenda_pub = rospy.Publisher('csr/agenda', Agenda, queue_size=1, latch=True)
+        self.workcell_pub = rospy.Publisher('csr/workcell', WorkcellState, queue_size=1, latch=True)
         # tcp_nodelay: an update or report is small and should not wait for Nagle's algorithm
-        rospy.Subscriber('/tlrps/update', WorldUpdate, self.on_update, queue_size=100, tcp_nodelay=True)
-        rospy.Subscriber('/tlrps/report', TaskReport, self.on_report, queue_size=100, tcp_nodelay=True)
+        rospy.Subscriber('tlrps/update', WorldUpdate, self.on_update, queue_size=100, tcp_nodelay=True)
+        rospy.Subscriber('tlrps/report', TaskReport, self.on_report, queue_size=100, tcp_nodelay=True)
         # who commands TLRPS (latched): while a user does, CSR keeps its agenda and issues nothing
-        rospy.Subscriber('/tlrps/control', String, self.on_control, queue_size=10)
+        rospy.Subscriber('tlrps/control', String, self.on_control, queue_size=10)
         self.timer = rospy.Timer(rospy.Duration(params.cycle_period), self.on_timer)
         self.writer = threading.Thread(target=self.write_output, name='csr_output', daemon=True)
         self.writer.start()

@@ -20,13 +20,13 @@ class SimClient(object):
     """Calls the plant's /sim/ services and publishes every event on /sim/events."""
 
     def __init__(self):
-        for name in ('/sim/spawn', '/sim/move', '/sim/remove', '/sim/break'):
+        for name in ('sim/spawn', 'sim/move', 'sim/remove', 'sim/break'):
             rospy.wait_for_service(name)
-        self.spawn = rospy.ServiceProxy('/sim/spawn', SpawnObject, persistent=True)
-        self.move = rospy.ServiceProxy('/sim/move', MoveObject, persistent=True)
-        self.remove = rospy.ServiceProxy('/sim/remove', ObjectCommand, persistent=True)
-        self.brk = rospy.ServiceProxy('/sim/break', ObjectCommand, persistent=True)
-        self.events = rospy.Publisher('/sim/events', SimEvent, queue_size=100)
+        self.spawn = rospy.ServiceProxy('sim/spawn', SpawnObject, persistent=True)
+        self.move = rospy.ServiceProxy('sim/move', MoveObject, persistent=True)
+        self.remove = rospy.ServiceProxy('sim/remove', ObjectCommand, persistent=True)
+        self.brk = rospy.ServiceProxy('sim/break', ObjectCommand, persistent=True)
+        self.events = rospy.Publisher('sim/events', SimEvent, queue_size=100)
 
     def do(self, action):
         try:
@@ -108,12 +108,12 @@ def external_agent_main():
     sim = SimClient()
     lock = threading.Lock()
     state = {'world': None}
-    rospy.Subscriber('/sim/objects', SimState, lambda m: state.__setitem__('world', world_from(m)))
+    rospy.Subscriber('sim/objects', SimState, lambda m: state.__setitem__('world', world_from(m)))
 
     def on_command(cmd):
         with lock:
             agent.on_command(cmd.object, rospy.Time.now().to_sec())
-    rospy.Subscriber('/tlrps/command', TaskCommand, on_command)
+    rospy.Subscriber('tlrps/command', TaskCommand, on_command)
     rospy.loginfo('external_agent: scenario %s, %d scripted events, adversarial %s', scenario.name,
                   len(scenario.events), scenario.adversarial)
     rate = rospy.Rate(1.0 / p.period)
@@ -168,7 +168,7 @@ def component_failures_main():
     def on_objects(msg):
         latest['objects'] = [(o.id, o.type, o.compartment, o.failed, o.installed_at) for o in msg.objects]
         check()
-    rospy.Subscriber('/sim/objects', SimState, on_objects, queue_size=1)
+    rospy.Subscriber('sim/objects', SimState, on_objects, queue_size=1)
     # failure times come due between ground-truth messages too
     rospy.Timer(rospy.Duration(p.period), check)
     rospy.loginfo('component_failures: seed %d', seed)
@@ -201,7 +201,7 @@ def workcell_metrics_main():
         with lock:
             metrics.observe(msg.header.stamp.to_sec(), objs, belief['components'])
 
-    pub = rospy.Publisher('/metrics', WorkcellMetrics, queue_size=10, latch=True)
+    pub = rospy.Publisher('metrics', WorkcellMetrics, queue_size=10, latch=True)
 
     def publish(_event=None):
         if rospy.is_shutdown():
@@ -229,9 +229,9 @@ def workcell_metrics_main():
         if ev.source == 'failure' and ev.action == 'fail' and ev.ok:
             with lock:
                 metrics.hidden_failure(ev.header.stamp.to_sec(), ev.object)
-    rospy.Subscriber('/sim/objects', SimState, on_objects, queue_size=10)
-    rospy.Subscriber('/sim/events', SimEvent, on_event, queue_size=100)
-    rospy.Subscriber('/csr/workcell', WorkcellState, on_belief, queue_size=1)
+    rospy.Subscriber('sim/objects', SimState, on_objects, queue_size=10)
+    rospy.Subscriber('sim/events', SimEvent, on_event, queue_size=100)
+    rospy.Subscriber('csr/workcell', WorkcellState, on_belief, queue_size=1)
     rospy.Timer(rospy.Duration(p.period), publish)
     rospy.on_shutdown(write)
     rospy.spin()
