@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """tlrps_node killed (SIGKILL) with an object in the hand, in the whole live workcell (arm_sim,
 truth_vision over LCM, tlrps_node, csr_node, the metrics) at 10 x real time; roslaunch respawns it.
+Then the same for arm_sim, the plant itself: it carries on from its own state file.
 
 The new tlrps_node carries on from the state file the killed one left: its first full update names
 every object by the id it had, the command it was carrying out gets exactly one report (REJECTED,
@@ -15,6 +16,7 @@ import xmlrpc.client
 import rosgraph
 import rospy
 import rostest
+from rosgraph_msgs.msg import Clock
 from workcell_msgs.msg import ObjectChange, SimState, TaskCommand, TaskReport, WorkcellMetrics, WorldUpdate
 
 
@@ -30,6 +32,13 @@ class Seen(object):
         rospy.Subscriber('/tlrps/update', WorldUpdate, self.on_update, queue_size=100)
         rospy.Subscriber('/sim/objects', SimState, lambda m: setattr(self, 'objects', m))
         rospy.Subscriber('/metrics', WorkcellMetrics, lambda m: setattr(self, 'metrics', m))
+        self.clock, self.clock_back = None, []
+        rospy.Subscriber('/clock', Clock, self.on_clock)
+
+    def on_clock(self, msg):
+        if self.clock is not None and msg.clock < self.clock:
+            self.clock_back.append((self.clock.to_sec(), msg.clock.to_sec()))
+        self.clock = msg.clock
 
     def on_update(self, msg):
         names = set(c.object for c in msg.changes if c.kind == ObjectChange.ADD and c.object != 'workcell')
@@ -61,20 +70,25 @@ def pid_of(node):
 
 class TestRestart(unittest.TestCase):
 
-    def test_a_killed_tlrps_carries_on_under_the_same_ids(self):
+    @classmethod
+    def setUpClass(cls):
         rospy.init_node('restart_test')
-        seen = Seen()
+        cls.seen = Seen()
+
+    def test_a_killed_tlrps_carries_on_under_the_same_ids(self):
+        seen = self.seen
         wait(lambda: seen.fulls, 120.0, 'the first full update')
-        # a put-in under way, its object in the hand and lifted
+        # a put-in under way, its object in the hand: killed at once (a put-in holds its object for
+        # a few plant seconds, a few tenths of a second here)
+        old = pid_of('/tlrps')
         wait(lambda: seen.held() and seen.commands and len(seen.reports) < len(seen.commands), 240.0,
              'a command under way with an object in the hand')
-        time.sleep(0.3)
         in_flight = seen.commands[-1]
         held = seen.held()
         known = set(seen.ids)
         fulls = len(seen.fulls)
-        old = pid_of('/tlrps')
         os.kill(old, signal.SIGKILL)
+        self.assertTrue(held, 'an object in the hand as tlrps_node was killed')
         # roslaunch respawns it; it carries on from its state file
         wait(lambda: len(seen.fulls) > fulls, 120.0, 'the full update of the respawned tlrps_node')
         self.assertNotEqual(pid_of('/tlrps'), old)
@@ -102,6 +116,51 @@ class TestRestart(unittest.TestCase):
         wait(lambda: seen.metrics is not None and seen.metrics.lost_track == 0, 30.0,
              'the metrics to account for every component (lost_track %s)' %
              (seen.metrics.lost_track if seen.metrics is not None else '-'))
+
+    def test_b_a_killed_arm_sim_carries_on_with_the_same_world(self):
+        # the plant itself (SIGKILL), with an object in the hand: the respawned arm_sim carries on from
+        # its state file: the same objects under the same ids, the same one in the hand, the clock never
+        # back; TLRPS and CSR carry on and a command is done after it
+        seen = self.seen
+        old = pid_of('/arm_sim')
+        wait(lambda: seen.held() and seen.commands and len(seen.reports) < len(seen.commands), 240.0,
+             'a command under way with an object in the hand')
+        before = dict((o.id, o) for o in seen.objects.objects)
+        held = seen.held()
+        stamp = seen.objects.header.stamp
+        os.kill(old, signal.SIGKILL)
+        self.assertTrue(held, 'an object in the hand as arm_sim was killed')
+        wait(lambda: pid_of_or_none('/arm_sim') not in (None, old), 60.0, 'the respawned arm_sim')
+        wait(lambda: seen.objects.header.stamp > stamp, 60.0, 'its ground truth')
+        time.sleep(1.0)
+        after = dict((o.id, o) for o in seen.objects.objects)
+        self.assertEqual(sorted(after), sorted(before), 'the same objects under the same ids')
+        self.assertEqual(seen.held(), held, 'the same object in the hand')
+        for oid, o in before.items():
+            if not o.held:
+                self.assertAlmostEqual(after[oid].x, o.x, delta=0.002, msg=oid)
+                self.assertAlmostEqual(after[oid].y, o.y, delta=0.002, msg=oid)
+                if o.failed:  # (a part may fail while the plant is down: its clock goes on)
+                    self.assertTrue(after[oid].failed, oid)
+        self.assertEqual(seen.clock_back, [], 'the clock never went back')
+        print('held when arm_sim was killed: %s' % held)
+        n = len(seen.commands)
+        wait(lambda: any(r.outcome == TaskReport.DONE and r.command_id in [c.id for c in seen.commands[n - 1:]]
+                         for r in seen.reports), 240.0, 'a command done after the restart')
+        answered = {}
+        for r in seen.reports:
+            answered[r.command_id] = answered.get(r.command_id, 0) + 1
+        self.assertTrue(all(v == 1 for v in answered.values()), answered)
+        wait(lambda: seen.metrics is not None and seen.metrics.lost_track == 0, 30.0,
+             'the metrics to account for every component (lost_track %s)' %
+             (seen.metrics.lost_track if seen.metrics is not None else '-'))
+
+
+def pid_of_or_none(node):
+    try:
+        return pid_of(node)
+    except Exception:  # not registered (yet), or gone
+        return None
 
 
 if __name__ == '__main__':

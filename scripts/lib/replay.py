@@ -6,10 +6,12 @@ or the first difference.
 
 With --vision: plays the recorded camera instead (the workspace descriptions' ROS mirror
 /vision/workspace, with the arm's /joint_states and /arm/status and /workcell/health, on the recorded
-/clock) into a fresh tlrps_node, and compares the world its updates describe at the end of the bag
-with the one the recorded TLRPS's updates describe: the same objects (type, and place within
---tolerance), or the first difference; ids are compared too and reported, but a fresh TLRPS does not
-carry out the recorded commands, so an object the arm moved may come back under another id.
+/clock) into a fresh tlrps_node, and compares the world its updates describe with the one the recorded
+TLRPS's updates describe, at the end of the bag or, if the bag ends while a command is under way, at
+the end of the last spell of --quiet s with none (what the recorded TLRPS knows of its own arm's work
+in progress no picture shows): the same objects (type, and place within --tolerance), or the first
+difference; ids are compared too and reported, but a fresh TLRPS does not carry out the recorded
+commands, so an object the arm moved may come back under another id.
 
 Exit status 0 when identical (the same world), 1 when they differ, 2 on bad input."""
 import argparse
@@ -52,6 +54,24 @@ def apply_update(world, msg):
         elif c.kind == 2:
             world.pop(c.object, None)
     return world
+
+
+def last_quiet_moment(busy, start, end, spell):
+    """The latest time at which the arm had been idle for `spell` s: the end of the bag when it ends in
+    such a spell, else the end of the last spell that long before a command began (busy: the
+    (command, report) times of each command, report None when the bag ends first). At that moment the
+    recorded and a fresh TLRPS have seen the same pictures of a still workcell for `spell` s; later,
+    the recorded one knows what its arm is doing (a part it has just hidden in a compartment), the
+    fresh one only what the camera shows. None when the arm was never idle that long."""
+    spans = sorted((c, end if r is None else r) for c, r in busy)
+    idle_from, candidates = start, []
+    for c, r in spans:
+        if c - idle_from >= spell:
+            candidates.append(c)
+        idle_from = max(idle_from, r)
+    if end - idle_from >= spell:
+        candidates.append(end)
+    return candidates[-1] if candidates else None
 
 
 def compare_worlds(recorded, replayed, tolerance):
@@ -122,6 +142,9 @@ def main():
     ap.add_argument('--vision', action='store_true',
                     help='replay the recorded camera into a fresh tlrps_node and compare its world')
     ap.add_argument('--tolerance', type=float, default=0.005, help='m: with --vision, the same place')
+    ap.add_argument('--quiet', type=float, default=5.0,
+                    help='s: with --vision, the worlds are compared at the end of the last spell this long with no '
+                         'command under way (the end of the bag if it ends in one)')
     args = ap.parse_args()
     bag_path = os.path.abspath(args.bag)
     if not os.path.isfile(bag_path):
@@ -220,11 +243,19 @@ def replay_vision(bag_path, scenario, args):
     try:
         with rosbag.Bag(bag_path) as bag:
             info = bag.get_type_and_topic_info().topics
+            start, end = bag.get_start_time(), bag.get_end_time()
+            issued, answered = {}, {}
+            for topic, msg, t in bag.read_messages(topics=['/tlrps/command', '/tlrps/report']):
+                (issued if topic == '/tlrps/command' else answered).setdefault(msg.id if topic == '/tlrps/command'
+                                                                               else msg.command_id, t.to_sec())
+            at = last_quiet_moment([(c, answered.get(i)) for i, c in issued.items()], start, end, args.quiet)
+            if at is None:
+                at = end
             recorded = {}
             for _, msg, _ in bag.read_messages(topics=['/tlrps/update']):
-                apply_update(recorded, msg)
+                if msg.header.stamp.to_sec() <= at:
+                    apply_update(recorded, msg)
             frames = info['/vision/workspace'].message_count if '/vision/workspace' in info else 0
-            end = bag.get_end_time()
     except (rosbag.ROSBagException, OSError) as e:
         print('replay: cannot read %s: %s' % (bag_path, e), file=sys.stderr)
         return 2
@@ -273,13 +304,17 @@ def replay_vision(bag_path, scenario, args):
         stop(master)
         log.close()
     for u in updates:
-        apply_update(replayed, u)
+        if u.header.stamp.to_sec() <= at:
+            apply_update(replayed, u)
     if not updates:
         print('replay: DIFFERENT: the fresh tlrps_node sent no update (%s)' % log.name)
         return 1
     same, lines = compare_worlds(recorded, replayed, args.tolerance)
-    print('replay: %s: the world at the end of the bag, recorded (%d objects) against replayed (%d objects): %s'
-          % ('IDENTICAL' if same else 'DIFFERENT', len(recorded), len(replayed), '; '.join(lines)))
+    when = 'at the end of the bag' if at >= end else \
+        'at %.1f s, the end of the arm\'s last still spell of %.0f s or more (the bag ends at %.1f s, a command under way)' \
+        % (at, args.quiet, end)
+    print('replay: %s: the world %s, recorded (%d objects) against replayed (%d objects): %s'
+          % ('IDENTICAL' if same else 'DIFFERENT', when, len(recorded), len(replayed), '; '.join(lines)))
     return 0 if same else 1
 
 

@@ -6,7 +6,9 @@
   <arg name="real_time_factor" default="1.0"/>
   <arg name="hold" default="0.0"/>
   <param name="/use_sim_time" value="$(arg sim_time)"/>
-  <node pkg="workcell_sim" type="arm_sim" name="arm_sim" output="screen" required="true">
+  <!-- respawn: a restarted arm_sim carries on from the state file the last one of this launch left in
+       ROS_HOME (~state_file: every object, what the hand holds, the ids given, the clock) -->
+  <node pkg="workcell_sim" type="arm_sim" name="arm_sim" output="screen" respawn="true" respawn_delay="1">
     <param name="scenario_file" value="$(arg scenario)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="hold" value="$(arg hold)"/>

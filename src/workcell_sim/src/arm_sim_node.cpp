@@ -19,6 +19,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <memory>
 
 namespace
@@ -41,6 +45,10 @@ struct ArmSimParams
                                   // and costs a rospy node a tenth of a core at 2 ms (what TLRPS and CSR do
                                   // is driven by messages, not by the clock)
   double hold = 0.0;              // s of wall time to hold the plant at t = 0 while other nodes connect
+  // the plant's state, written at every change and every state_period s of wall time, from which a
+  // respawned arm_sim of the same launch (the same /run_id and files) carries on ("": none kept)
+  std::string state_file;
+  double state_period = 0.5;
 };
 
 ArmSimParams loadParams(const ros::NodeHandle& pnh)
@@ -59,6 +67,11 @@ ArmSimParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("health_rate", p.health_rate, p.health_rate);
   pnh.param("clock_period", p.clock_period, p.clock_period);
   pnh.param("hold", p.hold, p.hold);
+  const char* ros_home = std::getenv("ROS_HOME");
+  const char* home = std::getenv("HOME");
+  p.state_file = (ros_home ? std::string(ros_home) : std::string(home ? home : ".") + "/.ros") + "/arm_sim_state";
+  pnh.param("state_file", p.state_file, p.state_file);
+  pnh.param("state_period", p.state_period, p.state_period);
   return p;
 }
 
@@ -69,6 +82,7 @@ public:
          bool own_clock)
     : params_(params), plant_(std::move(plant)), own_clock_(own_clock)
   {
+    key_ = stateKey();
     names_ = plant_->model().jointNames();
     joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
     display_pub_ = ros::NodeHandle("~").advertise<sensor_msgs::JointState>("display_joint_states", 1);
@@ -90,7 +104,7 @@ public:
   {
     const double dt = params_.step;
     // hold the plant at its start while the rest of the system connects (like a simulator started paused)
-    const ros::WallTime hold_until = ros::WallTime::now() + ros::WallDuration(params_.hold);
+    const ros::WallTime hold_until = ros::WallTime::now() + ros::WallDuration(carried_on_ ? 0.0 : params_.hold);
     while (ros::ok() && ros::WallTime::now() < hold_until)
     {
       ros::getGlobalCallbackQueue()->callAvailable();
@@ -141,6 +155,8 @@ public:
           next_health = std::max(next_health + 1.0 / params_.health_rate, t);
       }
       publishStatusIfChanged();
+      if (!params_.state_file.empty() && (dirty_ || (wall - last_save_).toSec() >= params_.state_period))
+        saveState(wall);
       // pace: real time without sim time; real_time_factor x real time with it (0: no pacing)
       const double factor = own_clock_ ? params_.real_time_factor : 1.0;
       if (factor > 0.0)
@@ -159,7 +175,81 @@ public:
     }
   }
 
+  /** @brief Carry on from the state file if the last arm_sim of this launch left one (a respawn). */
+  void carryOn()
+  {
+    if (params_.state_file.empty())
+      return;
+    std::ifstream in(params_.state_file);
+    if (!in)
+      return;
+    std::string magic, run, saved_wall_line, counts_line;
+    std::getline(in, magic);
+    std::getline(in, run);
+    std::getline(in, saved_wall_line);
+    std::getline(in, counts_line);
+    const std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (magic != "arm_sim state 1" || run != "run " + key_)
+    {
+      ROS_INFO("arm_sim: %s is not this launch's: the scenario's world", params_.state_file.c_str());
+      return;
+    }
+    try
+    {
+      double saved_wall = 0.0;
+      unsigned long traj = 0, grip = 0;
+      if (std::sscanf(saved_wall_line.c_str(), "saved_wall %lf", &saved_wall) != 1 ||
+          std::sscanf(counts_line.c_str(), "counts %lu %lu", &traj, &grip) != 2)
+        throw workcell_sim::PlantError("the state file's header is malformed");
+      workcell_sim::PlantSnapshot snap = workcell_sim::snapshotFromText(rest);
+      // the clock goes on from where it would be had the plant not stopped: never back
+      const double away = std::max(0.0, ros::WallTime::now().toSec() - saved_wall);
+      if (own_clock_ && params_.real_time_factor > 0.0)
+        snap.time += away * params_.real_time_factor;
+      plant_->restore(snap);
+      trajectories_ = static_cast<std::uint32_t>(traj);
+      gripper_commands_ = static_cast<std::uint32_t>(grip);
+      carried_on_ = true;
+      ROS_WARN("arm_sim: carried on from %s, written %.1f s of wall time ago: %zu objects, %s in the hand, the "
+               "clock at %.3f s (the arm stands where it was; a motion under way was lost)",
+               params_.state_file.c_str(), away, plant_->objects().size(),
+               plant_->held().empty() ? "nothing" : plant_->held().c_str(), plant_->time());
+    }
+    catch (const workcell_sim::PlantError& e)
+    {
+      ROS_ERROR("arm_sim: cannot carry on from %s (%s): the scenario's world", params_.state_file.c_str(), e.what());
+    }
+  }
+
 private:
+  std::string stateKey() const
+  {
+    std::string run_id;
+    ros::param::get("/run_id", run_id);
+    return run_id + " " + params_.scenario_file + " " + params_.workcell_file + " " + params_.component_types_file;
+  }
+
+  void saveState(const ros::WallTime& wall)
+  {
+    dirty_ = false;
+    last_save_ = wall;
+    const std::string tmp = params_.state_file + ".tmp";
+    {
+      std::ofstream out(tmp, std::ios::trunc);
+      char head[64];
+      std::snprintf(head, sizeof head, "saved_wall %.6f\ncounts %u %u\n", wall.toSec(), trajectories_,
+                    gripper_commands_);
+      out << "arm_sim state 1\nrun " << key_ << "\n" << head << workcell_sim::toText(plant_->snapshot());
+      if (!out)
+      {
+        ROS_ERROR_THROTTLE(10.0, "arm_sim: cannot write %s", tmp.c_str());
+        return;
+      }
+    }
+    if (std::rename(tmp.c_str(), params_.state_file.c_str()) != 0)
+      ROS_ERROR_THROTTLE(10.0, "arm_sim: cannot write %s", params_.state_file.c_str());
+  }
+
   ros::Time stamp() const
   {
     return own_clock_ ? ros::Time(start_offset_ + plant_->time()) : ros::Time::now();
@@ -168,6 +258,7 @@ private:
   void onTrajectory(const trajectory_msgs::JointTrajectory& msg)
   {
     ++trajectories_;
+    dirty_ = true;
     if (msg.points.empty())
     {
       // as ros_control's trajectory controllers do: an empty trajectory stops the arm where it is
@@ -214,6 +305,7 @@ private:
 
   void onGripper(const std_msgs::Float64& msg)
   {
+    dirty_ = true;
     if (!std::isfinite(msg.data))
     {
       ROS_ERROR("arm_sim: gripper command ignored: the opening is not finite");
@@ -233,6 +325,7 @@ private:
       res.detail = action();
       res.ok = true;
       changed_ = true;
+      dirty_ = true;
       ROS_INFO("arm_sim: %s", res.detail.c_str());
     }
     catch (const workcell_sim::PlantError& e)
@@ -352,6 +445,7 @@ private:
       return;
     if (s.force_switch != last_status_.force_switch || s.moving != last_status_.moving)
       changed_ = true;  // an object was picked up or put down
+      dirty_ = true;
     s.header.stamp = stamp();
     status_pub_.publish(s);
     last_status_ = s;
@@ -376,6 +470,10 @@ private:
   std::uint32_t trajectories_ = 0;      // received, for /arm/status
   std::uint32_t gripper_commands_ = 0;
   bool changed_ = true;  // the ground truth changed: publish it now rather than at the next tick
+  bool dirty_ = true;    // the plant changed since the state file was written
+  bool carried_on_ = false;
+  ros::WallTime last_save_;
+  std::string key_;      // this launch's key in the state file
 };
 }  // namespace
 
@@ -421,6 +519,7 @@ int main(int argc, char** argv)
   bool sim_time = false;
   ros::param::param("/use_sim_time", sim_time, false);
   ArmSim sim(nh, params, std::move(plant), sim_time);
+  sim.carryOn();
   sim.run();
   return 0;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <functional>
 #include <set>
+#include <cstdio>
+#include <sstream>
 
 namespace workcell_sim
 {
@@ -412,6 +414,182 @@ bool Plant::pressesIn(const ArmState& next, Contact* contact)
     return true;
   }
   return false;
+}
+
+PlantSnapshot Plant::snapshot() const
+{
+  PlantSnapshot s;
+  s.time = time_;
+  s.arm = state_;
+  s.closing = closing_;
+  s.finger_target = finger_target_;
+  s.held = held_;
+  s.held_in_hand = held_in_hand_;
+  s.counters = counters_;
+  for (const auto& kv : objects_)
+    s.objects.push_back(kv.second);
+  return s;
+}
+
+void Plant::restore(const PlantSnapshot& s)
+{
+  std::map<std::string, PlantObject> objects;
+  for (const auto& o : s.objects)
+  {
+    if (!types_.count(o.type))
+      throw PlantError("the snapshot's object " + o.id + " is of the unknown type '" + o.type + "'");
+    if (!objects.emplace(o.id, o).second)
+      throw PlantError("the snapshot has the object " + o.id + " twice");
+  }
+  if (!s.held.empty() && !objects.count(s.held))
+    throw PlantError("the snapshot's hand holds " + s.held + ", which is not among its objects");
+  if (!arm_.withinLimits(s.arm))
+    throw PlantError("the snapshot's arm is outside the joint limits");
+  for (const auto& kv : objects_)
+    scene_.removeObject(kv.first);
+  scene_.attach("");
+  objects_ = objects;
+  for (auto& kv : objects_)
+  {
+    kv.second.held = kv.first == s.held;
+    syncObject(kv.second);
+  }
+  held_ = s.held;
+  held_in_hand_ = s.held_in_hand;
+  if (!held_.empty())
+    scene_.attach(held_, held_in_hand_);
+  counters_ = s.counters;
+  state_ = s.arm;
+  scene_.pose(state_);
+  time_ = s.time;
+  closing_ = s.closing;
+  finger_target_ = s.finger_target;
+  finger_stopped_ = true;
+  grasping_.clear();
+  trajectory_.clear();
+  trajectory_time_ = 0.0;
+  stopped_by_ = Contact();
+  beginMotion();
+}
+
+namespace
+{
+std::string num(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string word(const std::string& s)
+{
+  return s.empty() ? "-" : s;
+}
+}  // namespace
+
+std::string toText(const PlantSnapshot& s)
+{
+  std::ostringstream out;
+  out << "workcell_sim plant 1\n";
+  out << "time " << num(s.time) << "\n";
+  out << "arm";
+  for (double q : s.arm.q)
+    out << " " << num(q);
+  out << " " << num(s.arm.finger) << "\n";
+  out << "gripper " << (s.closing ? 1 : 0) << " " << num(s.finger_target) << "\n";
+  out << "held " << word(s.held);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      out << " " << num(s.held_in_hand.matrix()(r, c));
+  out << "\n";
+  for (const auto& kv : s.counters)
+    out << "counter " << kv.first << " " << kv.second << "\n";
+  for (const auto& o : s.objects)
+    out << "object " << o.id << " " << o.type << " " << num(o.position.x()) << " " << num(o.position.y()) << " "
+        << num(o.position.z()) << " " << num(o.theta) << " " << (o.failed ? 1 : 0) << " " << word(o.compartment)
+        << " " << num(o.installed_at) << "\n";
+  out << "end\n";
+  return out.str();
+}
+
+PlantSnapshot snapshotFromText(const std::string& text)
+{
+  PlantSnapshot s;
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  bool header = false, end = false;
+  auto bad = [&](const std::string& why) { return PlantError("plant state, line " + std::to_string(n) + ": " + why); };
+  while (std::getline(in, line))
+  {
+    ++n;
+    std::istringstream ls(line);
+    std::string key;
+    ls >> key;
+    if (!header)
+    {
+      if (line != "workcell_sim plant 1")
+        throw bad("not a plant state (the first line must be 'workcell_sim plant 1')");
+      header = true;
+      continue;
+    }
+    if (key == "time")
+      ls >> s.time;
+    else if (key == "arm")
+    {
+      s.arm.q.assign(5, 0.0);
+      for (double& q : s.arm.q)
+        ls >> q;
+      ls >> s.arm.finger;
+    }
+    else if (key == "gripper")
+    {
+      int closing = 0;
+      ls >> closing >> s.finger_target;
+      s.closing = closing != 0;
+    }
+    else if (key == "held")
+    {
+      ls >> s.held;
+      if (s.held == "-")
+        s.held.clear();
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c)
+          ls >> s.held_in_hand.matrix()(r, c);
+    }
+    else if (key == "counter")
+    {
+      std::string type;
+      int k = 0;
+      ls >> type >> k;
+      s.counters[type] = k;
+    }
+    else if (key == "object")
+    {
+      PlantObject o;
+      int failed = 0;
+      ls >> o.id >> o.type >> o.position.x() >> o.position.y() >> o.position.z() >> o.theta >> failed >>
+          o.compartment >> o.installed_at;
+      o.failed = failed != 0;
+      if (o.compartment == "-")
+        o.compartment.clear();
+      s.objects.push_back(o);
+    }
+    else if (key == "end")
+    {
+      end = true;
+      break;
+    }
+    else
+      throw bad("unknown item '" + key + "'");
+    if (ls.fail())
+      throw bad("'" + line + "' is not a well-formed " + key);
+  }
+  if (!header)
+    throw PlantError("plant state: empty");
+  if (!end)
+    throw PlantError("plant state: cut short (no 'end' line after line " + std::to_string(n) + ")");
+  return s;
 }
 
 std::vector<std::pair<std::string, bool>> Plant::health() const

@@ -245,6 +245,80 @@ TEST(Plant, AnArmStoppedAgainstAPartCanRiseAndBackAway)
     }
 }
 
+// A plant carried on from its snapshot (what a restarted arm_sim does): the same objects, the same
+// object in the hand, the same ids to come, the same clock; and it goes on as the original does.
+TEST(Plant, ASnapshotCarriesOnAsTheOriginal)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  const std::string obj = p.addObject("cylinder", 0.10, 0.22, 0.0);
+  const std::string box = p.addObject("box", 0.20, 0.10, 30.0);
+  p.breakObject(box);
+  moveTo(p, topDown(0.24, 0.0, 0.12));
+  approach(p, 0.10, 0.22, 0.025);
+  p.setGripper(0.0);
+  run(p, 3.0);
+  ASSERT_EQ(p.held(), obj);
+  moveTo(p, topDown(0.10, 0.22, 0.08));
+  const PlantSnapshot snap = snapshotFromText(toText(p.snapshot()));
+
+  Plant q(w.arm, w.types, w.wc);
+  q.addObject("triangle", 0.25, -0.10, 0.0);  // a fresh plant's own world is replaced
+  q.restore(snap);
+  EXPECT_EQ(q.held(), obj);
+  EXPECT_TRUE(q.forceSwitch());
+  EXPECT_DOUBLE_EQ(q.time(), p.time());
+  ASSERT_EQ(q.objects().size(), 2u);
+  for (const auto& kv : p.objects())
+  {
+    const PlantObject& o = q.objects().at(kv.first);
+    EXPECT_EQ(o.type, kv.second.type);
+    EXPECT_TRUE(o.position.isApprox(kv.second.position, 1e-12)) << kv.first;
+    EXPECT_EQ(o.failed, kv.second.failed);
+    EXPECT_EQ(o.held, kv.second.held);
+    EXPECT_EQ(o.compartment, kv.second.compartment);
+  }
+  for (std::size_t j = 0; j < p.arm().q.size(); ++j)
+    EXPECT_DOUBLE_EQ(q.arm().q[j], p.arm().q[j]);
+  // the same motion from both: the held object comes along and is let go on the same spot
+  for (Plant* x : { &p, &q })
+  {
+    moveTo(*x, topDown(0.24, 0.0, 0.08));
+    moveTo(*x, topDown(0.24, 0.0, 0.03));
+    x->setGripper(0.076);
+    run(*x, 3.0);
+  }
+  EXPECT_FALSE(q.forceSwitch());
+  EXPECT_TRUE(q.objects().at(obj).position.isApprox(p.objects().at(obj).position, 1e-9));
+  // and the next id of a type is the one the original gives
+  EXPECT_EQ(q.addObject("cylinder", 0.30, -0.15, 0.0), p.addObject("cylinder", 0.30, -0.15, 0.0));
+}
+
+TEST(Plant, ABadSnapshotIsRefusedAndChangesNothing)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  const std::string obj = p.addObject("cylinder", 0.10, 0.22, 0.0);
+  const std::string text = toText(p.snapshot());
+  EXPECT_THROW(snapshotFromText(""), PlantError);
+  EXPECT_THROW(snapshotFromText("hello\n"), PlantError);
+  EXPECT_THROW(snapshotFromText(text.substr(0, text.size() / 2)), PlantError);      // cut short
+  EXPECT_THROW(snapshotFromText("workcell_sim plant 1\ntime x\nend\n"), PlantError);  // not a number
+  EXPECT_THROW(snapshotFromText("workcell_sim plant 1\nwhat 3\nend\n"), PlantError);  // unknown item
+  PlantSnapshot s = p.snapshot();
+  s.objects[0].type = "sphere";
+  EXPECT_THROW(p.restore(s), PlantError);
+  s = p.snapshot();
+  s.held = "box-9";
+  EXPECT_THROW(p.restore(s), PlantError);
+  s = p.snapshot();
+  s.objects.push_back(s.objects[0]);
+  EXPECT_THROW(p.restore(s), PlantError);
+  ASSERT_EQ(p.objects().size(), 1u);
+  EXPECT_TRUE(p.objects().count(obj));
+  EXPECT_TRUE(p.held().empty());
+}
+
 TEST(Plant, NothingIsPutIntoTheWorkingHand)
 {
   World w;

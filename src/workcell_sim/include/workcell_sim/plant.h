@@ -67,6 +67,25 @@ struct PlantObject
   double installed_at = 0.0;  // plant time of the installation
 };
 
+/** @brief The whole plant at one moment: what a restarted arm_sim carries on from (its state file).
+ *  Motions under way are not part of it: a plant restored from it stands still. */
+struct PlantSnapshot
+{
+  double time = 0.0;
+  ArmState arm;
+  bool closing = false;          // the gripper's last command was to close
+  double finger_target = 0.0;    // where an opening gripper was going
+  std::string held;              // what the hand holds, "" if nothing
+  Eigen::Isometry3d held_in_hand = Eigen::Isometry3d::Identity();
+  std::map<std::string, int> counters;  // the last id number given per type
+  std::vector<PlantObject> objects;
+};
+
+/** @brief A snapshot as text (one line per item, every number to full precision). */
+std::string toText(const PlantSnapshot& s);
+/** @brief The snapshot a text of toText() describes; throws PlantError naming the first bad line. */
+PlantSnapshot snapshotFromText(const std::string& text);
+
 class Plant
 {
 public:
@@ -99,6 +118,13 @@ public:
 
   /** @brief Advance the plant by dt seconds. */
   void step(double dt);
+
+  /** @brief The plant as it is now (see PlantSnapshot). */
+  PlantSnapshot snapshot() const;
+  /** @brief Replace the whole world by s: objects, arm, what the hand holds, the ids given, the clock.
+   *  Throws PlantError, changing nothing, when s does not fit this plant (an unknown type, a held
+   *  object that is not among its objects, an arm state outside the joint limits). */
+  void restore(const PlantSnapshot& s);
 
   const ArmState& arm() const
   {
