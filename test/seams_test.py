@@ -75,8 +75,11 @@ def wait(predicate, timeout, what):
 
 
 def start_csr():
+    # its output is kept (ROS_HOME/seams_csr.log, appended to by the restarted one): a failure here is a
+    # decision of CSR's, and its log says which
+    log = open(os.path.join(os.environ.get('ROS_HOME', '/tmp'), 'seams_csr.log'), 'a')
     return subprocess.Popen(['rosrun', 'csr_reasoner', 'csr_node', '__name:=csr', '_scenario_file:=' + SCENARIO],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                            stdout=log, stderr=subprocess.STDOUT)
 
 
 class TestSeams(unittest.TestCase):

@@ -73,6 +73,20 @@ def initial_uptime(path, seed, horizon):
                for o in sc.initial_objects if o.compartment)
 
 
+def seed_plan(text):
+    """'1-4' or '1-4;wearout=1-8;short_spares=1-8' -> {'': [1..4], 'wearout': [1..8], ...}: the seeds of
+    each scenario (by its file's name), '' for the rest."""
+    plan = {}
+    for part in text.split(';'):
+        name, eq, spec = part.strip().rpartition('=')
+        if not eq:
+            name, spec = '', part.strip()
+        plan[name] = seeds(spec)
+    if '' not in plan:
+        raise ValueError('--seeds %r names no seeds for the other scenarios (e.g. "1-4;wearout=1-8")' % text)
+    return plan
+
+
 def scenario_bounds(f, horizon, cycle, runs, seed_list=None):
     """The bounds of a scenario (see disturbance_agent/bounds.py), cycle the measured replace cycle."""
     n, mttf, sigma = f['compartments'], f['mttf'], f['spare_rate']
@@ -195,7 +209,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--scenarios', default='default,wearout,short_spares,busy,large')
     ap.add_argument('--policies', default='csr,reactive,fifo,predictive,none')
-    ap.add_argument('--seeds', default='1-4')
+    ap.add_argument('--seeds', default='1-4',
+                    help='the seeds of every scenario ("1-4"), or of some apart ("1-4;wearout=1-8;short_spares=1-8")')
     ap.add_argument('--seconds', type=float, default=1800.0)
     ap.add_argument('--speed', type=float, default=100.0, help='real-time factor of the truth_vision runs')
     ap.add_argument('--camera-speed', type=float, default=50.0, help='real-time factor of the camera runs')
@@ -208,10 +223,16 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     scenarios = [s if s.endswith('.yaml') else os.path.join(scen_dir, s + '.yaml') for s in args.scenarios.split(',')]
     policies = args.policies.split(',')
-    seed_list = seeds(args.seeds)
-    todo = [(s, p, k, 'truth') for s in scenarios for k in seed_list for p in policies]
+    try:
+        plan = seed_plan(args.seeds)
+    except ValueError as e:
+        ap.error(str(e))
+
+    def seeds_of(s):
+        return plan.get(os.path.splitext(os.path.basename(s))[0], plan[''])
+    todo = [(s, p, k, 'truth') for s in scenarios for k in seeds_of(s) for p in policies]
     if not args.no_camera:
-        todo += [(s, 'csr', seed_list[0], 'camera') for s in scenarios]
+        todo += [(s, 'csr', seeds_of(s)[0], 'camera') for s in scenarios]
     # the longest first (the camera's, then the large breadboard's), so that the last to finish are short
     todo.sort(key=lambda key: (key[3] != 'camera', 'large' not in os.path.basename(key[0])))
     print('evaluate: %d scenarios x %d policies x seeds %s, %.0f simulated s each at %gx (truth_vision)%s, '
@@ -233,7 +254,9 @@ def main():
         results = run_all(args, root, todo)
     wall = time.time() - t0
 
-    report = {'seconds': args.seconds, 'speed': args.speed, 'seeds': seed_list, 'wall_seconds': round(wall),
+    report = {'seconds': args.seconds, 'speed': args.speed,
+              'seeds': dict((os.path.splitext(os.path.basename(s))[0], seeds_of(s)) for s in scenarios),
+              'wall_seconds': round(wall),
               'scenarios': []}
     failed_runs = 0
     for s in scenarios:
@@ -241,6 +264,7 @@ def main():
         runs = [r for (sc, p, k, v), r in results.items() if sc == s and r.get('status') == 0]
         took = [sum(r['command_seconds'].values()) / len(r['command_seconds']) for r in runs if r.get('command_seconds')]
         cycle = 2.0 * (sum(took) / len(took)) if took else 30.0   # a replacement: a deinstall and an install
+        seed_list = seeds_of(s)
         b = scenario_bounds(f, args.seconds, cycle, runs, seed_list)
         rows = []
         for p in policies + ([] if args.no_camera else ['csr (camera)']):
@@ -264,8 +288,10 @@ def main():
             row['exceptions'] = dict((k, round(v / max(1, len(ok)), 1)) for k, v in exc.items())
             row['real_time_factor'] = mean_ci([r['real_time_factor'] for r in ok if r.get('real_time_factor')])[0]
             row['series'] = [series(r['out']) for r in ok]
+            row['by_seed'] = dict((r['seed'], r['metrics']['availability']) for r in ok if vision == 'truth')
             rows.append(row)
-        report['scenarios'].append({'facts': f, 'cycle': cycle, 'bounds': b, 'rows': rows})
+        report['scenarios'].append({'facts': f, 'cycle': cycle, 'bounds': b, 'rows': rows,
+                                    'paired': paired(rows)})
 
     # the table
     for sc in report['scenarios']:
@@ -293,6 +319,10 @@ def main():
                 r['policy'], r['runs'], avail, frac, m('failures'), m('repairs'), m('routine_replacements'),
                 m('mean_time_to_repair', '%.0f'), m('spares_used'), m('spares_wasted'), m('commands_per_hour', '%.0f'),
                 ', '.join('%s %s' % kv for kv in sorted(r['exceptions'].items())) or '-'))
+        if sc['paired']:
+            print('  paired over the seeds (every policy of a seed meets the same failures, arrivals and agents):\n    ' +
+                  ', '.join('%s %+.3f +- %.3f (%d seeds)' % (name, d, h if h is not None else float('nan'), n)
+                            for name, (d, h, n) in sc['paired'].items()))
     with open(os.path.join(args.out, 'evaluation.json'), 'w') as fh:
         json.dump(report, fh, indent=1)
     plot(report, os.path.join(args.out, 'operating.png'))
@@ -300,6 +330,24 @@ def main():
         len(results), ' tabulated' if args.report_only else '', wall, failed_runs, os.path.join(args.out, 'evaluation.json'),
         os.path.join(args.out, 'operating.png')))
     return 1 if failed_runs else 0
+
+
+def paired(rows):
+    """{'csr - reactive': (mean, half-width, n)}: the differences of availability seed by seed, csr
+    against each other policy and predictive against csr. The seeds fix every random stream, so the
+    difference of two policies on one seed is far less spread than either policy over the seeds."""
+    by = dict((r['policy'], r.get('by_seed', {})) for r in rows)
+    pairs = [('csr', p) for p in by if p not in ('csr', 'csr (camera)')]
+    if 'predictive' in by:
+        pairs = [pr for pr in pairs if pr[1] != 'predictive'] + [('predictive', 'csr')]
+    out = collections.OrderedDict()
+    for a, b in pairs:
+        common = sorted(set(by.get(a, {})) & set(by.get(b, {})))
+        if len(common) < 2:
+            continue
+        d, h = mean_ci([by[a][k] - by[b][k] for k in common])
+        out['%s - %s' % (a, b)] = (d, h, len(common))
+    return out
 
 
 def plot(report, path):

@@ -15,7 +15,10 @@
        markers: true runs csr_markers, CSR's belief for rviz on /csr/markers (display.launch shows it,
                with the arm and TLRPS's world; on a recorded bag: rosrun csr_reasoner csr_markers)
        scenario: every node reads it (or its component types and workcell): the plant, vision, TLRPS,
-               CSR, the agents and the metrics -->
+               CSR, the agents and the metrics
+       real_time_factor: plant seconds per wall second, default 1 (scripts/demo runs at 20)
+       hold: wall seconds the plant holds at t = 0 while the other nodes connect, default 3
+       Each arg's default is in its tag below; workcell_bringup/README.md has them all in a table. -->
   <arg name="scenario" default="$(find workcell_description)/config/scenarios/default.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="hold" default="3.0"/>
