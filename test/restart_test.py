@@ -102,20 +102,8 @@ class TestRestart(unittest.TestCase):
         self.assertEqual(mine[0].rejection, TaskReport.REJECTED_NOT_READY, mine[0].detail)
         self.assertIn('restarted', mine[0].detail)
         print('held when killed: %s; the report: %s' % (held, mine[0].detail))
-        # CSR carries on: a later command of its own done
-        n = len(seen.commands)
-        wait(lambda: any(r.outcome == TaskReport.DONE and r.command_id in [c.id for c in seen.commands[n - 1:]]
-                         for r in seen.reports), 240.0, 'a command done after the restart')
+        self.carries_on(seen)
         self.assertEqual(seen.added_twice, [], 'no id given twice')
-        answered = {}
-        for r in seen.reports:
-            answered[r.command_id] = answered.get(r.command_id, 0) + 1
-        self.assertTrue(all(v == 1 for v in answered.values()), answered)
-        # lost_track is of each moment: just after a release, before CSR has the report, the part lies
-        # where CSR does not yet have it. What is really lost stays lost.
-        wait(lambda: seen.metrics is not None and seen.metrics.lost_track == 0, 30.0,
-             'the metrics to account for every component (lost_track %s)' %
-             (seen.metrics.lost_track if seen.metrics is not None else '-'))
 
     def test_b_a_killed_arm_sim_carries_on_with_the_same_world(self):
         # the plant itself (SIGKILL), with an object in the hand: the respawned arm_sim carries on from
@@ -144,6 +132,11 @@ class TestRestart(unittest.TestCase):
                     self.assertTrue(after[oid].failed, oid)
         self.assertEqual(seen.clock_back, [], 'the clock never went back')
         print('held when arm_sim was killed: %s' % held)
+        self.carries_on(seen)
+
+    def carries_on(self, seen):
+        """After a restart: CSR carries on (a later command of its own done), every command has had one
+        report, and the metrics account for every component."""
         n = len(seen.commands)
         wait(lambda: any(r.outcome == TaskReport.DONE and r.command_id in [c.id for c in seen.commands[n - 1:]]
                          for r in seen.reports), 240.0, 'a command done after the restart')
@@ -151,6 +144,8 @@ class TestRestart(unittest.TestCase):
         for r in seen.reports:
             answered[r.command_id] = answered.get(r.command_id, 0) + 1
         self.assertTrue(all(v == 1 for v in answered.values()), answered)
+        # lost_track is of each moment: just after a release, before CSR has the report, the part lies
+        # where CSR does not yet have it. What is really lost stays lost.
         wait(lambda: seen.metrics is not None and seen.metrics.lost_track == 0, 30.0,
              'the metrics to account for every component (lost_track %s)' %
              (seen.metrics.lost_track if seen.metrics is not None else '-'))
