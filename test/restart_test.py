@@ -122,7 +122,12 @@ class TestRestart(unittest.TestCase):
         wait(lambda: seen.objects.header.stamp > stamp, 60.0, 'its ground truth')
         time.sleep(1.0)
         after = dict((o.id, o) for o in seen.objects.objects)
-        self.assertEqual(sorted(after), sorted(before), 'the same objects under the same ids')
+        self.assertEqual(sorted(set(before) - set(after)), [], 'every object still there under its id')
+        # the spare supply may have brought one since: under a fresh id (the ids given survive too)
+        for oid in set(after) - set(before):
+            kind, k = oid.rsplit('-', 1)
+            given = [int(o.rsplit('-', 1)[1]) for o in before if o.rsplit('-', 1)[0] == kind]
+            self.assertGreater(int(k), max(given or [0]), '%s: an id given before the restart' % oid)
         self.assertEqual(seen.held(), held, 'the same object in the hand')
         for oid, o in before.items():
             if not o.held:
