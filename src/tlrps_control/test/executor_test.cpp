@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <deque>
+#include <iostream>
 #include <functional>
 #include <limits>
 #include <random>
@@ -760,6 +761,151 @@ TEST(Executor, OnTheLargeBreadboardSparesGoInAndFailedPartsComeOut)
     c.run(0.5);
   }
   EXPECT_EQ(k, 4);
+}
+
+// Property test: random scenes (each compartment filled with a component it accepts or left empty,
+// one to three spares on spots of the staging area) and random commands (put-ins from the table,
+// put-ats to free spots, bad commands), 24 seeds of 8 commands. Whatever each command's outcome:
+// exactly one report; no object lost or invented in the plant; the hand empty after it (recovery
+// return); a refused command moves nothing; a DONE did what it said; and, once the camera has looked
+// again, the world model has every plant object, under the id it had, and nothing else.
+TEST(ExecutorProperties, RandomCommandsOnRandomScenes)
+{
+  const std::vector<std::pair<double, double>> spots{ { 0.05, 0.20 },   { 0.10, 0.20 },   { 0.15, 0.20 },
+                                                      { 0.05, 0.245 },  { 0.10, 0.245 },  { 0.15, 0.245 },
+                                                      { 0.05, -0.20 },  { 0.10, -0.20 },  { 0.15, -0.20 },
+                                                      { 0.05, -0.245 }, { 0.10, -0.245 }, { 0.15, -0.245 } };
+  std::map<std::string, int> outcomes;
+  for (unsigned seed = 1; seed <= 24; ++seed)
+  {
+    std::mt19937 rng(seed);
+    auto chance = [&](double p) { return std::uniform_real_distribution<double>(0.0, 1.0)(rng) < p; };
+    auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); };
+    Cell c;
+    c.camera_noise = 0.0005;  // as truth_vision's default
+    for (const auto& cpt : c.d.wc.compartments)
+      if (chance(0.6))
+        c.plant.addObject(cpt.accepts[pick(cpt.accepts.size())], cpt.x, cpt.y, 0.0);
+    std::vector<std::string> types;
+    for (const auto& kv : c.d.types)
+      types.push_back(kv.first);
+    const std::size_t spares = 1 + pick(3);
+    for (std::size_t k = 0; k < spares; ++k)
+      c.plant.addObject(types[pick(types.size())], spots[k].first, spots[k].second, 30.0 * pick(3));
+    c.run(1.5);
+    const std::size_t n = c.plant.objects().size();
+    std::map<std::string, std::string> ids;  // plant id -> the world model's
+    for (const auto& kv : c.plant.objects())
+    {
+      ids[kv.first] = c.modelId(kv.first);
+      ASSERT_FALSE(ids[kv.first].empty()) << "seed " << seed << ": " << kv.first << " not seen";
+    }
+    for (int i = 0; i < 8; ++i)
+    {
+      const std::string at = "seed " + std::to_string(seed) + ", command " + std::to_string(i + 1);
+      std::vector<std::string> loose, installed, empty;
+      for (const auto& kv : c.plant.objects())
+        (kv.second.compartment.empty() ? loose : installed).push_back(kv.first);
+      for (const auto& cpt : c.d.wc.compartments)
+      {
+        bool full = false;
+        for (const auto& kv : c.plant.objects())
+          full = full || std::hypot(kv.second.position.x() - cpt.x, kv.second.position.y() - cpt.y) < 0.025;
+        if (!full)
+          empty.push_back(cpt.id);
+      }
+      std::vector<std::pair<double, double>> free;
+      for (const auto& sp : spots)
+      {
+        bool taken = false;
+        for (const auto& kv : c.plant.objects())
+          taken = taken || std::hypot(kv.second.position.x() - sp.first, kv.second.position.y() - sp.second) < 0.045;
+        if (!taken)
+          free.push_back(sp);
+      }
+      // what to ask
+      int verb = TaskCommand::PUT_AT;
+      std::string object, compartment;
+      double x = 0.0, y = 0.0;
+      bool bad = false;
+      const double roll = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+      std::string target;
+      if (roll < 0.15)
+      {
+        bad = true;  // an object nobody has, or a place out of reach
+        if (chance(0.5))
+          object = "box-99";
+        else
+        {
+          object = ids[c.plant.objects().begin()->first];
+          x = 0.60;
+        }
+      }
+      else if (roll < 0.6 && !loose.empty() && !empty.empty())
+      {
+        target = loose[pick(loose.size())];
+        verb = TaskCommand::PUT_IN;
+        std::vector<std::string> fits;
+        for (const auto& e : empty)
+          if (c.d.wc.compartment(e)->acceptsType(c.plant.objects().at(target).type))
+            fits.push_back(e);
+        if (fits.empty())
+        {
+          bad = true;  // a compartment that does not accept it
+          compartment = empty[pick(empty.size())];
+        }
+        else
+          compartment = fits[pick(fits.size())];
+        object = ids[target];
+      }
+      else if (!free.empty())
+      {
+        target = (installed.empty() || chance(0.3)) ? loose.empty() ? installed[pick(installed.size())]
+                                                                    : loose[pick(loose.size())]
+                                                    : installed[pick(installed.size())];
+        const auto sp = free[pick(free.size())];
+        x = sp.first;
+        y = sp.second;
+        object = ids[target];
+      }
+      else
+        continue;
+      std::map<std::string, Eigen::Vector3d> before;
+      for (const auto& kv : c.plant.objects())
+        before[kv.first] = kv.second.position;
+      const std::size_t reports = c.reports.size();
+      const TaskReport r = c.command(verb, object, compartment, x, y, 120.0);
+      ++outcomes[r.outcome == TaskReport::DONE ? "DONE" : r.outcome == TaskReport::REJECTED ? "REJECTED" : "other"];
+      EXPECT_NE(r.detail, "the test timed out") << at << ": no report";
+      EXPECT_EQ(c.reports.size(), reports + 1) << at << ": one report";
+      EXPECT_EQ(c.plant.objects().size(), n) << at << ": an object lost or invented";
+      EXPECT_TRUE(c.plant.held().empty()) << at << ": " << c.plant.held() << " left in the hand; " << r.detail;
+      EXPECT_FALSE(c.exec->busy()) << at;
+      if (bad)
+        EXPECT_NE(r.outcome, TaskReport::DONE) << at << ": a bad command done: " << r.detail;
+      if (r.outcome == TaskReport::REJECTED || r.outcome == TaskReport::UNREACHABLE_LOCATION)
+        for (const auto& kv : c.plant.objects())
+          EXPECT_LT((kv.second.position - before.at(kv.first)).norm(), 0.001)
+              << at << ": " << kv.first << " moved by a refused command (" << r.detail << ")";
+      if (r.outcome == TaskReport::DONE && verb == TaskCommand::PUT_IN)
+        EXPECT_EQ(c.plant.objects().at(target).compartment, compartment) << at;
+      if (r.outcome == TaskReport::DONE && verb == TaskCommand::PUT_AT)
+        EXPECT_LT(std::hypot(c.plant.objects().at(target).position.x() - x,
+                             c.plant.objects().at(target).position.y() - y),
+                  0.005)
+            << at;
+      c.run(1.0);
+      EXPECT_EQ(c.model.objects().size(), n) << at << ": the world model has " << c.model.objects().size()
+                                             << " objects for the plant's " << n;
+      for (const auto& kv : ids)
+        EXPECT_EQ(c.modelId(kv.first), kv.second) << at << ": " << kv.first << " no longer known as " << kv.second;
+    }
+  }
+  // the commands did things: most of them were carried out
+  EXPECT_GT(outcomes["DONE"], 100) << "DONE " << outcomes["DONE"] << ", REJECTED " << outcomes["REJECTED"]
+                                   << ", other " << outcomes["other"];
+  std::cout << "property test: DONE " << outcomes["DONE"] << ", REJECTED " << outcomes["REJECTED"] << ", other "
+            << outcomes["other"] << "\n";
 }
 
 int main(int argc, char** argv)
