@@ -2,6 +2,7 @@
 """A scripted TLRPS stand-in: it sends updates and reports and checks the commands csr_node issues."""
 import math
 import queue
+import subprocess
 import time
 import unittest
 
@@ -144,6 +145,26 @@ class TestCsrNode(unittest.TestCase):
         agenda = rospy.wait_for_message('/csr/agenda', Agenda, timeout=10.0)
         self.assertTrue(any(t.kind == 'routine-replace' and t.compartment == 'compartment-2-3'
                             for t in agenda.tasks))
+
+        # an outsider (a node that is not TLRPS) deletes an installed component: refused with a warning,
+        # CSR's belief unchanged
+        outsider = ('import rospy, time\n'
+                    'from workcell_msgs.msg import ObjectChange, WorldUpdate\n'
+                    'rospy.init_node("outsider")\n'
+                    'p = rospy.Publisher("/tlrps/update", WorldUpdate, queue_size=1, latch=True)\n'
+                    'time.sleep(1.5)\n'
+                    'm = WorldUpdate(changes=[ObjectChange(kind=ObjectChange.DELETE, object="cylinder-3")])\n'
+                    'm.header.stamp = rospy.Time.from_sec(530.0)\n'
+                    'p.publish(m)\n'
+                    'time.sleep(1.5)\n')
+        subprocess.run(['/usr/bin/python3', '-c', outsider], timeout=60, check=True)
+        deadline = time.time() + 10.0
+        while time.time() < deadline and not any('/outsider refused' in line for line in self.log_lines):
+            time.sleep(0.05)
+        self.assertTrue(any('/outsider refused' in line for line in self.log_lines), 'no warning of the outsider')
+        state = rospy.wait_for_message('/csr/workcell', WorkcellState, timeout=10.0)
+        self.assertTrue(any(c.id == 'compartment-1-1' and c.component == 'cylinder-3' for c in state.compartments),
+                        'the outsider\'s Delete was believed')
 
 
 if __name__ == '__main__':
