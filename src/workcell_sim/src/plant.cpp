@@ -595,7 +595,7 @@ PlantSnapshot snapshotFromText(const std::string& text)
 std::vector<std::pair<std::string, bool>> Plant::health() const
 {
   // once over the objects, then once over the compartments: arm_sim asks every step, and the large
-  // breadboard's 100 compartments times its objects, asked so, took half of arm_sim's time
+  // breadboard's 100 compartments times its objects, asked so, held its runs to 33 x real time
   std::set<std::string> operating;
   for (const auto& kv : objects_)
     if (!kv.second.compartment.empty() && !kv.second.failed)
