@@ -59,19 +59,23 @@ struct Collector : public btCollisionWorld::ContactResultCallback
   {
     const btCollisionObject* other =
         w0->getCollisionObject() == self ? w1->getCollisionObject() : w0->getCollisionObject();
+    if (!touches)
+    {
+      // check(): the planner's hot path, as before (the filter only for a contact deep enough)
+      if (!hit && cp.getDistance() < -tolerance && !ignore(other))
+        hit = other;
+      return 0;
+    }
     if (ignore(other))
       return 0;
     if (!hit && cp.getDistance() < -tolerance)
       hit = other;
-    if (touches)
+    const auto it = touches->find(other);
+    if (it == touches->end() || cp.getDistance() < it->second.distance)
     {
-      auto it = touches->find(other);
-      if (it == touches->end() || cp.getDistance() < it->second.distance)
-      {
-        // Bullet's normal on B points from B towards A: turned, if need be, to point at this link
-        const btVector3 n = w0->getCollisionObject() == self ? cp.m_normalWorldOnB : -cp.m_normalWorldOnB;
-        (*touches)[other] = Touch{ cp.getDistance(), Eigen::Vector3d(n.x(), n.y(), n.z()), Eigen::Vector3d::Zero() };
-      }
+      // Bullet's normal on B points from B towards A: turned, if need be, to point at this link
+      const btVector3 n = w0->getCollisionObject() == self ? cp.m_normalWorldOnB : -cp.m_normalWorldOnB;
+      (*touches)[other] = Touch{ cp.getDistance(), Eigen::Vector3d(n.x(), n.y(), n.z()), Eigen::Vector3d::Zero() };
     }
     return 0;
   }
