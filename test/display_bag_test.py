@@ -103,8 +103,16 @@ class TestDisplayBag(unittest.TestCase):
                 return {}
             return dict((k.id, markers.rgb_of(k)) for k in m.markers if k.ns == markers.NS_COMPARTMENTS)
 
+        def agenda_text():
+            m = got.get('m')
+            texts = [k.text for k in m.markers if k.ns == markers.NS_AGENDA] if m is not None else []
+            return texts[0] if texts else ''
+
+        # the bag's last belief and agenda come at the same time, in either order: csr_markers draws
+        # each as it comes, so wait for the drawing of both
         deadline = time.time() + 60.0
-        while time.time() < deadline and colours().get(0) != markers.COMPARTMENT_COLOURS['failed']:
+        while time.time() < deadline and (colours().get(0) != markers.COMPARTMENT_COLOURS['failed']
+                                          or 'immediate-repair' not in agenda_text()):
             self.assertIsNone(self.launch.poll(), 'display.launch stopped (exit %s)' % self.launch.returncode)
             time.sleep(0.1)
         shown = colours()
