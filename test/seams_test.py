@@ -99,8 +99,13 @@ class TestSeams(unittest.TestCase):
             boxes = {'compartment-1-2': 'box-1', 'compartment-1-3': 'box-2', 'compartment-3-1': 'box-3'}
             wait(lambda: any(seen.installed(c) == 'box-4' for c in boxes), 120.0, 'box-4 installed')
             wait(lambda: rospy.Time.now().to_sec() > 100.0 and seen.idle(), 60.0, 'quiet after the replacement')
-            taken = [c.object for c in seen.commands if c.object in boxes.values()]
+            # TLRPS names what it sees in its own order (its ids are not the plant's): count CSR's
+            # deinstalls (a put-at of an installed component), not the plant's names
+            taken = [c.object for c in seen.commands if c.verb == TaskCommand.PUT_AT]
             self.assertEqual(len(taken), 1, 'exactly one working box taken out: %s' % taken)
+            self.assertEqual([c.verb for c in seen.commands], [TaskCommand.PUT_AT, TaskCommand.PUT_IN],
+                             'one deinstall and one install: %s' % [(c.verb, c.object, c.compartment)
+                                                                    for c in seen.commands])
             kept = [c for c in boxes if seen.installed(c) == boxes[c]]
             self.assertEqual(len(kept), 2, 'the other two keep working: %s' % [(c, seen.installed(c)) for c in boxes])
             self.assertEqual(seen.fails, [], 'no Fail for a routine replacement')

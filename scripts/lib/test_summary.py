@@ -16,19 +16,31 @@ def suites(root):
                 yield os.path.join(dirpath, name)
 
 
+def reason(element, width=300):
+    """The line of a failure or error that says why: its last 'SomethingError: ...' line (a Python
+    traceback's, or a gtest's 'Failure' text), else its message; cut to width. So that a CI log that
+    shows only this summary still says what went wrong."""
+    text = (element.text or '') + '\n' + (element.get('message') or '')
+    lines = [l.strip() for l in text.splitlines() if l.strip()]
+    said = [l for l in lines if 'Error:' in l or l.startswith('Expected') or 'Failure' in l]
+    line = said[-1] if said else (lines[0] if lines else '')   # rosunit: the message, then the traceback
+    return line if len(line) <= width else line[:width - 3] + '...'
+
+
 def count(path):
-    """(passed, failed, skipped, names of failed cases) of one result file."""
+    """(passed, failed, skipped, [(name, why)] of the failed cases) of one result file."""
     try:
         tree = ET.parse(path).getroot()
     except ET.ParseError as e:
-        return 0, 1, 0, ['unreadable result file: %s' % e]
+        return 0, 1, 0, [('unreadable result file: %s' % e, '')]
     passed = failed = skipped = 0
     failed_names = []
     for case in tree.iter('testcase'):
         name = '%s.%s' % (case.get('classname', ''), case.get('name', ''))
-        if case.find('failure') is not None or case.find('error') is not None:
+        bad = case.find('failure') if case.find('failure') is not None else case.find('error')
+        if bad is not None:
             failed += 1
-            failed_names.append(name)
+            failed_names.append((name, reason(bad)))
         elif case.find('skipped') is not None or case.get('status') == 'notrun':
             skipped += 1
         else:
@@ -37,7 +49,7 @@ def count(path):
         # a suite-level error with no cases (e.g. a test that crashed before reporting)
         errors = int(tree.get('errors', '0') or 0) + int(tree.get('failures', '0') or 0)
         if errors:
-            failed, failed_names = errors, ['(suite error, no test cases reported)']
+            failed, failed_names = errors, [('(suite error, no test cases reported)', '')]
     return passed, failed, skipped, failed_names
 
 
@@ -59,8 +71,10 @@ def main(root, runner_failed=False):
         if skipped:
             line += ', %d skipped' % skipped
         print(line)
-        for n in names:
+        for n, why in names:
             print('        failed: %s' % n)
+            if why:
+                print('                %s' % why)
         total_passed += passed
         total_failed += failed
         total_skipped += skipped

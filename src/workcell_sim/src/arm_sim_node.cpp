@@ -183,32 +183,22 @@ public:
     std::ifstream in(params_.state_file);
     if (!in)
       return;
-    std::string magic, run, saved_wall_line, counts_line;
-    std::getline(in, magic);
-    std::getline(in, run);
-    std::getline(in, saved_wall_line);
-    std::getline(in, counts_line);
-    const std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (magic != "arm_sim state 1" || run != "run " + key_)
-    {
-      ROS_INFO("arm_sim: %s is not this launch's: the scenario's world", params_.state_file.c_str());
-      return;
-    }
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     try
     {
-      double saved_wall = 0.0;
-      unsigned long traj = 0, grip = 0;
-      if (std::sscanf(saved_wall_line.c_str(), "saved_wall %lf", &saved_wall) != 1 ||
-          std::sscanf(counts_line.c_str(), "counts %lu %lu", &traj, &grip) != 2)
-        throw workcell_sim::PlantError("the state file's header is malformed");
-      workcell_sim::PlantSnapshot snap = workcell_sim::snapshotFromText(rest);
+      workcell_sim::SavedState saved;
+      if (!workcell_sim::savedStateFromText(text, key_, &saved))
+      {
+        ROS_INFO("arm_sim: %s is not this launch's: the scenario's world", params_.state_file.c_str());
+        return;
+      }
+      const double now = ros::WallTime::now().toSec();
+      const double away = std::max(0.0, now - saved.saved_wall);
       // the clock goes on from where it would be had the plant not stopped: never back
-      const double away = std::max(0.0, ros::WallTime::now().toSec() - saved_wall);
-      if (own_clock_ && params_.real_time_factor > 0.0)
-        snap.time += away * params_.real_time_factor;
-      plant_->restore(snap);
-      trajectories_ = static_cast<std::uint32_t>(traj);
-      gripper_commands_ = static_cast<std::uint32_t>(grip);
+      saved.plant.time = workcell_sim::carriedOnTime(saved, now, own_clock_ ? params_.real_time_factor : 0.0);
+      plant_->restore(saved.plant);
+      trajectories_ = static_cast<std::uint32_t>(saved.trajectories);
+      gripper_commands_ = static_cast<std::uint32_t>(saved.gripper_commands);
       carried_on_ = true;
       ROS_WARN("arm_sim: carried on from %s, written %.1f s of wall time ago: %zu objects, %s in the hand, the "
                "clock at %.3f s (the arm stands where it was; a motion under way was lost)",
@@ -236,10 +226,13 @@ private:
     const std::string tmp = params_.state_file + ".tmp";
     {
       std::ofstream out(tmp, std::ios::trunc);
-      char head[64];
-      std::snprintf(head, sizeof head, "saved_wall %.6f\ncounts %u %u\n", wall.toSec(), trajectories_,
-                    gripper_commands_);
-      out << "arm_sim state 1\nrun " << key_ << "\n" << head << workcell_sim::toText(plant_->snapshot());
+      workcell_sim::SavedState state;
+      state.key = key_;
+      state.saved_wall = wall.toSec();
+      state.trajectories = trajectories_;
+      state.gripper_commands = gripper_commands_;
+      state.plant = plant_->snapshot();
+      out << workcell_sim::savedStateToText(state);
       if (!out)
       {
         ROS_ERROR_THROTTLE(10.0, "arm_sim: cannot write %s", tmp.c_str());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <set>
 #include <cstdio>
 #include <sstream>
@@ -590,6 +591,47 @@ PlantSnapshot snapshotFromText(const std::string& text)
   if (!end)
     throw PlantError("plant state: cut short (no 'end' line after line " + std::to_string(n) + ")");
   return s;
+}
+
+namespace
+{
+const char* const kStateMagic = "arm_sim state 1";
+}
+
+std::string savedStateToText(const SavedState& s)
+{
+  char head[96];
+  std::snprintf(head, sizeof head, "saved_wall %.6f\ncounts %lu %lu\n", s.saved_wall, s.trajectories,
+                s.gripper_commands);
+  return std::string(kStateMagic) + "\nrun " + s.key + "\n" + head + toText(s.plant);
+}
+
+bool savedStateFromText(const std::string& text, const std::string& key, SavedState* out)
+{
+  std::istringstream in(text);
+  std::string magic, run, saved_wall_line, counts_line;
+  std::getline(in, magic);
+  std::getline(in, run);
+  if (magic != kStateMagic || run != "run " + key)
+    return false;
+  std::getline(in, saved_wall_line);
+  std::getline(in, counts_line);
+  SavedState s;
+  s.key = key;
+  if (std::sscanf(saved_wall_line.c_str(), "saved_wall %lf", &s.saved_wall) != 1 || !std::isfinite(s.saved_wall))
+    throw PlantError("the state file's header is malformed: '" + saved_wall_line + "' is not 'saved_wall <seconds>'");
+  if (std::sscanf(counts_line.c_str(), "counts %lu %lu", &s.trajectories, &s.gripper_commands) != 2)
+    throw PlantError("the state file's header is malformed: '" + counts_line + "' is not 'counts <n> <n>'");
+  const std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  s.plant = snapshotFromText(rest);
+  *out = s;
+  return true;
+}
+
+double carriedOnTime(const SavedState& s, double now_wall, double real_time_factor)
+{
+  const double away = std::max(0.0, now_wall - s.saved_wall);
+  return real_time_factor > 0.0 ? s.plant.time + away * real_time_factor : s.plant.time;
 }
 
 std::vector<std::pair<std::string, bool>> Plant::health() const

@@ -319,6 +319,52 @@ TEST(Plant, ABadSnapshotIsRefusedAndChangesNothing)
   EXPECT_TRUE(p.held().empty());
 }
 
+// arm_sim's state file: its launch's key, the time of writing and the counters round the plant; a file of
+// another launch is not carried on, a malformed one of this launch is refused with the reason; the clock
+// goes on by the time away times the real-time factor, never back
+TEST(Plant, TheStateFileCarriesOnOnlyItsOwnLaunch)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  p.addObject("cylinder", 0.10, 0.22, 0.0);
+  run(p, 2.0);
+  SavedState s;
+  s.key = "run-1 seams.yaml workcell.yaml types.yaml";
+  s.saved_wall = 1000.25;
+  s.trajectories = 7;
+  s.gripper_commands = 3;
+  s.plant = p.snapshot();
+  const std::string text = savedStateToText(s);
+
+  SavedState back;
+  ASSERT_TRUE(savedStateFromText(text, s.key, &back));
+  EXPECT_DOUBLE_EQ(back.saved_wall, 1000.25);
+  EXPECT_EQ(back.trajectories, 7u);
+  EXPECT_EQ(back.gripper_commands, 3u);
+  EXPECT_DOUBLE_EQ(back.plant.time, p.time());
+  ASSERT_EQ(back.plant.objects.size(), 1u);
+
+  SavedState untouched;
+  untouched.trajectories = 99;
+  EXPECT_FALSE(savedStateFromText(text, "run-2 seams.yaml workcell.yaml types.yaml", &untouched));
+  EXPECT_FALSE(savedStateFromText("", s.key, &untouched));
+  EXPECT_FALSE(savedStateFromText("arm_sim state 2\nrun " + s.key + "\n", s.key, &untouched));
+  EXPECT_EQ(untouched.trajectories, 99u);
+
+  const std::string head = "arm_sim state 1\nrun " + s.key + "\n";
+  const std::string plant = toText(s.plant);
+  EXPECT_THROW(savedStateFromText(head + "saved_wall x\ncounts 1 2\n" + plant, s.key, &untouched), PlantError);
+  EXPECT_THROW(savedStateFromText(head + "saved_wall nan\ncounts 1 2\n" + plant, s.key, &untouched), PlantError);
+  EXPECT_THROW(savedStateFromText(head + "saved_wall 5\ncounts 1\n" + plant, s.key, &untouched), PlantError);
+  EXPECT_THROW(savedStateFromText(head + "saved_wall 5\ncounts 1 2\n" + plant.substr(0, plant.size() / 2),
+                                  s.key, &untouched), PlantError);
+  EXPECT_EQ(untouched.trajectories, 99u);
+
+  EXPECT_DOUBLE_EQ(carriedOnTime(back, 1002.25, 10.0), p.time() + 20.0);
+  EXPECT_DOUBLE_EQ(carriedOnTime(back, 1002.25, 0.0), p.time());   // unpaced: as it was
+  EXPECT_DOUBLE_EQ(carriedOnTime(back, 990.0, 10.0), p.time());    // a wall clock set back: never back
+}
+
 TEST(Plant, NothingIsPutIntoTheWorkingHand)
 {
   World w;

@@ -86,6 +86,27 @@ std::string toText(const PlantSnapshot& s);
 /** @brief The snapshot a text of toText() describes; throws PlantError naming the first bad line. */
 PlantSnapshot snapshotFromText(const std::string& text);
 
+/** @brief What arm_sim keeps in its state file so that a respawned arm_sim carries on: the plant, the
+ *  launch it belongs to, when it was written and the node's command counters. */
+struct SavedState
+{
+  std::string key;              // the launch (run id and the files it loaded): another launch's is not carried on
+  double saved_wall = 0.0;      // wall time of the writing, seconds
+  unsigned long trajectories = 0;
+  unsigned long gripper_commands = 0;
+  PlantSnapshot plant;
+};
+
+/** @brief The state file's text (a header of four lines, then toText() of the plant). */
+std::string savedStateToText(const SavedState& s);
+/** @brief Parse a state file's text. Returns false when it is another launch's (its key is not `key`) or
+ *  not a state file at all; throws PlantError naming the problem when it is this launch's but malformed. */
+bool savedStateFromText(const std::string& text, const std::string& key, SavedState* out);
+/** @brief The plant's clock for a plant carried on at wall time `now_wall` from `s`: it goes on from
+ *  where it would be had the plant not stopped, at `real_time_factor` (0 or less: unpaced, or a clock
+ *  that is not the plant's own: it stays where it was), never back. */
+double carriedOnTime(const SavedState& s, double now_wall, double real_time_factor);
+
 class Plant
 {
 public:
