@@ -338,6 +338,8 @@ def main():
     ap.add_argument('--speed', type=float, default=20.0, help='real-time factor asked of the plant')
     ap.add_argument('--vision', default='camera', choices=['camera', 'truth'])
     ap.add_argument('--recovery', default='return', choices=['return', 'hold'])
+    ap.add_argument('--lockstep', type=float, default=0.1, metavar='SECONDS',
+                    help="wall seconds, at most, the plant goes at real time once the arm comes to rest (0: off)")
     ap.add_argument('--out', required=True, help='folder for what the run leaves')
     ap.add_argument('--bag', action='store_true', help='record run.bag')
     ap.add_argument('--plot', action='store_true', help='draw plot.png')
@@ -364,6 +366,7 @@ def main():
     launch = ['roslaunch', '-p', str(port), 'workcell_bringup', 'workcell.launch',
               'scenario:=' + scenario, 'real_time_factor:=%g' % args.speed, 'hold:=3.0', 'policy:=' + args.policy,
               'seed:=%d' % args.seed, 'vision:=' + args.vision, 'recovery:=' + args.recovery,
+              'lockstep:=%g' % args.lockstep,
               # LCM multicast ignores ROS masters: a port of this run's own
               'lcm_url:=udpm://239.255.76.67:%d?ttl=0' % (7700 + port % 1000)]
     if args.bag:
@@ -519,7 +522,7 @@ def main():
              'mean_bound': round(sum(c.bound for c in done) / len(done), 2) if done else None}
     result = {
         'scenario': scenario, 'policy': args.policy, 'seed': args.seed, 'seconds': args.seconds,
-        'speed': args.speed, 'vision': args.vision, 'recovery': args.recovery,
+        'speed': args.speed, 'vision': args.vision, 'recovery': args.recovery, 'lockstep': args.lockstep,
         'status': status, 'error': died, 'real_time_factor': round(rtf, 2) if status != 3 else None,
         'metrics': final, 'commands': len(watch.commands),
         'commands_by_source': dict(collections.Counter(c.source for c in watch.commands.values())),

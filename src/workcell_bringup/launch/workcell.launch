@@ -18,10 +18,13 @@
                CSR, the agents and the metrics
        real_time_factor: plant seconds per wall second, default 1 (scripts/demo runs at 20)
        hold: wall seconds the plant holds at t = 0 while the other nodes connect, default 3
+       lockstep: wall seconds, at most, the plant goes at real time once the arm comes to rest, waiting
+               for TLRPS's next motion (0: off; workcell_sim/README.md)
        Each arg's default is in its tag below; workcell_bringup/README.md has them all in a table. -->
   <arg name="scenario" default="$(find workcell_description)/config/scenarios/default.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="hold" default="3.0"/>
+  <arg name="lockstep" default="0.1"/>
   <arg name="policy" default="csr"/>
   <arg name="vision" default="camera"/>
   <arg name="recovery" default="return"/>
@@ -40,6 +43,7 @@
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="hold" value="$(arg hold)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
   </include>
   <!-- the arm's tf and the static frames (the camera's pose among them) -->
   <include file="$(find workcell_description)/launch/description.launch">

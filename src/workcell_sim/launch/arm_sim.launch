@@ -5,6 +5,9 @@
   <arg name="sim_time" default="true"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="hold" default="0.0"/>
+  <!-- wall seconds, at most, the plant goes at real time once the arm comes to rest, waiting for the
+       controller's next command (0: off; workcell_sim/README.md, Lockstep) -->
+  <arg name="lockstep" default="0.1"/>
   <param name="/use_sim_time" value="$(arg sim_time)"/>
   <!-- respawn: a restarted arm_sim carries on from the state file the last one of this launch left in
        ROS_HOME (~state_file: every object, what the hand holds, the ids given, the clock) -->
@@ -12,5 +15,6 @@
     <param name="scenario_file" value="$(arg scenario)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="hold" value="$(arg hold)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 </launch>

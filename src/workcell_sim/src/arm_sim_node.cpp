@@ -45,6 +45,13 @@ struct ArmSimParams
                                   // and costs a rospy node a tenth of a core at 2 ms (what TLRPS and CSR do
                                   // is driven by messages, not by the clock)
   double hold = 0.0;              // s of wall time to hold the plant at t = 0 while other nodes connect
+  // lockstep: once the arm comes to rest (a motion or the fingers done, or stopped at contact) the
+  // plant's clock goes at real time (1 x) until the controller's next trajectory or gripper command, for
+  // at most this many wall seconds (0: never). What the controller computes and the round trip of its
+  // messages between two motions then cost the plant the milliseconds they take, not those
+  // milliseconds times the real-time factor (at 100 x a 3 ms round trip was 0.3 s of plant time, and
+  // on a busy machine twice that): the plant's figures do not depend on the machine's load.
+  double lockstep = 0.1;
   // the plant's state, written at every change and every state_period s of wall time, from which a
   // respawned arm_sim of the same launch (the same /run_id and files) carries on ("": none kept)
   std::string state_file;
@@ -67,6 +74,7 @@ ArmSimParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("health_rate", p.health_rate, p.health_rate);
   pnh.param("clock_period", p.clock_period, p.clock_period);
   pnh.param("hold", p.hold, p.hold);
+  pnh.param("lockstep", p.lockstep, p.lockstep);
   const char* ros_home = std::getenv("ROS_HOME");
   const char* home = std::getenv("HOME");
   p.state_file = (ros_home ? std::string(ros_home) : std::string(home ? home : ".") + "/.ros") + "/arm_sim_state";
@@ -154,11 +162,34 @@ public:
         if (t >= next_health)
           next_health = std::max(next_health + 1.0 / params_.health_rate, t);
       }
+      const bool was_moving = last_status_.moving;
+      if (was_moving && !(plant_->moving() || plant_->fingersMoving()))
+        publishJoints();   // where it came to rest, before the status that says so: the controller acts on both
       publishStatusIfChanged();
+      if (was_moving && !last_status_.moving && params_.lockstep > 0.0)
+        lockstep_until_ = wall + ros::WallDuration(params_.lockstep);   // at rest: wait for the controller
+      const bool in_lockstep = wall < lockstep_until_;
+      if (in_lockstep != paced_at_real_time_)
+      {
+        if (in_lockstep)
+        {
+          ++lockstep_waits_;
+          lockstep_from_ = t;
+        }
+        else
+          lockstep_plant_ += t - lockstep_from_;
+        paced_at_real_time_ = in_lockstep;   // a change of pace starts its own reckoning
+        wall_start = wall;
+        plant_start = t;
+      }
       if (!params_.state_file.empty() && (dirty_ || (wall - last_save_).toSec() >= params_.state_period))
         saveState(wall);
       // pace: real time without sim time; real_time_factor x real time with it (0: no pacing)
-      const double factor = own_clock_ ? params_.real_time_factor : 1.0;
+      // (a lockstep never makes a plant run slower than real time go faster)
+      const double factor = !own_clock_ ? 1.0 : paced_at_real_time_ && !(params_.real_time_factor > 0.0 &&
+                                                                         params_.real_time_factor < 1.0)
+                                                    ? 1.0
+                                                    : params_.real_time_factor;
       if (factor > 0.0)
       {
         const ros::WallTime due = wall_start + ros::WallDuration((t - plant_start) / factor);
@@ -173,6 +204,10 @@ public:
         }
       }
     }
+    if (lockstep_waits_ > 0)
+      ROS_INFO("arm_sim: the arm came to rest %lu times; the plant went at real time for %.1f s of its %.1f s, "
+               "waiting for the controller (~lockstep %.3f s)",
+               static_cast<unsigned long>(lockstep_waits_), lockstep_plant_, plant_->time(), params_.lockstep);
   }
 
   /** @brief Carry on from the state file if the last arm_sim of this launch left one (a respawn). */
@@ -252,6 +287,7 @@ private:
   {
     ++trajectories_;
     dirty_ = true;
+    lockstep_until_ = ros::WallTime();   // the controller has answered: full speed again
     if (msg.points.empty())
     {
       // as ros_control's trajectory controllers do: an empty trajectory stops the arm where it is
@@ -299,6 +335,7 @@ private:
   void onGripper(const std_msgs::Float64& msg)
   {
     dirty_ = true;
+    lockstep_until_ = ros::WallTime();
     if (!std::isfinite(msg.data))
     {
       ROS_ERROR("arm_sim: gripper command ignored: the opening is not finite");
@@ -465,6 +502,11 @@ private:
   bool changed_ = true;  // the ground truth changed: publish it now rather than at the next tick
   bool dirty_ = true;    // the plant changed since the state file was written
   bool carried_on_ = false;
+  ros::WallTime lockstep_until_;       // the plant goes at real time until then (the arm at rest, see ~lockstep)
+  bool paced_at_real_time_ = false;
+  std::uint64_t lockstep_waits_ = 0;
+  double lockstep_from_ = 0.0;         // plant time the lockstep under way began
+  double lockstep_plant_ = 0.0;        // plant seconds spent in lockstep so far
   ros::WallTime last_save_;
   std::string key_;      // this launch's key in the state file
 };
