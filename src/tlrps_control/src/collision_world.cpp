@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace tlrps_control
 {
@@ -23,10 +24,30 @@ void CollisionWorld::sync(const WorldModel& model)
     else
       ++it;
   }
-  // the model is 2-D (what the camera sees from above): drop each object onto what is below it
+  // the model is 2-D (what the camera sees from above): drop each object onto what is below it, what
+  // another was seen put on (WorldObject::under) before that one
+  std::vector<std::pair<int, const WorldObject*>> order;
   for (const auto& kv : model.objects())
   {
-    const WorldObject& o = kv.second;
+    int depth = 0;
+    for (const WorldObject* b = model.find(kv.second.under); b && !b->held && depth < 8; b = model.find(b->under))
+      ++depth;
+    order.emplace_back(depth, &kv.second);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  // what rests on another is out of the way while the one below drops (else that one would come to
+  // rest on it, where the last sync put it)
+  for (const auto& entry : order)
+    if (entry.first > 0 && present_.count(entry.second->id) && types_.count(entry.second->type))
+    {
+      Eigen::Isometry3d away = Eigen::Isometry3d::Identity();
+      away.translation() = Eigen::Vector3d(entry.second->x, entry.second->y, -10.0);
+      scene_.setObject(entry.second->id, entry.second->type, away);
+    }
+  for (const auto& entry : order)
+  {
+    const WorldObject& o = *entry.second;
     if (!types_.count(o.type) || o.held)
       continue;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

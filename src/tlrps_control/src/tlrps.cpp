@@ -264,7 +264,8 @@ std::string Tlrps::state(double now, const std::string& key) const
     s << "counter " << kv.first << " " << kv.second << "\n";
   for (const auto& kv : w.objects)
     s << "object " << kv.first << " " << kv.second.type << " " << kv.second.x << " " << kv.second.y << " "
-      << kv.second.theta << " " << (kv.second.held ? 1 : 0) << "\n";
+      << kv.second.theta << " " << (kv.second.held ? 1 : 0) << " "
+      << (kv.second.under.empty() ? "-" : kv.second.under) << "\n";
   const Executor::Hand hand = restored_hand_ ? *restored_hand_ : exec_.hand();
   if (!hand.held.empty())
   {
@@ -328,6 +329,9 @@ bool Tlrps::restore(const std::string& text, double now, double max_age, const s
       ok = static_cast<bool>(ls >> o.id >> o.type >> o.x >> o.y >> o.theta >> held) && types_.count(o.type) &&
            std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.theta);
       o.held = held != 0;
+      std::string under;
+      if (ok && ls >> under && under != "-")
+        o.under = under;   // what it rests on (absent in a state of an older TLRPS)
       if (ok)
         w.objects[o.id] = o;
     }

@@ -37,6 +37,14 @@ double WorldModel::period(const std::string& type) const
   return it == params_.symmetry.end() ? 360.0 : it->second;
 }
 
+bool WorldModel::carries(const std::string& id) const
+{
+  for (const auto& kv : objects_)
+    if (!kv.second.held && kv.second.under == id)
+      return true;
+  return false;
+}
+
 const WorldObject* WorldModel::find(const std::string& id) const
 {
   const auto it = objects_.find(id);
@@ -106,6 +114,14 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
                                (d.type != o.type && std::hypot(d.x - o.x, d.y - o.y) < params_.min_separation)));
     if (glimpsed)
       o.missed = 0;
+    // only another type seen right on it (and not it): a misread, or a part put on top of it
+    bool other_on = false;
+    for (const auto& d : dets)
+      other_on = other_on || (d.type != o.type && std::hypot(d.x - o.x, d.y - o.y) < params_.min_separation);
+    if (matched_objects.count(it->first) || o.held || !other_on)
+      o.covered = 0;
+    else if (!hidden(o.x, o.y, occluders))
+      ++o.covered;
     const auto r = params_.radius.find(o.type);
     // the object may be up to move_threshold from where the model has it (smaller displacements are
     // not a Move): hidden if the arm hides any of it there
@@ -117,6 +133,9 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     if (missing && o.missed >= params_.delete_frames)
     {
       changes.push_back(Change{ Change::DELETE, it->first, "", 0.0, 0.0, 0.0 });
+      for (auto& kv : objects_)
+        if (kv.second.under == it->first)
+          kv.second.under.clear();   // it was not under it after all (taken away, or another part's place)
       it = objects_.erase(it);
       continue;
     }
@@ -138,10 +157,18 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     // nor is anything seen where the arm is: partly hidden, or held in the hand and carried along;
     // nor a detection of another type right where a known object is (the same object, misread; one of
     // the same type there is another, stacked on it)
+    // (unless it has been seen so for stack_frames: a part put on it, which rests on it)
     bool on_known = false;
+    std::string base;
     for (const auto& kv : objects_)
-      on_known = on_known || (!kv.second.held && kv.second.type != d.type &&
-                              std::hypot(kv.second.x - d.x, kv.second.y - d.y) < params_.min_separation);
+      if (!kv.second.held && kv.second.type != d.type &&
+          std::hypot(kv.second.x - d.x, kv.second.y - d.y) < params_.min_separation)
+      {
+        if (kv.second.covered >= params_.stack_frames && !carries(kv.first))
+          base = kv.first;
+        else
+          on_known = true;
+      }
     if (in_hand || on_known || hidden(d.x, d.y, arm_in_picture))
       continue;
     int frames = 1;
@@ -160,6 +187,7 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
       o.x = d.x;
       o.y = d.y;
       o.theta = d.theta;
+      o.under = base;
       objects_[o.id] = o;
       changes.push_back(Change{ Change::ADD, o.id, o.type, o.x, o.y, o.theta });
     }
@@ -261,7 +289,10 @@ void WorldModel::restore(const Saved& s)
 {
   objects_ = s.objects;
   for (auto& kv : objects_)
+  {
     kv.second.missed = 0;
+    kv.second.covered = 0;
+  }
   counters_ = s.counters;
   candidates_.clear();
   suspects_.clear();
@@ -272,7 +303,11 @@ void WorldModel::setHeld(const std::string& id)
 {
   ++revision_;
   for (auto& kv : objects_)
+  {
     kv.second.held = kv.first == id;
+    if (kv.second.held)
+      kv.second.under.clear();   // taken off what it rested on
+  }
 }
 
 Change WorldModel::placed(const std::string& id, double x, double y, double theta)
@@ -282,6 +317,7 @@ Change WorldModel::placed(const std::string& id, double x, double y, double thet
     return Change{ Change::DELETE, "", "", 0.0, 0.0, 0.0 };
   ++revision_;
   it->second.held = false;
+  it->second.under.clear();
   it->second.x = x;
   it->second.y = y;
   it->second.theta = theta;

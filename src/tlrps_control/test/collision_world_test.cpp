@@ -90,3 +90,27 @@ int main(int argc, char** argv)
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+// A part the world model has seen put on another (WorldObject::under) rests on it, whatever the order
+// of their ids: the one below on the table, the one on top on it (a box square over a cylinder as wide,
+// near its axis: Bullet's cast alone put it a centimetre inside)
+TEST(CollisionWorld, APartOnAnotherRestsOnIt)
+{
+  Fixture f;
+  WorldModelParams p;
+  for (int i = 0; i < 3; ++i)
+    f.model.update({ { "cylinder", 0.10, -0.15, 0.0, 1.0 } }, {});
+  for (int i = 0; i < p.stack_frames + p.add_frames; ++i)
+    f.model.update({ { "box", 0.102, -0.15, 0.0, 1.0 } }, {});
+  ASSERT_NE(f.model.find("box-1"), nullptr);
+  ASSERT_EQ(f.model.find("box-1")->under, "cylinder-1");
+  f.world.sync(f.model);
+  Eigen::Isometry3d box, cyl;
+  ASSERT_TRUE(f.world.scene().objectPose("box-1", &box));
+  ASSERT_TRUE(f.world.scene().objectPose("cylinder-1", &cyl));
+  EXPECT_NEAR(cyl.translation().z(), 0.02, 1e-3);
+  EXPECT_NEAR(box.translation().z(), 0.06, 2e-3);
+  f.world.sync(f.model);   // and again: the same
+  ASSERT_TRUE(f.world.scene().objectPose("box-1", &box));
+  EXPECT_NEAR(box.translation().z(), 0.06, 2e-3);
+}

@@ -165,6 +165,54 @@ TEST(WorldModel, AnObjectMisreadAsAnotherTypeIsNoNewObject)
   EXPECT_NE(m.find("cylinder-1"), nullptr);
 }
 
+// A part put on top of another: the camera sees only the top one, right where the other is. Once that
+// has lasted stack_frames it is a new object resting on the other (under), which is kept, hidden; when
+// the top one is taken off the other is seen again under its own id. If nothing was under it after all
+// (a swap, not a stack), the old one goes once the top one is taken away and it is not seen.
+TEST(WorldModel, APartPutOnAnotherIsANewObjectRestingOnIt)
+{
+  WorldModelParams p;
+  WorldModel m(p);
+  frames(m, { Detection{ "cylinder", 0.1, 0.1, 0.0 } }, 3);
+  auto c = frames(m, { Detection{ "box", 0.104, 0.1, 30.0 } }, p.stack_frames + p.add_frames);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, Change::ADD);
+  EXPECT_EQ(c[0].object, "box-1");
+  ASSERT_NE(m.find("box-1"), nullptr);
+  EXPECT_EQ(m.find("box-1")->under, "cylinder-1");
+  EXPECT_TRUE(m.carries("cylinder-1"));
+  EXPECT_TRUE(frames(m, { Detection{ "box", 0.104, 0.1, 30.0 } }, 30).empty()) << "the cylinder kept, hidden";
+  // the arm takes the box off: the cylinder is there again, the same id
+  m.setHeld("box-1");
+  EXPECT_TRUE(m.find("box-1")->under.empty());
+  EXPECT_TRUE(frames(m, { Detection{ "cylinder", 0.1, 0.1, 0.0 } }, 10).empty());
+  EXPECT_NE(m.find("cylinder-1"), nullptr);
+  m.placed("box-1", 0.2, 0.2, 0.0);
+  EXPECT_TRUE(frames(m, { Detection{ "cylinder", 0.1, 0.1, 0.0 }, Detection{ "box", 0.2, 0.2, 0.0 } }, 5).empty());
+
+  // a swap: the triangle put where the cylinder was, taken for a stack; moved away, the cylinder is not there
+  frames(m, { Detection{ "triangle", 0.1, 0.1, 0.0 }, Detection{ "box", 0.2, 0.2, 0.0 } }, p.stack_frames + p.add_frames);
+  ASSERT_NE(m.find("triangle-1"), nullptr);
+  EXPECT_EQ(m.find("triangle-1")->under, "cylinder-1");
+  c = frames(m, { Detection{ "triangle", 0.125, 0.1, 0.0 }, Detection{ "box", 0.2, 0.2, 0.0 } }, p.delete_frames);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].kind, Change::MOVE);
+  EXPECT_EQ(c[1].kind, Change::DELETE);
+  EXPECT_EQ(c[1].object, "cylinder-1");
+  EXPECT_TRUE(m.find("triangle-1")->under.empty());
+}
+
+// Nor is a stack taken from a misread where the arm hides the object (its shadow makes misreads)
+TEST(WorldModel, NoStackIsTakenFromWhatTheArmHides)
+{
+  WorldModelParams p;
+  WorldModel m(p);
+  frames(m, { Detection{ "cylinder", 0.1, 0.1, 0.0 } }, 3);
+  const std::vector<Occluder> arm{ Occluder{ 0.1, 0.1, 0.03 } };
+  EXPECT_TRUE(frames(m, { Detection{ "box", 0.104, 0.1, 0.0 } }, 3 * p.stack_frames, arm).empty());
+  EXPECT_EQ(m.objects().size(), 1u);
+}
+
 TEST(WorldModel, UnknownAndBadDetectionsAreIgnored)
 {
   WorldModel wm;

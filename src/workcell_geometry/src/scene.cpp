@@ -106,6 +106,7 @@ struct Scene::Bullet
   btCollisionWorld world{ &dispatcher, &broadphase, &config };
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::map<std::string, btConvexShape*> type_shapes;
+  std::map<std::string, btConvexShape*> narrow_shapes;   // 5 % narrower (restHeight)
   std::vector<std::unique_ptr<btCollisionObject>> statics;
   std::map<std::string, std::unique_ptr<btCollisionObject>> objects;
   std::vector<std::pair<LinkShape, std::unique_ptr<btCollisionObject>>> links;
@@ -173,22 +174,27 @@ Scene::Scene(const ArmModel& arm, const workcell_description::ComponentTypes& ty
   for (int j = 0; j <= workcell.rows; ++j)
     wall(0.0, -ly / 2.0 + j * workcell.pitch_y, lx + wx, wy);
 
-  // one shape per component type, centred on the component's centre
+  // one shape per component type, centred on the component's centre; and one 5 % narrower, for
+  // restHeight's second cast
   for (const auto& kv : types)
   {
     const auto& ty = kv.second;
-    if (ty.shape == workcell_description::Shape::CYLINDER)
-      b.type_shapes[kv.first] =
-          b.shape<btCylinderShapeZ>(btVector3(ty.size[0] / 2.0, ty.size[0] / 2.0, ty.size[1] / 2.0));
-    else if (ty.shape == workcell_description::Shape::BOX)
-      b.type_shapes[kv.first] = b.shape<btBoxShape>(btVector3(ty.size[0] / 2.0, ty.size[1] / 2.0, ty.size[2] / 2.0));
-    else  // any other outline, as a convex prism
+    for (const double k : { 1.0, 0.95 })
     {
-      auto* hull = b.shape<btConvexHullShape>();
-      for (const auto& p : ty.outline())
-        for (double z : { -ty.size[1] / 2.0, ty.size[1] / 2.0 })
-          hull->addPoint(btVector3(p.first, p.second, z));
-      b.type_shapes[kv.first] = hull;
+      btConvexShape* shape = nullptr;
+      if (ty.shape == workcell_description::Shape::CYLINDER)
+        shape = b.shape<btCylinderShapeZ>(btVector3(k * ty.size[0] / 2.0, k * ty.size[0] / 2.0, ty.size[1] / 2.0));
+      else if (ty.shape == workcell_description::Shape::BOX)
+        shape = b.shape<btBoxShape>(btVector3(k * ty.size[0] / 2.0, k * ty.size[1] / 2.0, ty.size[2] / 2.0));
+      else  // any other outline, as a convex prism
+      {
+        auto* hull = b.shape<btConvexHullShape>();
+        for (const auto& p : ty.outline())
+          for (double z : { -ty.size[1] / 2.0, ty.size[1] / 2.0 })
+            hull->addPoint(btVector3(k * p.first, k * p.second, z));
+        shape = hull;
+      }
+      (k == 1.0 ? b.type_shapes : b.narrow_shapes)[kv.first] = shape;
     }
   }
 
@@ -296,7 +302,24 @@ double Scene::restHeight(const std::string& id, const Eigen::Isometry3d& from)
   double z = h / 2.0;
   if (sweep.hasHit())
     z = from.translation().z() + sweep.m_closestHitFraction * (to.translation().z() - from.translation().z());
-  return std::max(z, h / 2.0) + 1e-5;
+  z = std::max(z, h / 2.0) + 1e-5;
+  if (z > h / 2.0 + 1e-3)
+  {
+    // on another object: Bullet's cast of a shape whose sides line up with the other's (a box 30 mm
+    // wide, square over a cylinder of 30 mm, within 3 mm of its axis) can end a centimetre inside it;
+    // cast again a shape 5 % narrower (never higher than the true rest), and take the higher
+    const Eigen::Isometry3d turned = from;
+    Eigen::Isometry3d down = turned;
+    down.translation().z() = -0.2;
+    RestSweep again(btVector3(0, 0, 0), btVector3(0, 0, 0), [&](const btCollisionObject* c) {
+      return c == self || c == held || c->getUserIndex() == LINK;
+    });
+    b.world.convexSweepTest(b.narrow_shapes.at(type), toBt(turned), toBt(down), again, 0.0);
+    if (again.hasHit())
+      z = std::max(z, turned.translation().z() +
+                          again.m_closestHitFraction * (down.translation().z() - turned.translation().z()) + 1e-5);
+  }
+  return z;
 }
 
 void Scene::attach(const std::string& id, const Eigen::Isometry3d& in_hand)

@@ -169,6 +169,14 @@ public:
       if (was_moving && !last_status_.moving && params_.lockstep > 0.0)
         lockstep_until_ = wall + ros::WallDuration(params_.lockstep);   // at rest: wait for the controller
       const bool in_lockstep = wall < lockstep_until_;
+      if (paced_at_real_time_ && !in_lockstep)
+      {
+        lockstep_wall_ += (wall - lockstep_began_).toSec();
+        if (lockstep_until_.isZero())
+          ++lockstep_answered_;   // ended by the controller's next command, not by ~lockstep
+      }
+      if (!paced_at_real_time_ && in_lockstep)
+        lockstep_began_ = wall;
       if (in_lockstep != paced_at_real_time_)
       {
         if (in_lockstep)
@@ -205,9 +213,10 @@ public:
       }
     }
     if (lockstep_waits_ > 0)
-      ROS_INFO("arm_sim: the arm came to rest %lu times; the plant went at real time for %.1f s of its %.1f s, "
-               "waiting for the controller (~lockstep %.3f s)",
-               static_cast<unsigned long>(lockstep_waits_), lockstep_plant_, plant_->time(), params_.lockstep);
+      std::fprintf(stderr, "arm_sim: the arm came to rest %lu times, %lu of them answered by the controller within "
+                   "~lockstep (%.3f s); the plant went at real time for %.1f s of its %.1f s (%.1f s of wall time)\n",
+                   static_cast<unsigned long>(lockstep_waits_), static_cast<unsigned long>(lockstep_answered_),
+                   params_.lockstep, lockstep_plant_, plant_->time(), lockstep_wall_);
   }
 
   /** @brief Carry on from the state file if the last arm_sim of this launch left one (a respawn). */
@@ -507,6 +516,9 @@ private:
   std::uint64_t lockstep_waits_ = 0;
   double lockstep_from_ = 0.0;         // plant time the lockstep under way began
   double lockstep_plant_ = 0.0;        // plant seconds spent in lockstep so far
+  double lockstep_wall_ = 0.0;         // and wall seconds
+  ros::WallTime lockstep_began_;
+  std::uint64_t lockstep_answered_ = 0;
   ros::WallTime last_save_;
   std::string key_;      // this launch's key in the state file
 };

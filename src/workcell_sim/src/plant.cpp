@@ -71,6 +71,57 @@ void Plant::placeAtRest(PlantObject& o)
   syncObject(o);
 }
 
+void Plant::slideOffEdge(PlantObject& o)
+{
+  const auto& ty = types_.at(o.type);
+  const double h = ty.height();
+  if (o.position.z() <= h / 2.0 + 1e-3)
+    return;  // on the table (or a compartment's floor)
+  // what it rests on: the object whose top is just under its bottom, its outline reaching under it
+  const double bottom = o.position.z() - h / 2.0;
+  // (of several, the nearest: the one most under its centre)
+  const PlantObject* under = nullptr;
+  double nearest = 1e9;
+  for (const auto& kv : objects_)
+  {
+    const PlantObject& k = kv.second;
+    if (k.id == o.id || k.held)
+      continue;
+    const double top = k.position.z() + types_.at(k.type).height() / 2.0;
+    const double reach = (ty.footprint() + types_.at(k.type).footprint()) / 2.0;
+    const double d = std::hypot(k.position.x() - o.position.x(), k.position.y() - o.position.y());
+    if (std::abs(top - bottom) < 2e-3 && d < reach && d < nearest)
+    {
+      under = &k;
+      nearest = d;
+    }
+  }
+  if (!under)
+    return;  // on a wall's top, say: as it is
+  const auto& uty = types_.at(under->type);
+  double inscribed = 1e9;
+  for (double d = 0.0; d < 180.0; d += 15.0)
+    inscribed = std::min(inscribed, uty.extentAcross(under->theta, d) / 2.0);
+  const Eigen::Vector2d off(o.position.x() - under->position.x(), o.position.y() - under->position.y());
+  if (off.norm() <= inscribed || off.norm() < 1e-9)
+    return;  // its centre over the other's top: it stays stacked
+  const Eigen::Vector2d dir = off.normalized();
+  const Eigen::Vector3d start = o.position;
+  for (double s = 0.002; s <= params_.slide_reach + 1e-9; s += 0.002)
+  {
+    const double x = start.x() + s * dir.x(), y = start.y() + s * dir.y();
+    if (!workcell_.onTable(x, y))
+      break;
+    o.position = Eigen::Vector3d(x, y, 0.5);
+    syncObject(o);
+    placeAtRest(o);
+    if (o.position.z() <= h / 2.0 + 1e-3)
+      return;  // slid off onto the table
+  }
+  o.position = start;  // nowhere to slide to (a crowded spot): it stays where it came to rest
+  syncObject(o);
+}
+
 void Plant::updateInstallation(PlantObject& o)
 {
   const std::string before = o.compartment;
@@ -107,6 +158,7 @@ std::string Plant::addObject(const std::string& type, double x, double y, double
   o.theta = theta;
   scene_.setObject(id, type, objectPose(o));
   placeAtRest(o);
+  slideOffEdge(o);
   Contact c;
   if (inCollision(state_, &c) && c.object == id)
   {
@@ -155,6 +207,7 @@ void Plant::moveObject(const std::string& id, double x, double y, double theta)
   o.compartment.clear();
   syncObject(o);
   placeAtRest(o);
+  slideOffEdge(o);
   Contact c;
   if (inCollision(state_, &c) && c.object == id)
   {

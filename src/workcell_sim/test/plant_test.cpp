@@ -103,6 +103,30 @@ TEST(Plant, ObjectsRestOnTheTableAndInstallOnlyWhenAccepted)
   EXPECT_FALSE(p.health()[0].second);
 }
 
+// A part a person puts down on another: centred, it stays on top of it; on its edge (its centre beyond
+// the other's top) it slides off beside it, onto the table, outwards
+TEST(Plant, APartPutOnTheEdgeOfAnotherSlidesOff)
+{
+  World w;
+  Plant p(w.arm, w.types, w.wc);
+  const std::string low = p.addObject("cylinder", 0.10, -0.15, 0.0);
+  const std::string on = p.addObject("box", 0.105, -0.15, 0.0);   // 5 mm off: over the cylinder's top
+  EXPECT_NEAR(p.objects().at(on).position.z(), 0.04 + 0.02, 2e-3);
+  const std::string edge = p.addObject("triangle", 0.10, -0.128, 0.0);   // 22 mm off: beyond its 15 mm radius
+  const PlantObject& t = p.objects().at(edge);
+  EXPECT_NEAR(t.position.z(), 0.02, 1e-3) << "slid off onto the table";
+  EXPECT_GT(t.position.y(), -0.128) << "outwards";
+  EXPECT_NEAR(t.position.x(), 0.10, 3e-3);
+  EXPECT_FALSE(p.inCollision(p.arm()));
+  // a move does the same: the box moved to the cylinder's edge slides off; moved back on, it stays
+  p.moveObject(on, 0.10, -0.172, 0.0);
+  EXPECT_NEAR(p.objects().at(on).position.z(), 0.02, 1e-3);
+  EXPECT_LT(p.objects().at(on).position.y(), -0.172);
+  p.moveObject(on, 0.10, -0.15, 0.0);
+  EXPECT_NEAR(p.objects().at(on).position.z(), 0.06, 2e-3);
+  EXPECT_NEAR(p.objects().at(low).position.z(), 0.02, 1e-3);
+}
+
 TEST(Plant, RequestsAreCheckedAndChangeNothing)
 {
   World w;

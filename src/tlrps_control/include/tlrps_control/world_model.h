@@ -7,7 +7,10 @@
 // explains becomes an object (a new id, <type>-<k>, never reused) after add_frames consecutive frames;
 // an object nobody sees is deleted after delete_frames frames, unless it is held or hidden (any of its
 // outline under the arm, in any pose the arm had from a little before the picture was taken until it
-// arrived); nothing is added where the arm is (partly hidden, or carried in the hand).
+// arrived); nothing is added where the arm is (partly hidden, or carried in the hand). A detection of
+// another type right on a known object is that object misread, unless it stays so for stack_frames:
+// then it is a part put on top of it (the camera sees only the top one), added as resting on it, and
+// the one below is kept, hidden, until the top one is taken off (or deleted, if it is not seen then).
 //
 // A Fail is a component that stopped working where it is: when a compartment's health goes from
 // operating to not, and the world model still places a component there (not in the hand), the Fail
@@ -58,6 +61,8 @@ struct WorldObject
   double theta = 0.0;
   int missed = 0;       // consecutive frames without a detection
   bool held = false;
+  std::string under;    // the object it was seen put on (a stack, see WorldModelParams::stack_frames); "" none
+  int covered = 0;      // consecutive frames in which only another type was seen right on it
 };
 
 /** @brief Parameters of the world model, with their defaults. */
@@ -73,6 +78,11 @@ struct WorldModelParams
   double min_separation = 0.015; // m: a detection of another type this near a known object is that object
   int fail_frames = 3;           // frames that must still see a component in its compartment after the
                                  // compartment stopped operating, before that is a Fail
+  // a part put on top of another (a person put it down there; the overhead camera sees only the top
+  // one): once only another type has been seen right on a known object (within min_separation) in
+  // this many consecutive frames (a misread lasts a frame or two), that is a new object resting on it:
+  // it is added (WorldObject::under), the one below kept, hidden, until the top one is taken off
+  int stack_frames = 20;
   // per type: degrees after which its outline repeats (box 180, triangle 120, cylinder 0 = any);
   // a type not listed repeats only after a full turn
   std::map<std::string, double> symmetry;
@@ -160,6 +170,8 @@ public:
     return objects_;
   }
   const WorldObject* find(const std::string& id) const;
+  /** @brief Whether an object (not in the hand) rests on id. */
+  bool carries(const std::string& id) const;
 
 private:
   struct Candidate

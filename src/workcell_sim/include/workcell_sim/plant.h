@@ -52,6 +52,10 @@ struct PlantParams
   // the object's outline) while the grasp point is below hand_clear_height
   double hand_clearance = 0.05;
   double hand_clear_height = 0.10;
+  // a part put down (by a person: addObject, moveObject) partly on another stays on it only if its
+  // centre is over the other's top (within the other's inscribed circle); else it slides off beside
+  // it, outwards, by up to slide_reach (m), onto the first spot where it rests on the table
+  double slide_reach = 0.10;
 };
 
 /** @brief One object of the ground truth. */
@@ -195,6 +199,8 @@ public:
 
 private:
   void placeAtRest(PlantObject& o);
+  /** @brief A part that came to rest on the edge of another slides off it (PlantParams::slide_reach). */
+  void slideOffEdge(PlantObject& o);
   void keepClearOfHand(const std::string& type, double x, double y) const;
   void updateInstallation(PlantObject& o);
   void syncObject(const PlantObject& o);
