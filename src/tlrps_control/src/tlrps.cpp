@@ -94,7 +94,8 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
     if (c.kind == Change::ADD)
     {
       std::snprintf(buf, sizeof buf, "world model: %s added at (%.3f, %.3f)", c.object.c_str(), c.x, c.y);
-      log_.info(buf);
+      const WorldObject* o = model_.find(c.object);
+      log_.info(std::string(buf) + (o && !o->under.empty() ? ", on top of " + o->under + " (a part put on it)" : ""));
     }
     else if (c.kind == Change::MOVE)
     {
