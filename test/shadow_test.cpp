@@ -55,7 +55,7 @@ struct Loop
   std::vector<UpdateOut> updates;
   std::vector<std::string> log;
 
-  explicit Loop(const Delays& d) : delays(d)
+  explicit Loop(const Delays& d, double unseen_life = -1.0) : delays(d)
   {
     for (const auto& o : sc.initial_objects)
     {
@@ -72,6 +72,8 @@ struct Loop
     TlrpsParams p;
     const auto view = workcell_description::loadCameraViewpoint(DESC + "/config/camera.yaml");
     p.executor.camera = { view.x, view.y, view.z };
+    if (unseen_life >= 0.0)
+      p.executor.unseen_life = unseen_life;
     TlrpsLog l;
     l.info = [this](const std::string& s) { log.push_back(std::to_string(t) + " " + s); };
     l.error = l.info;
@@ -314,6 +316,51 @@ TEST_P(Shadow, EveryIdLastsThroughPutInsAndTakeOutsBesideInstalledComponents)
 INSTANTIATE_TEST_SUITE_P(Delays, Shadow,
                          ::testing::Values(Delays{ 0.0, 0.0 }, Delays{ 0.5, 1.0 }, Delays{ 1.0, 2.5 },
                                            Delays{ 1.5, 3.0 }));
+
+// A person puts a box on the spare cylinder (seed 2 of the default scenario at 100 x: box-4 at 600 s,
+// 10 mm off the cylinder's axis, turned 45 degrees). The camera, from above, sees one blob it cannot
+// name: the world model keeps the cylinder (something is there) and knows nothing of the box. The
+// cylinder's put-in stops at contact with the box: a COLLISION, and TLRPS marks the spot as an
+// obstacle the camera does not see. The next put-in of it is refused before any motion (it cannot be
+// reached where it is) and the arm never runs into the box again. Once the box is taken away the
+// mark lasts its unseen_life, then the cylinder goes in.
+TEST(Stack, APartPutOnASpareIsRunIntoOnceThenAvoided)
+{
+  const double life = 40.0;   // (600 s in the node: shorter here, to keep the test short)
+  Loop loop(Delays{ 0.5, 1.0 }, life);
+  while (loop.updates.empty() && loop.t < 60.0)
+    loop.run(1.0);
+  ASSERT_FALSE(loop.updates.empty()) << "no full update in 60 s";
+  loop.run(3.0);
+  const std::string cyl = "cylinder-3";   // the spare at (0.05, 0.195)
+  const std::string cyl_id = loop.idOf(cyl);
+  ASSERT_FALSE(cyl_id.empty());
+  const auto& c = loop.plant.objects().at(cyl);
+  loop.plant.moveObject("box-4", c.position.x() + 0.009, c.position.y() - 0.004, 45.0);
+  ASSERT_GT(loop.plant.objects().at("box-4").position.z(), 0.05) << "the box rests on the cylinder";
+  loop.run(10.0);
+  ASSERT_EQ(loop.idOf(cyl), cyl_id) << "the cylinder is kept (a blob is there)";
+
+  TaskReport r = loop.command(TaskCommand::PUT_IN, cyl, "compartment-3-2");
+  EXPECT_EQ(r.outcome, TaskReport::COLLISION) << r.detail;
+  EXPECT_NE(r.detail.find("unseen-1"), std::string::npos) << r.detail;
+  EXPECT_EQ(loop.tlrps->executor().world().unseenCount(), 1u);
+  EXPECT_TRUE(loop.plant.held().empty()) << "nothing in the hand";
+  loop.run(5.0);
+  const auto trajectories = loop.trajectories;
+  r = loop.command(TaskCommand::PUT_IN, cyl, "compartment-3-2");
+  EXPECT_EQ(r.outcome, TaskReport::UNREACHABLE_OBJECT) << r.detail;
+  EXPECT_EQ(loop.trajectories, trajectories) << "no motion";
+
+  // the person takes the box away; once the mark has lapsed, the cylinder goes in
+  loop.plant.removeObject("box-4");
+  loop.run(life + 1.0);
+  r = loop.command(TaskCommand::PUT_IN, cyl, "compartment-3-2");
+  EXPECT_EQ(r.outcome, TaskReport::DONE) << r.detail;
+  if (::testing::Test::HasFailure())
+    for (const auto& l : loop.log)
+      std::cout << "  " << l << std::endl;
+}
 
 }  // namespace
 

@@ -60,6 +60,26 @@ void CollisionWorld::sync(const WorldModel& model)
   }
 }
 
+std::string CollisionWorld::markUnseen(double x, double y, double radius, double height, double until)
+{
+  const std::string id = "unseen-" + std::to_string(++unseen_count_);
+  scene_.setObstacle(id, x, y, radius, std::max(height, 0.005));
+  unseen_[id] = until;
+  return id;
+}
+
+void CollisionWorld::expireUnseen(double now)
+{
+  for (auto it = unseen_.begin(); it != unseen_.end();)
+    if (it->second <= now)
+    {
+      scene_.removeObject(it->first);
+      it = unseen_.erase(it);
+    }
+    else
+      ++it;
+}
+
 void CollisionWorld::attach(const std::string& id, const Eigen::Isometry3d& in_hand)
 {
   scene_.attach(id, in_hand);

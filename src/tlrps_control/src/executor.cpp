@@ -309,6 +309,7 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
   cmd_ = cmd;
   started_at_ = now;
   bound_ = 0.0;
+  world_.expireUnseen(now);
   const bool carry = !held_.empty();  // put-down, or put-in / put-at of the object in the hand
   if (carry)
     cmd_.object = held_;
@@ -354,6 +355,14 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
       place_ = first_place;  // the object can be grasped, but not released there: say why not
     else if (!pick_.ok)
     {
+      if (world_.unseen(pick_.blocker))
+      {
+        // nothing CSR could move out of the way: where the arm ran into what the camera does not see
+        *report = result(TaskReport::UNREACHABLE_OBJECT,
+                         cmd_.object + ": " + pick_.why + " (where the arm ran into something the camera does not "
+                                                          "see, on or beside it)");
+        return true;
+      }
       *report = result(pick_.failure, cmd_.object + ": " + pick_.why);
       report->object_in_path = pick_.blocker;
       return true;
@@ -363,8 +372,11 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
     place_ = pick_place_.place(cmd_.object, type_, in_hand, width, place_x_, place_y_, compartment_, prefer);
   if (!place_.ok)
   {
-    *report = result(place_.failure, cmd_.object + ": " + place_.why);
-    report->object_in_path = place_.blocker;
+    const bool unseen = world_.unseen(place_.blocker);
+    *report = result(unseen ? TaskReport::UNREACHABLE_LOCATION : place_.failure,
+                     cmd_.object + ": " + place_.why +
+                         (unseen ? " (where the arm ran into something the camera does not see)" : ""));
+    report->object_in_path = unseen ? "" : place_.blocker;
     return true;
   }
   steps_.clear();
@@ -1013,9 +1025,21 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
       pieceFree(piece_, &fb.state, &c);
       const std::string blocker = blockerOf(c);
       const std::string what = blocker.empty() ? fb.stopped_by : blocker;
+      std::string mark;
+      if (blocker.empty() && params_.unseen_life > 0.0)
+      {
+        // nothing the world model has is there: mark the spot, up to where the hand stopped
+        const Eigen::Vector3d tool = ik_.tool(fb.state).translation();
+        // (its top a little below the grasp point: the hand where it stopped is not inside it)
+        const double top = tool.z() - 0.005;
+        const std::string id =
+            world_.markUnseen(tool.x(), tool.y(), params_.unseen_radius, top, now + params_.unseen_life);
+        mark = "; " + at(tool.x(), tool.y()) + " up to " + num(top) + " m is " + id +
+               ", an obstacle the camera does not see, for " + num(params_.unseen_life) + " s";
+      }
       fail(fb, TaskReport::COLLISION, blocker,
            cmd_.object + ": the arm stopped at contact with " + what + " (the controller names it " +
-               fb.stopped_by + ")",
+               fb.stopped_by + ")" + mark,
            out, false);
     }
     else if (err <= params_.goal_tolerance)

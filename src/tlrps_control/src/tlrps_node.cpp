@@ -111,6 +111,8 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   read("timeout_margin", e.timeout_margin, e.timeout_margin);
   read("resend_after", e.resend_after, e.resend_after);
   read("blend", e.blend, e.blend);
+  read("unseen_radius", e.unseen_radius, e.unseen_radius);
+  read("unseen_life", e.unseen_life, e.unseen_life);
   read("approach_height", e.pick_place.approach_height, e.pick_place.approach_height);
   read("grasp_below_top", e.pick_place.grasp_below_top, e.pick_place.grasp_below_top);
   read("grasp_below_top_min", e.pick_place.grasp_below_top_min, e.pick_place.grasp_below_top_min);
@@ -127,6 +129,7 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   read("move_threshold_deg", w.move_threshold_deg, w.move_threshold_deg);
   read("add_frames", w.add_frames, w.add_frames);
   read("delete_frames", w.delete_frames, w.delete_frames);
+  read("stack_frames", w.stack_frames, w.stack_frames);
   read("min_confidence", w.min_confidence, w.min_confidence);
   std::vector<std::string> names;
   ros::param::getParamNames(names);

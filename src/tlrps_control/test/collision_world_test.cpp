@@ -114,3 +114,29 @@ TEST(CollisionWorld, APartOnAnotherRestsOnIt)
   ASSERT_TRUE(f.world.scene().objectPose("box-1", &box));
   EXPECT_NEAR(box.translation().z(), 0.06, 2e-3);
 }
+
+// What the arm ran into and nobody sees: an obstacle for the arm until its time is up; the world
+// model's objects do not come to rest on it
+TEST(CollisionWorld, AnUnseenObstacleStopsTheArmUntilItsTimeIsUp)
+{
+  Fixture f;
+  f.see({ { "cylinder", 0.22, -0.15, 0.0, 1.0 } });
+  const ArmState over = f.at(0.22, -0.15, 0.05, 0.038);   // the open hand round the cylinder's top
+  Contact c;
+  ASSERT_TRUE(f.world.valid(over, &c)) << c.link << " " << c.object;
+  const std::string id = f.world.markUnseen(0.22, -0.15, 0.025, 0.08, 100.0);
+  EXPECT_EQ(id, "unseen-1");
+  EXPECT_TRUE(f.world.unseen(id));
+  EXPECT_FALSE(f.world.valid(over, &c));
+  EXPECT_EQ(c.object, "unseen-1");
+  f.model.update({ { "cylinder", 0.221, -0.15, 0.0, 1.0 } }, {});
+  f.world.sync(f.model);
+  Eigen::Isometry3d cyl;
+  ASSERT_TRUE(f.world.scene().objectPose("cylinder-1", &cyl));
+  EXPECT_NEAR(cyl.translation().z(), 0.02, 1e-3) << "on the table, not on the obstacle";
+  f.world.expireUnseen(99.0);
+  EXPECT_EQ(f.world.unseenCount(), 1u);
+  f.world.expireUnseen(100.0);
+  EXPECT_EQ(f.world.unseenCount(), 0u);
+  EXPECT_TRUE(f.world.valid(over, &c)) << c.link << " " << c.object;
+}

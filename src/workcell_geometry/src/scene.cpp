@@ -18,7 +18,8 @@ enum Kind
   TABLE = 0,
   WALL = 1,
   OBJECT = 2,
-  LINK = 3
+  LINK = 3,
+  OBSTACLE = 4   // something the arm ran into that no sensor names (setObstacle)
 };
 
 const double MARGIN = 0.0005;
@@ -243,6 +244,18 @@ void Scene::setObject(const std::string& id, const std::string& type, const Eige
   b.world.updateSingleAabb(it->second.get());
 }
 
+void Scene::setObstacle(const std::string& id, double x, double y, double radius, double height)
+{
+  removeObject(id);
+  Bullet& b = *bullet_;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(x, y, height / 2.0);
+  btConvexShape* shape = b.shape<btCylinderShapeZ>(btVector3(radius, radius, height / 2.0));
+  std::unique_ptr<btCollisionObject> obj(b.add(std::make_unique<btCollisionObject>(), shape, toBt(pose), OBSTACLE, id));
+  b.objects[id] = std::move(obj);
+  b.types[id] = "";
+}
+
 void Scene::removeObject(const std::string& id)
 {
   Bullet& b = *bullet_;
@@ -295,7 +308,7 @@ double Scene::restHeight(const std::string& id, const Eigen::Isometry3d& from)
   Eigen::Isometry3d to = from;
   to.translation().z() = -0.2;
   RestSweep sweep(btVector3(0, 0, 0), btVector3(0, 0, 0), [&](const btCollisionObject* c) {
-    return c == self || c == held || c->getUserIndex() == LINK;
+    return c == self || c == held || c->getUserIndex() == LINK || c->getUserIndex() == OBSTACLE;
   });
   b.world.convexSweepTest(b.type_shapes.at(type), toBt(from), toBt(to), sweep, 0.0);
   const double h = types_.at(type).height();
@@ -312,7 +325,7 @@ double Scene::restHeight(const std::string& id, const Eigen::Isometry3d& from)
     Eigen::Isometry3d down = turned;
     down.translation().z() = -0.2;
     RestSweep again(btVector3(0, 0, 0), btVector3(0, 0, 0), [&](const btCollisionObject* c) {
-      return c == self || c == held || c->getUserIndex() == LINK;
+      return c == self || c == held || c->getUserIndex() == LINK || c->getUserIndex() == OBSTACLE;
     });
     b.world.convexSweepTest(b.narrow_shapes.at(type), toBt(turned), toBt(down), again, 0.0);
     if (again.hasHit())

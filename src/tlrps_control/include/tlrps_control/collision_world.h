@@ -5,6 +5,7 @@
 #include "tlrps_control/geometry.h"
 #include "tlrps_control/world_model.h"
 
+#include <map>
 #include <string>
 
 namespace tlrps_control
@@ -17,6 +18,22 @@ public:
 
   /** @brief Take the world model's objects: each at rest where the model believes it (stacking included). */
   void sync(const WorldModel& model);
+
+  /** @brief Something the arm ran into at (x y) that the world model does not have (a part under
+   *  another, which the camera above cannot see): a vertical cylinder of radius up to height (m), an
+   *  obstacle for every check until plant time `until`. Its id ("unseen-<k>") is returned. */
+  std::string markUnseen(double x, double y, double radius, double height, double until);
+  /** @brief Take away the unseen obstacles whose time is up. */
+  void expireUnseen(double now);
+  /** @brief Whether id is one of the unseen obstacles. */
+  bool unseen(const std::string& id) const
+  {
+    return unseen_.count(id) > 0;
+  }
+  std::size_t unseenCount() const
+  {
+    return unseen_.size();
+  }
 
   /** @brief The arm holds this object, at this pose in the hand frame ("" for nothing). */
   void attach(const std::string& id, const Eigen::Isometry3d& in_hand = Eigen::Isometry3d::Identity());
@@ -48,6 +65,8 @@ private:
   workcell_description::ComponentTypes types_;
   Scene scene_;
   std::map<std::string, std::string> present_;  // object id -> type
+  std::map<std::string, double> unseen_;        // unseen obstacle id -> until (plant s)
+  int unseen_count_ = 0;
   long checks_ = 0;
 };
 

@@ -65,6 +65,12 @@ struct ExecutorParams
   // after a COLLISION: "return" puts a held object back where it came from (or down nearby); "hold"
   // keeps it in the hand, as the paper's TLRPS does, for a put-down (or a put-in, put-at of it) to follow
   std::string recovery = "return";
+  // the arm stopped at contact with something the world model does not have where it is (a part under
+  // another, which the camera above cannot see): that spot, unseen_radius (m) round the grasp point, up
+  // to where the arm stopped, is an obstacle for unseen_life s of plant time (0: never one), so that
+  // the arm does not run into it again and again (a bumper's mark, as a navigation costmap keeps one)
+  double unseen_radius = 0.025;
+  double unseen_life = 600.0;
   // where the overhead camera looks from (x y z, table frame; empty: straight down): the arm hides the
   // table along the camera's rays, a link high above casting its shadow centimetres out
   std::vector<double> camera;

@@ -44,6 +44,10 @@ public:
   /** @brief Add the object, or move it, to a pose (its centre), table frame. */
   void setObject(const std::string& id, const std::string& type, const Eigen::Isometry3d& pose);
   void removeObject(const std::string& id);
+  /** @brief Something the arm ran into that no sensor names: a vertical cylinder standing on the table
+   *  at (x y), radius and height in m, under id (replacing one of that id; removeObject takes it away).
+   *  The arm's checks meet it; objects do not come to rest on it (restHeight). */
+  void setObstacle(const std::string& id, double x, double y, double radius, double height);
   bool hasObject(const std::string& id) const;
   /** @brief The object's pose (its centre), table frame; false if there is no such object. */
   bool objectPose(const std::string& id, Eigen::Isometry3d* pose) const;
