@@ -5,6 +5,7 @@ Exit status: 0 when something passed and nothing failed, 1 otherwise. A suite wh
 missing or unreadable counts as one failure.
 """
 import os
+import re
 import sys
 import xml.etree.ElementTree as ET
 
@@ -17,13 +18,17 @@ def suites(root):
 
 
 def reason(element, width=300):
-    """The line of a failure or error that says why: its last 'SomethingError: ...' line (a Python
-    traceback's, or a gtest's 'Failure' text), else its message; cut to width. So that a CI log that
+    """The line of a failure or error that says why: its last 'SomethingError: ...' or
+    'SomethingException: ...' line (a Python traceback's), else its first line (rosunit's message,
+    gtest's file and line); cut to width. So that a CI log that
     shows only this summary still says what went wrong."""
     text = (element.text or '') + '\n' + (element.get('message') or '')
     lines = [l.strip() for l in text.splitlines() if l.strip()]
-    said = [l for l in lines if 'Error:' in l or l.startswith('Expected') or 'Failure' in l]
+    lines = [l for l in lines if not l.startswith('Traceback (most recent call last)')]
+    said = [l for l in lines if 'Error:' in l or 'Exception:' in l]
     line = said[-1] if said else (lines[0] if lines else '')   # rosunit: the message, then the traceback
+    if not said and len(lines) > 1 and re.match(r'^\S+:\d+$', line):
+        line += ' ' + lines[1]   # gtest: the file and line, then what failed
     return line if len(line) <= width else line[:width - 3] + '...'
 
 
