@@ -169,6 +169,31 @@ class TestFigure3(unittest.TestCase):
         self.assertEqual(h.errors, [])
 
 
+class TestTidy(unittest.TestCase):
+
+    def test_a_failed_component_left_in_the_staging_area_goes_to_scrap_once_there_is_room(self):
+        # the scrap area full (a part on each of its spots): the failed cylinder goes to the staging
+        # area; once the scrap area is emptied it is moved there, and a spare may arrive in its place
+        h = Harness()
+        h.initial()
+        junk = ['box-%d' % (20 + i) for i in range(len(h.csr.scrap.spots))]
+        h.update(1.0, [add(j, x, y) for j, (x, y) in zip(junk, h.csr.scrap.spots)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-1'))
+        self.assertTrue(WORKCELL.areas['staging'].contains(cmd.x, cmd.y), 'no room in the scrap area')
+        self.assertIsNone(h.report(110.0, cmd))
+        self.assertIsNone(h.tick(120.0), 'the scrap area still full: it stays')
+        cmd = h.update(300.0, [m.Change(m.DELETE, j) for j in junk])   # whoever brings spares empties it
+        self.assertIsNotNone(cmd)
+        self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-1'))
+        self.assertTrue(WORKCELL.areas['scrap'].contains(cmd.x, cmd.y))
+        self.assertTrue(any('lies in the staging area (failed)' in line for line in h.lines), h.lines)
+        self.assertIsNone(h.report(310.0, cmd))
+        self.assertEqual(h.comp('cylinder-1').status, 'failed')
+        self.assertIsNone(h.tick(320.0), 'nothing more to tidy')
+        self.assertEqual(h.errors, [])
+
+
 class TestFailures(unittest.TestCase):
 
     def test_fail_generates_immediate_repair_with_the_routine_spare(self):

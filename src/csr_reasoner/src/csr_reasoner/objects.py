@@ -34,6 +34,7 @@ class Component(object):
         self.reserved_for = ''        # the compartment that reserved it
         self.before_held = NEW        # its status before the arm took it
         self.seq = 0                  # arrival order: spares are offered oldest first
+        self.tidy_tries = 0           # moves from the staging area to the scrap area tried (Reasoner._tidy)
 
     @property
     def usable(self):

@@ -36,7 +36,7 @@ from csr_reasoner.active_objects import ActiveObjects
 from csr_reasoner.agenda_manager import AgendaManager
 from csr_reasoner.exceptions import TlrpsExceptions
 from csr_reasoner.index import KeyIndex
-from csr_reasoner.objects import HELD, OPERATING, Occupancy, Spots
+from csr_reasoner.objects import HELD, OPERATING, TABLE, Occupancy, Spots
 
 
 class Params(object):
@@ -145,7 +145,7 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         if self.hold_until is not None and self.now < self.hold_until:
             return None               # every command collides: one a retry_period
         while True:
-            task = self._next_executable()
+            task = self._next_executable() or self._tidy()
             if task is None:
                 return None
             self.revision += 1
@@ -163,6 +163,27 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
                 break
             if task.abstract or (task.blocked_until is not None and task.blocked_until > self.now):
                 continue
+            return task
+        return None
+
+    def _tidy(self):
+        """Nothing else to do: a failed or worn component lying in the staging area (put there when the
+        scrap area was full) goes to the scrap area once it has room. Else the staging area fills with
+        them, whoever brings spares finds no room for one, and compartments wait for spares that never
+        come (the busy scenario, seed 1: from 763 s on, no spare arrived)."""
+        area = self.staging.area
+        for comp in sorted(self.components.values(), key=lambda c: c.seq):
+            if not (comp.present and comp.location == TABLE and (comp.failed or comp.worn) and not comp.task
+                    and comp.status != HELD and comp.tidy_tries < 2 and area.contains(comp.x, comp.y)):
+                continue
+            spot = self.scrap.free(lambda x, y: self.occupancy.clear_of(x, y, self.clearance, ignore=comp.id))
+            if spot is None:
+                return None                   # the scrap area is full: wait till it is emptied
+            comp.tidy_tries += 1
+            task = self._move_out(comp, ag.NORMAL)
+            task.to_scrap = True
+            self.info('%s lies in the staging area (%s): to the scrap area' % (
+                comp.id, 'failed' if comp.failed else 'worn'))
             return task
         return None
 
@@ -243,11 +264,12 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
     def _issue(self, task):
         comp = self.components[task.component]
         if task.kind in (ag.DEINSTALL_COMPONENT, ag.MOVE_COMPONENT):
-            spots = self.scrap if (task.kind == ag.DEINSTALL_COMPONENT or comp.failed) else self.staging
+            to_scrap = getattr(task, 'to_scrap', False)
+            spots = self.scrap if (task.kind == ag.DEINSTALL_COMPONENT or comp.failed or to_scrap) else self.staging
             def is_clear(x, y):
                 return self.occupancy.clear_of(x, y, self.clearance, ignore=comp.id)
             spot = spots.free(is_clear)
-            if spot is None:
+            if spot is None and not to_scrap:
                 other = self.staging if spots is self.scrap else self.scrap
                 spot = other.free(is_clear)
             if spot is None:
