@@ -91,8 +91,6 @@ private:
       if (o.held)
         continue;  // under the hand
       const auto ty = types_.find(o.type);
-      if (covered(o))
-        continue;  // under another part: seen from above, only the top one is there
       workcell_lcm::Detection d;
       d.type = ty == types_.end() ? "unknown" : o.type;
       d.x = o.x + p_.position_noise * pos(rng_);
@@ -109,20 +107,6 @@ private:
     pub_.publish(workcell_lcm::toMsg(ws));
     const auto l = workcell_lcm::toLcm(ws, static_cast<std::int64_t>(ros::Time::now().toNSec() / 1000));
     lcm_.publish(p_.lcm_channel, &l);
-  }
-
-  /** @brief Whether another part rests on o with its outline over o's centre (a camera above sees it, not o). */
-  bool covered(const workcell_msgs::SimObject& o) const
-  {
-    for (const auto& k : truth_->objects)
-    {
-      if (k.id == o.id || k.held || k.z <= o.z + 0.005)
-        continue;
-      const auto ty = types_.find(k.type);
-      if (ty != types_.end() && std::hypot(k.x - o.x, k.y - o.y) < ty->second.footprint() / 2.0)
-        return true;
-    }
-    return false;
   }
 
   TruthVisionParams p_;
