@@ -30,7 +30,8 @@ class Seen(object):
         rospy.Subscriber('/tlrps/command', TaskCommand, self.commands.append)
         rospy.Subscriber('/tlrps/report', TaskReport, self.reports.append)
         rospy.Subscriber('/tlrps/update', WorldUpdate, self.on_update, queue_size=100)
-        rospy.Subscriber('/sim/objects', SimState, lambda m: setattr(self, 'objects', m))
+        self.truths = []   # (receipt order) every ground truth: the first of a respawned arm_sim is looked at
+        rospy.Subscriber('/sim/objects', SimState, self.on_truth)
         rospy.Subscriber('/metrics', WorkcellMetrics, lambda m: setattr(self, 'metrics', m))
         self.clock, self.clock_back = None, []
         rospy.Subscriber('/clock', Clock, self.on_clock)
@@ -48,8 +49,17 @@ class Seen(object):
             self.added_twice += sorted(names & self.ids)
         self.ids |= names
 
-    def held(self):
-        return [o.id for o in (self.objects.objects if self.objects else []) if o.held]
+    def on_truth(self, msg):
+        self.objects = msg
+        self.truths.append(msg)
+
+    def held(self, truth=None):
+        truth = truth if truth is not None else self.objects
+        return [o.id for o in (truth.objects if truth else []) if o.held]
+
+    def first_truth_from(self, index):
+        later = list(self.truths)[index:]
+        return later[0] if later else None
 
 
 def wait(predicate, timeout, what):
@@ -119,7 +129,12 @@ class TestRestart(unittest.TestCase):
         os.kill(old, signal.SIGKILL)
         self.assertTrue(held, 'an object in the hand as arm_sim was killed')
         wait(lambda: pid_of_or_none('/arm_sim') not in (None, old), 60.0, 'the respawned arm_sim')
-        wait(lambda: seen.objects.header.stamp > stamp, 60.0, 'its ground truth')
+        index = len(seen.truths)   # the old one is long dead (respawned a second after): all later is the new one's
+        wait(lambda: seen.objects.header.stamp > stamp and len(seen.truths) > index, 60.0, 'its ground truth')
+        # its first ground truth: what it carried on with (TLRPS, finding the motion under way lost, may
+        # then put the object back, and let it go, within the second that follows)
+        first = seen.first_truth_from(index)
+        self.assertEqual(seen.held(first), held, 'the same object in the hand')
         time.sleep(1.0)
         after = dict((o.id, o) for o in seen.objects.objects)
         self.assertEqual(sorted(set(before) - set(after)), [], 'every object still there under its id')
@@ -128,7 +143,6 @@ class TestRestart(unittest.TestCase):
             kind, k = oid.rsplit('-', 1)
             given = [int(o.rsplit('-', 1)[1]) for o in before if o.rsplit('-', 1)[0] == kind]
             self.assertGreater(int(k), max(given or [0]), '%s: an id given before the restart' % oid)
-        self.assertEqual(seen.held(), held, 'the same object in the hand')
         for oid, o in before.items():
             if not o.held:
                 self.assertAlmostEqual(after[oid].x, o.x, delta=0.002, msg=oid)

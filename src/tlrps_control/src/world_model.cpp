@@ -181,6 +181,30 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
       }
     if (frames >= params_.add_frames)
     {
+      // an object of this type that is missing (not seen for a frame or more, neither hidden nor held)
+      // while this one appears elsewhere: the same one, moved (a person put it elsewhere), not a new
+      // one. (A new id would make a failed part moved out of the scrap area a fresh spare to CSR.)
+      std::string moved;
+      int longest = 0;
+      for (const auto& kv : objects_)
+        if (kv.second.type == d.type && !kv.second.held && kv.second.missed > longest &&
+            !matched_objects.count(kv.first))
+        {
+          moved = kv.first;
+          longest = kv.second.missed;
+        }
+      if (!moved.empty())
+      {
+        WorldObject& o = objects_[moved];
+        o.x = d.x;
+        o.y = d.y;
+        o.theta = d.theta;
+        o.missed = 0;
+        o.under = base;
+        matched_objects.insert(moved);
+        changes.push_back(Change{ Change::MOVE, moved, "", o.x, o.y, o.theta });
+        continue;
+      }
       WorldObject o;
       o.id = d.type + "-" + std::to_string(++counters_[d.type]);
       o.type = d.type;

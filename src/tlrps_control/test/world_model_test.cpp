@@ -50,13 +50,40 @@ TEST(WorldModel, AMovedObjectIsAMoveNotADeleteAndAnAdd)
   EXPECT_EQ(c[0].kind, Change::MOVE);
   EXPECT_EQ(c[0].object, "box-1");
   EXPECT_DOUBLE_EQ(c[0].x, 0.12);
-  // a jump beyond the gate is a different object: the old one goes, a new one comes, with a new id
+  // a jump beyond the gate, the old place empty: the same one moved far (AnObjectMovedFarKeepsItsId)
   const auto jump = frames(wm, { { "box", 0.30, -0.20, 0.0, 0.9 } }, WorldModelParams().delete_frames);
-  ASSERT_EQ(jump.size(), 2u);
-  EXPECT_EQ(jump[0].kind, Change::ADD);
-  EXPECT_EQ(jump[0].object, "box-2");
-  EXPECT_EQ(jump[1].kind, Change::DELETE);
-  EXPECT_EQ(jump[1].object, "box-1");
+  ASSERT_EQ(jump.size(), 1u);
+  EXPECT_EQ(jump[0].kind, Change::MOVE);
+  EXPECT_EQ(jump[0].object, "box-1");
+  // a second box where the first was, the first still seen: a new one
+  const auto two = frames(wm, { { "box", 0.30, -0.20, 0.0, 0.9 }, { "box", 0.10, 0.20, 0.0, 0.9 } }, 3);
+  ASSERT_EQ(two.size(), 1u);
+  EXPECT_EQ(two[0].kind, Change::ADD);
+  EXPECT_EQ(two[0].object, "box-2");
+}
+
+// A person moves an object far (beyond the gate): it goes missing where it was and appears elsewhere
+// a few frames later. That is a Move of the same id, not a Delete and a new object (a failed part moved
+// out of the scrap area would otherwise be a fresh spare to CSR: the soak, seed 1)
+TEST(WorldModel, AnObjectMovedFarKeepsItsId)
+{
+  WorldModelParams p;
+  WorldModel wm(p);
+  frames(wm, { { "box", 0.10, -0.245, 0.0, 0.9 }, { "cylinder", 0.2, 0.2, 0.0, 0.9 } }, 3);
+  const auto c = frames(wm, { { "box", 0.15, 0.10, 30.0, 0.9 }, { "cylinder", 0.2, 0.2, 0.0, 0.9 } }, p.delete_frames + 2);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, Change::MOVE);
+  EXPECT_EQ(c[0].object, "box-1");
+  EXPECT_NEAR(c[0].x, 0.15, 1e-9);
+  EXPECT_EQ(wm.objects().size(), 2u);
+  // but one taken away while another of its type arrives long after is a Delete and a new one
+  auto d = frames(wm, { { "cylinder", 0.2, 0.2, 0.0, 0.9 } }, p.delete_frames);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].kind, Change::DELETE);
+  d = frames(wm, { { "box", 0.05, 0.2, 0.0, 0.9 }, { "cylinder", 0.2, 0.2, 0.0, 0.9 } }, p.add_frames);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].kind, Change::ADD);
+  EXPECT_EQ(d[0].object, "box-2");
 }
 
 TEST(WorldModel, TwoObjectsOfATypeKeepTheirIds)
