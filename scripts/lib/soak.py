@@ -12,6 +12,7 @@ classifier in the loop. Prints one table and writes soak.json beside the run:
                       end; the goal is less than 10 % growth
 Each line has its goal beside it; the exit status is 0 only when every goal is met."""
 import argparse
+import csv
 import json
 import os
 import re
@@ -116,6 +117,17 @@ def main():
     died, exc = deaths(log), exceptions(log)
     belief = r.get('belief') or {'agree': 0, 'csr_only': [], 'truth_only': ['no belief']}
     m = r.get('metrics') or {}
+    # components lost track of: at the end, once quiet (the metrics' last row, written after the wait
+    # for a quiet moment), not at the run's last second, when a command may be under way: between the
+    # release of a part and the report of it CSR's belief has it where it was (x41: 1 at 299.9 s, 0 at
+    # 304.2 s when the report came)
+    lost = m.get('lost_track', -1)
+    csv_path = os.path.join(run, 'metrics.csv')
+    if os.path.exists(csv_path):
+        with open(csv_path) as f:
+            last = list(csv.DictReader(f))[-1:]
+        if last:
+            lost = float(last[0]['lost_track'])
     mem = dict((name, memory_growth(s, args.settle)) for name, s in (r.get('memory_kb') or {}).items())
     rows = [
         ('run reached its end', r['status'] == 0, 'status %s %s' % (r['status'], r.get('error') or '')),
@@ -124,7 +136,7 @@ def main():
         ('CSR\'s belief = ground truth', not belief['csr_only'] and not belief['truth_only'],
          '%d agree, %d only CSR, %d only the truth%s' % (belief['agree'], len(belief['csr_only']), len(belief['truth_only']),
                                                           '' if belief.get('quiet') else ' (never quiet)')),
-        ('components lost track of', m.get('lost_track', 1) == 0, '%g' % m.get('lost_track', -1)),
+        ('components lost track of', lost == 0, '%g%s' % (lost, '' if belief.get('quiet') else ' (never quiet)')),
     ]
     for name in sorted(mem):
         g = mem[name]
