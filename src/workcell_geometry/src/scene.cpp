@@ -307,9 +307,11 @@ double Scene::restHeight(const std::string& id, const Eigen::Isometry3d& from)
   const std::string& type = b.types.at(id);
   Eigen::Isometry3d to = from;
   to.translation().z() = -0.2;
-  RestSweep sweep(btVector3(0, 0, 0), btVector3(0, 0, 0), [&](const btCollisionObject* c) {
+  // what an object never rests on: itself, the held object, the arm, an unseen obstacle
+  const auto skip = [&](const btCollisionObject* c) {
     return c == self || c == held || c->getUserIndex() == LINK || c->getUserIndex() == OBSTACLE;
-  });
+  };
+  RestSweep sweep(btVector3(0, 0, 0), btVector3(0, 0, 0), skip);
   b.world.convexSweepTest(b.type_shapes.at(type), toBt(from), toBt(to), sweep, 0.0);
   const double h = types_.at(type).height();
   double z = h / 2.0;
@@ -321,12 +323,10 @@ double Scene::restHeight(const std::string& id, const Eigen::Isometry3d& from)
     // on another object: Bullet's cast of a shape whose sides line up with the other's (a box 30 mm
     // wide, square over a cylinder of 30 mm, within 3 mm of its axis) can end a centimetre inside it;
     // cast again a shape 5 % narrower (never higher than the true rest), and take the higher
-    const Eigen::Isometry3d turned = from;
+    const Eigen::Isometry3d& turned = from;
     Eigen::Isometry3d down = turned;
     down.translation().z() = -0.2;
-    RestSweep again(btVector3(0, 0, 0), btVector3(0, 0, 0), [&](const btCollisionObject* c) {
-      return c == self || c == held || c->getUserIndex() == LINK || c->getUserIndex() == OBSTACLE;
-    });
+    RestSweep again(btVector3(0, 0, 0), btVector3(0, 0, 0), skip);
     b.world.convexSweepTest(b.narrow_shapes.at(type), toBt(turned), toBt(down), again, 0.0);
     if (again.hasHit())
       z = std::max(z, turned.translation().z() +
