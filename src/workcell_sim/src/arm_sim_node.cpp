@@ -15,6 +15,7 @@
 #include <ros/callback_queue.h>
 #include <ros/package.h>
 
+#include "workcell_sim/lockstep.h"
 #include "workcell_sim/plant.h"
 
 #include <algorithm>
@@ -91,6 +92,7 @@ public:
     : params_(params), plant_(std::move(plant)), own_clock_(own_clock)
   {
     key_ = stateKey();
+    lockstep_ = workcell_sim::Lockstep(params_.lockstep);
     names_ = plant_->model().jointNames();
     joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
     display_pub_ = ros::NodeHandle("~").advertise<sensor_msgs::JointState>("display_joint_states", 1);
@@ -166,38 +168,15 @@ public:
       if (was_moving && !(plant_->moving() || plant_->fingersMoving()))
         publishJoints();   // where it came to rest, before the status that says so: the controller acts on both
       publishStatusIfChanged();
-      if (was_moving && !last_status_.moving && params_.lockstep > 0.0)
-        lockstep_until_ = wall + ros::WallDuration(params_.lockstep);   // at rest: wait for the controller
-      const bool in_lockstep = wall < lockstep_until_;
-      if (paced_at_real_time_ && !in_lockstep)
+      if (lockstep_.step(wall.toSec(), t, was_moving, last_status_.moving))
       {
-        lockstep_wall_ += (wall - lockstep_began_).toSec();
-        if (lockstep_until_.isZero())
-          ++lockstep_answered_;   // ended by the controller's next command, not by ~lockstep
-      }
-      if (!paced_at_real_time_ && in_lockstep)
-        lockstep_began_ = wall;
-      if (in_lockstep != paced_at_real_time_)
-      {
-        if (in_lockstep)
-        {
-          ++lockstep_waits_;
-          lockstep_from_ = t;
-        }
-        else
-          lockstep_plant_ += t - lockstep_from_;
-        paced_at_real_time_ = in_lockstep;   // a change of pace starts its own reckoning
-        wall_start = wall;
+        wall_start = wall;   // a change of pace starts its own reckoning
         plant_start = t;
       }
       if (!params_.state_file.empty() && (dirty_ || (wall - last_save_).toSec() >= params_.state_period))
         saveState(wall);
       // pace: real time without sim time; real_time_factor x real time with it (0: no pacing)
-      // (a lockstep never makes a plant run slower than real time go faster)
-      const double factor = !own_clock_ ? 1.0 : paced_at_real_time_ && !(params_.real_time_factor > 0.0 &&
-                                                                         params_.real_time_factor < 1.0)
-                                                    ? 1.0
-                                                    : params_.real_time_factor;
+      const double factor = own_clock_ ? lockstep_.factor(params_.real_time_factor) : 1.0;
       if (factor > 0.0)
       {
         const ros::WallTime due = wall_start + ros::WallDuration((t - plant_start) / factor);
@@ -212,11 +191,11 @@ public:
         }
       }
     }
-    if (lockstep_waits_ > 0)
+    if (lockstep_.waits() > 0)
       std::fprintf(stderr, "arm_sim: the arm came to rest %lu times, %lu of them answered by the controller within "
                    "~lockstep (%.3f s); the plant went at real time for %.1f s of its %.1f s (%.1f s of wall time)\n",
-                   static_cast<unsigned long>(lockstep_waits_), static_cast<unsigned long>(lockstep_answered_),
-                   params_.lockstep, lockstep_plant_, plant_->time(), lockstep_wall_);
+                   static_cast<unsigned long>(lockstep_.waits()), static_cast<unsigned long>(lockstep_.answered()),
+                   params_.lockstep, lockstep_.plantSeconds(), plant_->time(), lockstep_.wallSeconds());
   }
 
   /** @brief Carry on from the state file if the last arm_sim of this launch left one (a respawn). */
@@ -296,7 +275,7 @@ private:
   {
     ++trajectories_;
     dirty_ = true;
-    lockstep_until_ = ros::WallTime();   // the controller has answered: full speed again
+    lockstep_.commanded();   // the controller has answered: full speed again
     if (msg.points.empty())
     {
       // as ros_control's trajectory controllers do: an empty trajectory stops the arm where it is
@@ -344,7 +323,7 @@ private:
   void onGripper(const std_msgs::Float64& msg)
   {
     dirty_ = true;
-    lockstep_until_ = ros::WallTime();
+    lockstep_.commanded();
     if (!std::isfinite(msg.data))
     {
       ROS_ERROR("arm_sim: gripper command ignored: the opening is not finite");
@@ -511,14 +490,7 @@ private:
   bool changed_ = true;  // the ground truth changed: publish it now rather than at the next tick
   bool dirty_ = true;    // the plant changed since the state file was written
   bool carried_on_ = false;
-  ros::WallTime lockstep_until_;       // the plant goes at real time until then (the arm at rest, see ~lockstep)
-  bool paced_at_real_time_ = false;
-  std::uint64_t lockstep_waits_ = 0;
-  double lockstep_from_ = 0.0;         // plant time the lockstep under way began
-  double lockstep_plant_ = 0.0;        // plant seconds spent in lockstep so far
-  double lockstep_wall_ = 0.0;         // and wall seconds
-  ros::WallTime lockstep_began_;
-  std::uint64_t lockstep_answered_ = 0;
+  workcell_sim::Lockstep lockstep_{ 0.0 };   // (its limit set from ~lockstep in the constructor)
   ros::WallTime last_save_;
   std::string key_;      // this launch's key in the state file
 };

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "workcell_sim/lockstep.h"
 #include "workcell_sim/plant.h"
 #include <workcell_geometry/testing.h>
 
@@ -424,4 +425,35 @@ int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
+}
+
+// arm_sim's lockstep: real-time pace from the arm's coming to rest until the next command, or the limit
+TEST(Lockstep, RealTimeFromRestUntilTheNextCommandOrTheLimit)
+{
+  Lockstep l(0.1);
+  EXPECT_FALSE(l.step(10.0, 100.0, true, true));     // moving: full pace
+  EXPECT_DOUBLE_EQ(l.factor(100.0), 100.0);
+  EXPECT_TRUE(l.step(10.01, 101.0, true, false));    // at rest: real time
+  EXPECT_DOUBLE_EQ(l.factor(100.0), 1.0);
+  EXPECT_DOUBLE_EQ(l.factor(0.0), 1.0);               // an unpaced plant too
+  EXPECT_DOUBLE_EQ(l.factor(0.5), 0.5);               // a slow one is not made faster
+  EXPECT_FALSE(l.step(10.02, 101.01, false, false));
+  l.commanded();                                      // the controller answers
+  EXPECT_TRUE(l.step(10.03, 101.02, false, true));
+  EXPECT_DOUBLE_EQ(l.factor(100.0), 100.0);
+  EXPECT_EQ(l.waits(), 1u);
+  EXPECT_EQ(l.answered(), 1u);
+  EXPECT_NEAR(l.plantSeconds(), 0.02, 1e-9);
+  EXPECT_NEAR(l.wallSeconds(), 0.02, 1e-9);
+  // no answer: full pace again after the limit
+  EXPECT_TRUE(l.step(20.0, 200.0, true, false));
+  EXPECT_FALSE(l.step(20.05, 200.05, false, false));
+  EXPECT_TRUE(l.step(20.11, 200.11, false, false));
+  EXPECT_FALSE(l.active());
+  EXPECT_EQ(l.waits(), 2u);
+  EXPECT_EQ(l.answered(), 1u);
+  // off
+  Lockstep off(0.0);
+  EXPECT_FALSE(off.step(1.0, 1.0, true, false));
+  EXPECT_DOUBLE_EQ(off.factor(100.0), 100.0);
 }
