@@ -2,9 +2,12 @@
 
 The reasoner itself (csr_reasoner.reasoner) imports no rospy; this module only converts and calls.
 """
+import gc
 import os
 import queue
+import sys
 import threading
+import time
 import warnings
 
 import rospy
@@ -131,6 +134,7 @@ class CsrNode(object):
                                  logwarn=lambda line: self.pending_logs.append((rospy.logwarn, line)),
                                  logerr=lambda line: self.pending_logs.append((rospy.logerr, line)))
         self.lock = threading.Lock()
+        self.last_input = 0.0        # time.monotonic() of the last update or report taken
         self.published = -1          # the reasoner's revision last published
         self.unsent = None           # a command decided before TLRPS was connected
         self.tlrps_node = rospy.resolve_name(params.tlrps_node)
@@ -168,6 +172,7 @@ class CsrNode(object):
         return False
 
     def on_update(self, msg):
+        self.last_input = time.monotonic()
         if not self.from_tlrps(msg, '/tlrps/update'):
             return
         update = m.Update(msg.header.stamp.to_sec(), [change_from_msg(c) for c in msg.changes], full=msg.full,
@@ -177,6 +182,7 @@ class CsrNode(object):
             self.cycle()
 
     def on_report(self, msg):
+        self.last_input = time.monotonic()
         if not self.from_tlrps(msg, '/tlrps/report'):
             return
         if msg.source not in ('csr', ''):
@@ -222,20 +228,49 @@ class CsrNode(object):
         conns = getattr(self.cmd_pub.impl, 'connections', None) or []
         return any(getattr(c, 'endpoint_id', '') == self.tlrps_node for c in conns)
 
+    # The writer's work (a log line costs about 1 ms; the state messages grow with the workcell) waits
+    # for a pause in what TLRPS sends: an update or report often comes right after a command (a DONE, the
+    # next Fail), and the command it leads to should not share the machine with the last one's logging.
+    # It waits no more than OUTPUT_DEFER_MAX, so that a steady stream delays the logs by that at most.
+    OUTPUT_QUIET = 0.005
+    OUTPUT_DEFER_MAX = 0.05
+
     def write_output(self):
         """The writer thread: log lines and state messages, in the order the cycles made them."""
         while not rospy.is_shutdown():
             try:
-                logs, state = self.output.get(timeout=0.5)
+                item = self.output.get(timeout=0.5)
             except queue.Empty:
                 continue
-            for log, line in logs:
-                log(line)
-            if state is not None:
-                self.agenda_pub.publish(state[0])
-                self.workcell_pub.publish(state[1])
+            got = time.monotonic()
+            while True:
+                now = time.monotonic()
+                wait = min(self.OUTPUT_QUIET - (now - self.last_input), self.OUTPUT_DEFER_MAX - (now - got))
+                if wait <= 0.0:
+                    break
+                time.sleep(wait)
+            items = [item]
+            while True:
+                try:
+                    items.append(self.output.get_nowait())
+                except queue.Empty:
+                    break
+            for logs, state in items:
+                for log, line in logs:
+                    log(line)
+                if state is not None:
+                    self.agenda_pub.publish(state[0])
+                    self.workcell_pub.publish(state[1])
+
+# The interpreter hands its lock from a busy thread to a waiting one every 5 ms by default: an update
+# or report that arrives while the writer thread serialises a state message or a log line could wait
+# that long before its callback runs. Every 0.5 ms instead; the threads here mostly sleep on sockets,
+# so the extra hand-overs cost nothing measurable.
+SWITCH_INTERVAL = 0.0005
+
 
 def main():
+    sys.setswitchinterval(SWITCH_INTERVAL)
     rospy.init_node('csr')
     params = NodeParams.from_ros()
     try:
@@ -244,4 +279,9 @@ def main():
     except (config.ConfigError, ValueError) as e:
         rospy.logfatal('csr_node: %s', e)
         raise SystemExit(1)
+    # What exists now (rospy, the message classes, the loaded workcell: most of the process's objects)
+    # lives as long as the node: out of the collector's sight, a full collection walks only what came
+    # later instead of pausing an update's callback for milliseconds.
+    gc.collect()
+    gc.freeze()
     rospy.spin()
