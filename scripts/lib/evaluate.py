@@ -159,6 +159,24 @@ def run_dir(args, key):
                                                               vision, seed))
 
 
+def finished(args, key):
+    """The result of a run already under --out, if it finished (status 0) as this evaluation would run it:
+    the same simulated seconds, speed asked and vision; None otherwise."""
+    scen, policy, seed, vision = key
+    out = run_dir(args, key)
+    try:
+        with open(os.path.join(out, 'result.json')) as fh:
+            r = json.load(fh)
+    except (OSError, ValueError):
+        return None
+    speed = args.speed if vision == 'truth' else args.camera_speed
+    if (r.get('status') != 0 or r.get('seconds') != args.seconds or r.get('speed') != speed or
+            r.get('vision') != vision or r.get('policy') != policy or r.get('seed') != seed):
+        return None
+    r['out'] = out
+    return r
+
+
 def run_all(args, root, todo):
     results, running = {}, []
     t0 = time.time()
@@ -212,12 +230,15 @@ def main():
     ap.add_argument('--seeds', default='1-4',
                     help='the seeds of every scenario ("1-4"), or of some apart ("1-4;wearout=1-8;short_spares=1-8")')
     ap.add_argument('--seconds', type=float, default=1800.0)
-    ap.add_argument('--speed', type=float, default=100.0, help='real-time factor of the truth_vision runs')
-    ap.add_argument('--camera-speed', type=float, default=50.0, help='real-time factor of the camera runs')
+    ap.add_argument('--speed', type=float, default=140.0, help='real-time factor asked of the truth_vision runs')
+    ap.add_argument('--camera-speed', type=float, default=100.0, help='real-time factor asked of the camera runs')
     ap.add_argument('--no-camera', action='store_true', help='no run with the camera and the classifier')
     ap.add_argument('--jobs', type=int, default=2)
     ap.add_argument('--out', default=os.path.join(root, 'results', 'evaluate'))
     ap.add_argument('--report-only', action='store_true', help='tabulate the runs already under --out, run nothing')
+    ap.add_argument('--resume', action='store_true',
+                    help='keep the runs already under --out that finished with the same seconds, speed and vision, '
+                         'and run only the others (more seeds, another policy)')
     args = ap.parse_args()
     args.out = os.path.abspath(args.out)
     os.makedirs(args.out, exist_ok=True)
@@ -251,7 +272,15 @@ def main():
             except (OSError, ValueError):
                 results[key] = {'status': None, 'error': 'no result in %s' % out, 'out': out}
     else:
-        results = run_all(args, root, todo)
+        kept = {}
+        if args.resume:
+            for key in todo:
+                r = finished(args, key)
+                if r is not None:
+                    kept[key] = r
+            print('evaluate: --resume: %d runs kept from %s, %d to run' % (len(kept), args.out, len(todo) - len(kept)))
+        results = run_all(args, root, [k for k in todo if k not in kept])
+        results.update(kept)
     wall = time.time() - t0
 
     report = {'seconds': args.seconds, 'speed': args.speed,
