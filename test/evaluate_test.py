@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The short evaluation: scripts/lib/evaluate.py on the default scenario, one seed, 600 simulated
 seconds, policies csr and none; the table has the scenario's bounds and a row per policy, every run
-finished, and csr's availability is above none's (nothing is repaired without CSR)."""
+finished, and csr's availability is above none's (nothing is repaired without CSR); run again with
+--resume, it keeps both runs and runs nothing."""
 import json
 import os
 import subprocess
@@ -41,6 +42,20 @@ class TestEvaluate(unittest.TestCase):
         self.assertGreater(csr, none, 'csr %.3f, none %.3f' % (csr, none))
         self.assertEqual(rows['none']['repairs'][0], 0.0, 'nothing is repaired without CSR')
         self.assertIn('default:', text)   # the table was printed
+
+        # --resume: the same evaluation again keeps both runs and runs nothing; the figures are the same
+        p = subprocess.run([sys.executable, os.path.join(ROOT, 'scripts', 'lib', 'evaluate.py'), '--scenarios', 'default',
+                            '--policies', 'csr,none', '--seeds', '1', '--seconds', '600', '--speed', '20',
+                            '--no-camera', '--jobs', '2', '--out', out, '--resume'], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, timeout=120)
+        again = p.stdout.decode(errors='replace')
+        self.assertEqual(p.returncode, 0, again[-2000:])
+        self.assertIn('2 runs kept', again)
+        self.assertIn('0 to run', again)
+        with open(os.path.join(out, 'evaluation.json')) as f:
+            resumed = json.load(f)
+        self.assertEqual([r['availability'] for r in resumed['scenarios'][0]['rows']],
+                         [r['availability'] for r in sc['rows']])
 
 
 if __name__ == '__main__':

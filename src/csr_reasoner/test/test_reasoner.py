@@ -666,6 +666,25 @@ class TestExceptions(unittest.TestCase):
         self.assertEqual(again.object, 'cylinder-1')
         self.assertNotEqual((again.x, again.y), spot)
 
+    def test_an_unreachable_compartment_waits_longer_each_time(self):
+        # an install whose compartment TLRPS cannot reach (in a camera run: an obstacle it marked where
+        # the arm ran into something unseen, kept 600 s) is not sent again at once: a retry_period
+        # first, twice that after the next refusal, and so on (a loop of 16 refusals in 120 s before)
+        h, cmd = self.repair()
+        self.assertEqual((cmd.verb, cmd.compartment), (m.PUT_IN, 'compartment-1-1'))
+        self.assertIsNone(h.report(111.0, cmd, m.UNREACHABLE_LOCATION, x=cmd.x, y=cmd.y))
+        self.assertIsNone(h.tick(140.0), 'not before a retry_period (30 s)')
+        again = h.tick(141.5)
+        self.assertEqual((again.verb, again.compartment), (m.PUT_IN, 'compartment-1-1'))
+        self.assertIsNone(h.report(142.0, again, m.UNREACHABLE_LOCATION, x=again.x, y=again.y))
+        self.assertIsNone(h.tick(201.0), 'the second time twice as long')
+        third = h.tick(202.5)
+        self.assertEqual((third.verb, third.compartment), (m.PUT_IN, 'compartment-1-1'))
+        self.assertIsNone(h.report(210.0, third))
+        self.assertEqual(h.cpt('compartment-1-1').component, third.object)
+        self.assertEqual(h.cpt('compartment-1-1').unreachable, 0, 'an install done: the count starts afresh')
+        self.assertEqual(h.errors, [])
+
     def test_rejected_is_dropped_and_never_loops(self):
         h, cmd = self.repair()
         nxt = h.report(111.0, cmd, m.REJECTED, detail='cylinder-3 is not on the table')

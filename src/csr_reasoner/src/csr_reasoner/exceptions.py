@@ -106,7 +106,17 @@ class TlrpsExceptions(object):
             self._drop(task, '%s: %s cannot be reached where it is; not offered until it moves' % (name, comp.id))
         elif report.outcome == m.UNREACHABLE_LOCATION:
             if task.kind == ag.INSTALL_COMPONENT:
-                self._drop(task, '%s: %s cannot be reached' % (name, task.compartment))
+                # the compartment waits before it is tried again, twice as long each time in a row (what
+                # TLRPS cannot reach now, an obstacle it marked where the arm ran into something unseen,
+                # stays so for minutes): no loop of picks put back at once
+                cpt = self.compartments.get(task.compartment)
+                wait = 0.0
+                if cpt is not None:
+                    cpt.unreachable += 1
+                    wait = self.params.retry_period * min(2 ** (cpt.unreachable - 1), self.params.unreachable_backoff)
+                    cpt.unreachable_until = self.now + wait
+                self._drop(task, '%s: %s cannot be reached; no install into it for %.0f s' % (
+                    name, task.compartment, wait))
             else:
                 spots = self.scrap if task.kind == ag.DEINSTALL_COMPONENT and comp.failed else self.staging
                 if not (self.scrap.mark_unusable(report.x, report.y, 0.005)
@@ -143,6 +153,7 @@ class TlrpsExceptions(object):
             comp.grasp_failures = 0
         if task.kind == ag.INSTALL_COMPONENT:
             cpt = self.compartments[task.compartment]
+            cpt.unreachable, cpt.unreachable_until = 0, None
             comp.x, comp.y = cpt.x, cpt.y
             self.occupancy.place(comp)
             if comp.location != TABLE and comp.location != cpt.id:

@@ -76,6 +76,8 @@ class Compartment(object):
         self.reserved_timestamp = None
         self.empty_since = None       # time it became empty; None while filled
         self.task = 0                 # the abstract task serving it (routine-replace, repair, await)
+        self.unreachable = 0          # installs refused in a row as UNREACHABLE_LOCATION
+        self.unreachable_until = None  # no install is sent before this time (after such a refusal)
 
     @property
     def reserved(self):

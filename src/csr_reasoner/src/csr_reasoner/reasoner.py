@@ -43,7 +43,8 @@ class Params(object):
     """The reasoner's parameters (the node fills them from ~ parameters)."""
 
     def __init__(self, policy='csr', command_timeout=60.0, grasp_retry_timeout=20.0, max_grasp_failures=3,
-                 retry_period=30.0, max_retries=3, busy_retry=2.0, resync_timeout=10.0, collision_streak=3):
+                 retry_period=30.0, max_retries=3, busy_retry=2.0, resync_timeout=10.0, collision_streak=3,
+                 unreachable_backoff=8):
         self.policy = policies.policy(policy)   # ValueError for an unknown name
         self.command_timeout = command_timeout          # s without a report before CSR warns
         self.grasp_retry_timeout = grasp_retry_timeout  # s after FAILED_GRASP before a retry without news
@@ -56,6 +57,9 @@ class Params(object):
         self.collision_streak = collision_streak
         self.busy_retry = busy_retry                    # s before a command refused as busy or not ready is sent again
         self.resync_timeout = resync_timeout            # s to wait for the full update once control is back
+        # an install refused as UNREACHABLE_LOCATION: the compartment waits a retry_period, doubled with
+        # each refusal in a row up to this many retry_periods
+        self.unreachable_backoff = unreachable_backoff
 
 
 def _log_nothing(msg):
@@ -163,8 +167,15 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
                 break
             if task.abstract or (task.blocked_until is not None and task.blocked_until > self.now):
                 continue
+            if task.kind == ag.INSTALL_COMPONENT and self._unreachable(task.compartment):
+                continue
             return task
         return None
+
+    def _unreachable(self, cpt_id):
+        """Whether installs into the compartment wait (TLRPS refused the last as UNREACHABLE_LOCATION)."""
+        cpt = self.compartments.get(cpt_id)
+        return cpt is not None and cpt.unreachable_until is not None and cpt.unreachable_until > self.now
 
     def _tidy(self):
         """Nothing else to do: a failed or worn component lying in the staging area (put there when the
