@@ -97,6 +97,22 @@ bool CollisionWorld::valid(const ArmState& s, Contact* contact, const std::strin
   return !scene_.check(s, contact, grasped);
 }
 
+std::string CollisionWorld::nearestObject(const ArmState& s, double within, const std::set<std::string>& exclude,
+                                          const std::string& grasped)
+{
+  std::string best;
+  double nearest = within;
+  for (const auto& kv : scene_.contacts(s, grasped, within))
+  {
+    const std::string& thing = kv.first.second;
+    if (!present_.count(thing) || exclude.count(thing) || kv.second.distance > nearest)
+      continue;
+    nearest = kv.second.distance;
+    best = thing;
+  }
+  return best;
+}
+
 bool CollisionWorld::motionValid(const ArmState& a, const ArmState& b, double resolution, Contact* contact,
                                  ArmState* last_valid, const std::string& grasped)
 {

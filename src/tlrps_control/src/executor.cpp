@@ -1,6 +1,7 @@
 #include "tlrps_control/executor.h"
 
 #include <algorithm>
+#include <set>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -1023,7 +1024,14 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
     {
       // the arm ran into something the world model did not have where it is: find it in the world model
       pieceFree(piece_, &fb.state, &c);
-      const std::string blocker = blockerOf(c);
+      std::string blocker = blockerOf(c);
+      if (blocker.empty() && params_.contact_reach > 0.0)
+      {
+        // the check passes a touch too shallow for its tolerance: what the model has right there
+        std::set<std::string> leave_out{ held_, cmd_.object };
+        const std::string near = world_.nearestObject(fb.state, params_.contact_reach, leave_out, grasped_);
+        blocker = model_.find(near) ? near : "";
+      }
       const std::string what = blocker.empty() ? fb.stopped_by : blocker;
       std::string mark;
       if (blocker.empty() && params_.unseen_life > 0.0)

@@ -140,3 +140,27 @@ TEST(CollisionWorld, AnUnseenObstacleStopsTheArmUntilItsTimeIsUp)
   EXPECT_EQ(f.world.unseenCount(), 0u);
   EXPECT_TRUE(f.world.valid(over, &c)) << c.link << " " << c.object;
 }
+
+// The arm stopped at contact where the check finds nothing (a touch shallower than its tolerance, a
+// shape a little off): the object right there is named, not taken for something the camera missed
+TEST(CollisionWorld, TheObjectATouchingArmStoppedAtIsNamed)
+{
+  Fixture f;
+  f.see({ { "cylinder", 0.22, -0.15, 0.0, 1.0 } });
+  Contact c;
+  // the hand round the cylinder (15 mm in radius), each finger 19 mm out: nothing within 3 mm
+  const ArmState open = f.at(0.22, -0.15, 0.03, 0.019);
+  ASSERT_TRUE(f.world.valid(open, &c)) << c.link << " " << c.object;
+  EXPECT_EQ(f.world.nearestObject(open, 0.003, {}), "");
+  // 15 mm out: a finger half a millimetre from it; the check passes, the cylinder is named
+  const ArmState near = f.at(0.22, -0.15, 0.03, 0.015);
+  ASSERT_TRUE(f.world.valid(near, &c)) << c.link << " " << c.object;
+  EXPECT_EQ(f.world.nearestObject(near, 0.003, {}), "cylinder-1");
+  EXPECT_EQ(f.world.nearestObject(near, 0.003, { "cylinder-1" }), "") << "left out when asked";
+  EXPECT_EQ(f.world.nearestObject(near, 0.0002, {}), "") << "beyond the reach asked";
+  // an unseen obstacle as near is no object of the world model's
+  f.world.markUnseen(0.30, -0.15, 0.015, 0.04, 100.0);
+  const ArmState by_unseen = f.at(0.30, -0.15, 0.03, 0.015);
+  ASSERT_TRUE(f.world.valid(by_unseen, &c)) << c.link << " " << c.object;
+  EXPECT_EQ(f.world.nearestObject(by_unseen, 0.003, {}), "");
+}

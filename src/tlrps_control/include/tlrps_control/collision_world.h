@@ -6,6 +6,7 @@
 #include "tlrps_control/world_model.h"
 
 #include <map>
+#include <set>
 #include <string>
 
 namespace tlrps_control
@@ -40,6 +41,12 @@ public:
 
   /** @brief True if s is within the limits and touches nothing; otherwise fills contact. */
   bool valid(const ArmState& s, Contact* contact = nullptr, const std::string& grasped = "");
+
+  /** @brief The world model's object nearest to the arm (or what it holds) at s, within `within` m, a touch
+   *  however shallow included, leaving out `exclude`, the unseen obstacles and the workcell; "" if none.
+   *  The arm stopped at contact where valid() finds nothing: what it touched is this, most likely. */
+  std::string nearestObject(const ArmState& s, double within, const std::set<std::string>& exclude,
+                            const std::string& grasped = "");
 
   /** @brief Check the straight joint-space motion a -> b at steps of at most `resolution` rad per joint.
    *  On the first invalid state returns false with the contact and the last valid state before it. */

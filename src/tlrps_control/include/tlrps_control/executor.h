@@ -71,6 +71,10 @@ struct ExecutorParams
   // the arm does not run into it again and again (a bumper's mark, as a navigation costmap keeps one)
   double unseen_radius = 0.025;
   double unseen_life = 600.0;
+  // the arm stopped at contact but the check finds nothing there (it lets a touch shallower than its
+  // penetration tolerance pass; the world model's shapes and places are a little off): the object the
+  // world model has within contact_reach (m) of the stopped arm is what it touched, not an unseen one
+  double contact_reach = 0.003;
   // where the overhead camera looks from (x y z, table frame; empty: straight down): the arm hides the
   // table along the camera's rays, a link high above casting its shadow centimetres out
   std::vector<double> camera;
