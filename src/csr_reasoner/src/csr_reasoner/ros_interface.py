@@ -262,10 +262,11 @@ class CsrNode(object):
                     self.agenda_pub.publish(state[0])
                     self.workcell_pub.publish(state[1])
 
+
 # The interpreter hands its lock from a busy thread to a waiting one every 5 ms by default: an update
 # or report that arrives while the writer thread serialises a state message or a log line could wait
 # that long before its callback runs. Every 0.5 ms instead; the threads here mostly sleep on sockets,
-# so the extra hand-overs cost nothing measurable.
+# so hand-overs are few either way.
 SWITCH_INTERVAL = 0.0005
 
 
