@@ -239,7 +239,7 @@ class CsrNode(object):
         """The writer thread: log lines and state messages, in the order the cycles made them."""
         while not rospy.is_shutdown():
             try:
-                item = self.output.get(timeout=0.5)
+                logs, state = self.output.get(timeout=0.5)
             except queue.Empty:
                 continue
             got = time.monotonic()
@@ -249,18 +249,11 @@ class CsrNode(object):
                 if wait <= 0.0:
                     break
                 time.sleep(wait)
-            items = [item]
-            while True:
-                try:
-                    items.append(self.output.get_nowait())
-                except queue.Empty:
-                    break
-            for logs, state in items:
-                for log, line in logs:
-                    log(line)
-                if state is not None:
-                    self.agenda_pub.publish(state[0])
-                    self.workcell_pub.publish(state[1])
+            for log, line in logs:
+                log(line)
+            if state is not None:
+                self.agenda_pub.publish(state[0])
+                self.workcell_pub.publish(state[1])
 
 
 # The interpreter hands its lock from a busy thread to a waiting one every 5 ms by default: an update
