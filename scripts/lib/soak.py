@@ -117,17 +117,21 @@ def main():
     died, exc = deaths(log), exceptions(log)
     belief = r.get('belief') or {'agree': 0, 'csr_only': [], 'truth_only': ['no belief']}
     m = r.get('metrics') or {}
-    # components lost track of: at the end, once quiet (the metrics' last row, written after the wait
-    # for a quiet moment), not at the run's last second, when a command may be under way: between the
-    # release of a part and the report of it CSR's belief has it where it was (x41: 1 at 299.9 s, 0 at
-    # 304.2 s when the report came)
+    # components lost track of: at the end, at the quiet moment the belief was taken at (the metrics
+    # node's count then), not at the run's last second with a command under way (between the release of
+    # a part and its report CSR's belief has it where it was: x41, 1 at 299.9 s, 0 at 304.2 s), nor at
+    # the metrics' last row, written as the nodes stop, after it (x46: a spare that came at 318 s, 1 at
+    # 318.9 s). The last row only where the run recorded no such moment.
     lost = m.get('lost_track', -1)
-    csv_path = os.path.join(run, 'metrics.csv')
-    if os.path.exists(csv_path):
-        with open(csv_path) as f:
-            last = list(csv.DictReader(f))[-1:]
-        if last:
-            lost = float(last[0]['lost_track'])
+    if belief.get('quiet') and belief.get('lost_track') is not None:
+        lost = float(belief['lost_track'])
+    else:
+        csv_path = os.path.join(run, 'metrics.csv')
+        if os.path.exists(csv_path):
+            with open(csv_path) as f:
+                last = list(csv.DictReader(f))[-1:]
+            if last:
+                lost = float(last[0]['lost_track'])
     mem = dict((name, memory_growth(s, args.settle)) for name, s in (r.get('memory_kb') or {}).items())
     rows = [
         ('run reached its end', r['status'] == 0, 'status %s %s' % (r['status'], r.get('error') or '')),

@@ -458,11 +458,16 @@ def main():
         # the first agreeing one within 30 s of wall time, else the last quiet one, else the last
         agreement, quiet_one = None, None
         deadline = time.time() + args.settle
+        # (with the metrics node's count of components lost track of at that same moment: the nodes run
+        # on until they are stopped, and the metrics' last row may fall on a spare that arrived since, or
+        # a part released, before CSR has it: soak x46, 1 at 318.9 s, a spare that came at 318 s)
         agreement = belief_against_truth(belief[0], watch.truth_msg)
         agreement['quiet'] = watch.quiet(10.0)
+        agreement['lost_track'] = watch.metrics.lost_track if watch.metrics is not None else None
         while time.time() < deadline and proc.poll() is None:
             a = belief_against_truth(belief[0], watch.truth_msg)
             a['quiet'] = watch.quiet(10.0)
+            a['lost_track'] = watch.metrics.lost_track if watch.metrics is not None else None
             agreement = a
             if a['quiet']:
                 quiet_one = a
