@@ -138,6 +138,38 @@ bool Executor::adoptHand(const Hand& h, std::string* why)
   return true;
 }
 
+bool Executor::adoptGrasp(const std::string& id, const ArmState& s, std::string* why)
+{
+  if (busy())
+  {
+    *why = "busy";
+    return false;
+  }
+  const WorldObject* o = model_.find(id);
+  const auto ty = o ? types_.find(o->type) : types_.end();
+  if (!o || ty == types_.end() || o->held)
+  {
+    *why = "'" + id + "' is not an object of the world model on the table";
+    return false;
+  }
+  syncWorld();
+  Eigen::Isometry3d obj;
+  if (!world_.scene().objectPose(id, &obj))
+  {
+    *why = "'" + id + "' is not in the collision world";
+    return false;
+  }
+  const Eigen::Vector3d off = obj.translation() - ik_.tool(s).translation();
+  if (off.head<2>().norm() > ty->second.footprint() || std::abs(off.z()) > ty->second.height())
+  {
+    *why = id + " is " + num(off.head<2>().norm()) + " m across and " + num(off.z()) +
+           " m up from the tool point: not between the fingers";
+    return false;
+  }
+  const Eigen::Isometry3d hand = world_.scene().linkPoses(s).at(pick_place_.handLink());
+  return adoptHand(Hand{ id, hand.inverse() * obj, 2.0 * s.finger }, why);
+}
+
 std::vector<Occluder> Executor::occluders(const ArmState& s) const
 {
   std::vector<Occluder> occ;

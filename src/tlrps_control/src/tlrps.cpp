@@ -46,6 +46,14 @@ void Tlrps::frame(const workcell_lcm::Workspace& ws)
     dets.push_back(d);
   }
   const double taken = ws.utime > 0 ? static_cast<double>(ws.utime) * 1e-6 : -1.0;
+  if (interrupted_ && !restored_hand_)
+  {
+    // carrying on from a TLRPS stopped in a command, before the arm has said whether the fingers are
+    // closed on its object (the state file can be a moment older than the grasp): the picture may not
+    // show on the table a part that is in the hand, and a Delete of it would follow
+    ++stale_;
+    return;
+  }
   if (taken >= 0.0 && taken < hand_changed_at_)
   {
     // taken before the arm last took or let go of something: it shows the object where it no longer
@@ -416,6 +424,17 @@ bool Tlrps::tick(double now, bool arm_connected, std::vector<ArmCommand>* out, T
       }
       log_.info("carrying on from the previous TLRPS" + note);
       restored_hand_.reset();
+    }
+    else if (interrupted_ && fb.force_switch && !interrupted_->object.empty())
+    {
+      // the fingers closed on its object before the previous TLRPS had the gripper's answer: the hand
+      // holds it (else the world model, not seeing it on the table, would delete a part in the hand)
+      std::string why;
+      if (exec_.adoptGrasp(interrupted_->object, fb.state, &why))
+        note = "; the hand holds " + interrupted_->object + " (it closed on it as the previous TLRPS stopped)";
+      else
+        note = "; the fingers are closed on something, not " + interrupted_->object + " (" + why + ")";
+      log_.info("carrying on from the previous TLRPS" + note);
     }
     if (interrupted_)
     {

@@ -475,6 +475,77 @@ TEST(Tlrps, ARestartedTlrpsCarriesOnFromItsStateWithTheSameIdsAndWhatTheHandHold
   EXPECT_TRUE(h.tlrps->model().find("box-2") != nullptr);
 }
 
+TEST(Tlrps, ARestartedTlrpsTakesOverWhatTheFingersClosedOnBeforeItsPredecessorKnew)
+{
+  // killed between the plant's grasp and the gripper's answer: the state file has the command under
+  // way and no hand. (restart.test under load: the world model, not seeing the part on the table,
+  // deleted the part in the hand.)
+  Harness h;
+  h.plant.addObject("box", 0.15, 0.195, 0.0);
+  h.plant.addObject("cylinder", 0.05, 0.195, 0.0);
+  h.run(20.0);
+  TaskCommand c;
+  c.id = 7;
+  c.source = "csr";
+  c.verb = TaskCommand::PUT_AT;
+  c.object = "box-1";
+  c.x = 0.10;
+  c.y = -0.245;
+  TaskReport r;
+  ASSERT_FALSE(h.tlrps->command(c, true, h.t, &r)) << r.detail;
+  std::string text = h.tlrps->state(h.t, "run 1");
+  for (int k = 0; k < 6000 && h.plant.held().empty(); ++k)
+  {
+    text = h.tlrps->state(h.t, "run 1");  // the last written before the fingers closed
+    h.run(0.01);
+  }
+  ASSERT_EQ(h.plant.held(), "box-1") << "the box never came into the hand";
+  ASSERT_EQ(text.find("\nhand "), std::string::npos) << text;
+  ASSERT_NE(text.find("\ncommand 7 "), std::string::npos) << text;
+
+  h.plant.stop();
+  TlrpsLog log;
+  log.info = [&h](const std::string& s) { h.infos.push_back(s); };
+  log.error = [&h](const std::string& s) { h.errors.push_back(s); };
+  h.tlrps = std::make_unique<Tlrps>(h.d.arm, h.d.types, h.d.wc, TlrpsParams(), log);
+  std::string why;
+  ASSERT_TRUE(h.tlrps->restore(text, h.t + 1.0, 1e9, "run 1", &why)) << why;
+  h.t += 1.0;
+  // pictures before the arm has answered (the node's first tick comes after them): not read yet
+  for (int k = 0; k < 12; ++k)
+  {
+    h.t += 0.1;
+    h.tlrps->frame(h.picture());
+  }
+  ASSERT_TRUE(h.tlrps->model().find("box-1") != nullptr) << "the box in the hand deleted before the arm answered";
+  const std::size_t reports = h.reports.size(), updates = h.updates.size();
+  h.run(30.0);
+  ASSERT_EQ(h.reports.size(), reports + 1);
+  const TaskReport& again = h.reports.back();
+  EXPECT_EQ(again.outcome, TaskReport::REJECTED);
+  EXPECT_EQ(again.rejection, TaskReport::NOT_READY);
+  EXPECT_EQ(again.held, "box-1") << again.detail;
+  EXPECT_NE(again.detail.find("the hand holds box-1"), std::string::npos) << again.detail;
+  EXPECT_EQ(h.tlrps->executor().held(), "box-1");
+  ASSERT_GT(h.updates.size(), updates);
+  for (std::size_t k = updates; k < h.updates.size(); ++k)
+    for (const auto& ch : h.updates[k].changes)
+      EXPECT_FALSE(ch.kind == Change::DELETE && ch.object == "box-1") << "the box in the hand deleted";
+  // sent again, it puts the box where it was to go
+  c.id = 8;
+  if (!h.tlrps->command(c, true, h.t, &r))
+    for (int k = 0; k < 1200 && h.reports.size() == reports + 1; ++k)
+      h.run(0.05);
+  ASSERT_EQ(h.reports.size(), reports + 2);
+  EXPECT_EQ(h.reports.back().outcome, TaskReport::DONE) << h.reports.back().detail;
+  const auto& box = h.plant.objects().at("box-1");
+  EXPECT_NEAR(box.position.x(), 0.10, 0.01);
+  EXPECT_NEAR(box.position.y(), -0.245, 0.01);
+  // an object far from the tool point is not taken for one between the fingers
+  EXPECT_FALSE(h.tlrps->executor().adoptGrasp("cylinder-1", h.plant.arm(), &why));
+  EXPECT_NE(why.find("not between the fingers"), std::string::npos) << why;
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -171,6 +171,12 @@ public:
   /** @brief Take over what the hand of a previous TLRPS held (the arm's force switch says it still
    *  does). False, with why, when busy or the object is unknown. */
   bool adoptHand(const Hand& h, std::string* why);
+  /** @brief Take over an object the fingers closed on before the previous TLRPS recorded the grasp (it
+   *  stopped between the plant's grasp and the gripper's acknowledgement): the hand, in state s, holds
+   *  id where the world model has it. False, with why, when busy, id is unknown or held, or it is not
+   *  between the fingers (its centre farther from the tool point than its footprint across, or than
+   *  its height up or down). */
+  bool adoptGrasp(const std::string& id, const ArmState& s, std::string* why);
   /** @brief The command under way, nullptr if none (homing is none). */
   const TaskCommand* inFlight() const
   {

@@ -129,7 +129,8 @@ public:
   {
     return frames_;
   }
-  /** @brief Frames left out because they were taken before the arm last took or let go of something. */
+  /** @brief Frames left out because they were taken before the arm last took or let go of something,
+   *  or came while a restarted TLRPS did not yet know whether the hand holds its command's object. */
   unsigned long staleFrames() const
   {
     return stale_;
