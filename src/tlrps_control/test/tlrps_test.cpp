@@ -29,6 +29,7 @@ struct Harness
   std::uint32_t trajectories = 0, gripper_commands = 0, frame = 0;
   double t = 0.0;
   double picture_latency = 0.0;  // s from a picture's instant until TLRPS has it (camera and classifier)
+  double offset_y = 0.0;         // added to every detection's y (a camera's error)
   std::deque<workcell_lcm::Workspace> pictures;  // taken, not yet arrived
 
   explicit Harness(TlrpsParams p = TlrpsParams())
@@ -47,7 +48,7 @@ struct Harness
     for (const auto& kv : plant.objects())
       if (!kv.second.held)
         ws.detections.push_back(
-            workcell_lcm::Detection{ kv.second.type, kv.second.position.x(), kv.second.position.y(), kv.second.theta, 1.0 });
+            workcell_lcm::Detection{ kv.second.type, kv.second.position.x(), kv.second.position.y() + offset_y, kv.second.theta, 1.0 });
     return ws;
   }
 
@@ -544,6 +545,36 @@ TEST(Tlrps, ARestartedTlrpsTakesOverWhatTheFingersClosedOnBeforeItsPredecessorKn
   // an object far from the tool point is not taken for one between the fingers
   EXPECT_FALSE(h.tlrps->executor().adoptGrasp("cylinder-1", h.plant.arm(), &why));
   EXPECT_NE(why.find("not between the fingers"), std::string::npos) << why;
+}
+
+// DISABLED: a known failure, not fixed (README, the mission figure, session 12): the world model 1 to
+// 1.5 mm off in y makes TLRPS choose a grasp along 120 degrees, and the plant stops the left finger
+// against the bin one step into the closing (FAILED_GRASP). Run it with --gtest_also_run_disabled_tests.
+TEST(Tlrps, DISABLED_ATriangleInACompartmentIsTakenWhereTheWorldModelHasItAMillimetreOff)
+{
+  // wearout, seed 2 (session 12): 15 to 19 FAILED_GRASP a run on the initial triangle of compartment-2-1
+  for (double dy : { -0.0015, -0.001, 0.0, 0.001, 0.0015 })
+  {
+    Harness h;
+    h.offset_y = dy;
+    const auto* cpt = h.d.wc.compartment("compartment-2-1");
+    h.plant.addObject("triangle", cpt->x, cpt->y, 0.0);
+    h.run(20.0);
+    ASSERT_EQ(h.tlrps->model().objects().size(), 1u);
+    TaskCommand c;
+    c.id = 1;
+    c.source = "csr";
+    c.verb = TaskCommand::PUT_AT;
+    c.object = h.tlrps->model().objects().begin()->first;
+    c.x = 0.051;
+    c.y = -0.245;
+    TaskReport r;
+    ASSERT_FALSE(h.tlrps->command(c, true, h.t, &r)) << r.detail;
+    for (int k = 0; k < 600 && h.reports.empty(); ++k)
+      h.run(0.1);
+    ASSERT_EQ(h.reports.size(), 1u) << dy;
+    EXPECT_EQ(h.reports[0].outcome, TaskReport::DONE) << "the model " << dy << " m off in y: " << h.reports[0].detail;
+  }
 }
 
 int main(int argc, char** argv)
