@@ -84,9 +84,9 @@ def main(root, runner_failed=False):
         total_failed += failed
         total_skipped += skipped
     if total_skipped:
-        print('%d passed, %d failed, %d skipped' % (total_passed, total_failed, total_skipped))
-    else:
-        print('%d passed, %d failed' % (total_passed, total_failed))
+        print('%d skipped (disabled or not run)' % total_skipped)
+    # the last line stays plain, whatever was skipped
+    print('%d passed, %d failed' % (total_passed, total_failed))
     return 0 if total_passed > 0 and total_failed == 0 else 1
 
 
