@@ -34,6 +34,12 @@ struct Harness
 
   explicit Harness(TlrpsParams p = TlrpsParams())
   {
+    respawn(p);
+  }
+
+  /** @brief A new Tlrps in place of the old (the node killed and started again), logging here. */
+  void respawn(TlrpsParams p = TlrpsParams())
+  {
     TlrpsLog log;
     log.info = [this](const std::string& s) { infos.push_back(s); };
     log.error = [this](const std::string& s) { errors.push_back(s); };
@@ -401,6 +407,37 @@ TEST(Tlrps, ACommandBeforeTheArmIsHomeIsRefused)
   EXPECT_FALSE(h.tlrps->executor().busy());
 }
 
+namespace
+{
+/** @brief The restart tests' command: box-1 to the scrap area, as CSR sends it. */
+TaskCommand boxToScrap()
+{
+  TaskCommand c;
+  c.id = 7;
+  c.source = "csr";
+  c.verb = TaskCommand::PUT_AT;
+  c.object = "box-1";
+  c.x = 0.10;
+  c.y = -0.245;
+  return c;
+}
+
+/** @brief The restart tests' end: the command sent again (id 8) puts the held box where it was to go. */
+void sendAgainAndPutDown(Harness& h, TaskCommand c, std::size_t reports)
+{
+  TaskReport r;
+  c.id = 8;
+  if (!h.tlrps->command(c, true, h.t, &r))
+    for (int k = 0; k < 1200 && h.reports.size() == reports + 1; ++k)
+      h.run(0.05);
+  ASSERT_EQ(h.reports.size(), reports + 2);
+  EXPECT_EQ(h.reports.back().outcome, TaskReport::DONE) << h.reports.back().detail;
+  const auto& box = h.plant.objects().at("box-1");
+  EXPECT_NEAR(box.position.x(), c.x, 0.01);
+  EXPECT_NEAR(box.position.y(), c.y, 0.01);
+}
+}  // namespace
+
 TEST(Tlrps, ARestartedTlrpsCarriesOnFromItsStateWithTheSameIdsAndWhatTheHandHolds)
 {
   Harness h;
@@ -412,13 +449,7 @@ TEST(Tlrps, ARestartedTlrpsCarriesOnFromItsStateWithTheSameIdsAndWhatTheHandHold
   for (const auto& kv : h.tlrps->model().objects())
     before.insert(kv.first);
   ASSERT_EQ(before, (std::set<std::string>{ "box-1", "cylinder-1" }));
-  TaskCommand c;
-  c.id = 7;
-  c.source = "csr";
-  c.verb = TaskCommand::PUT_AT;
-  c.object = "box-1";
-  c.x = 0.10;
-  c.y = -0.245;
+  TaskCommand c = boxToScrap();
   TaskReport r;
   ASSERT_FALSE(h.tlrps->command(c, true, h.t, &r)) << r.detail;
   for (int k = 0; k < 600 && h.plant.held().empty(); ++k)
@@ -429,10 +460,7 @@ TEST(Tlrps, ARestartedTlrpsCarriesOnFromItsStateWithTheSameIdsAndWhatTheHandHold
 
   // the node dies (kill -9); another starts on the same arm, which stopped where it was
   h.plant.stop();
-  TlrpsLog log;
-  log.info = [&h](const std::string& s) { h.infos.push_back(s); };
-  log.error = [&h](const std::string& s) { h.errors.push_back(s); };
-  h.tlrps = std::make_unique<Tlrps>(h.d.arm, h.d.types, h.d.wc, TlrpsParams(), log);
+  h.respawn();
   std::string why;
   EXPECT_FALSE(h.tlrps->restore(text, h.t, 1e9, "run 2", &why));
   EXPECT_NE(why.find("another workcell"), std::string::npos) << why;
@@ -461,15 +489,7 @@ TEST(Tlrps, ARestartedTlrpsCarriesOnFromItsStateWithTheSameIdsAndWhatTheHandHold
       after.insert(ch.object);
   EXPECT_EQ(after, before);
   // the command sent again puts the held box where it was to go
-  c.id = 8;
-  if (!h.tlrps->command(c, true, h.t, &r))
-    for (int k = 0; k < 1200 && h.reports.size() == reports + 1; ++k)
-      h.run(0.05);
-  ASSERT_EQ(h.reports.size(), reports + 2);
-  EXPECT_EQ(h.reports.back().outcome, TaskReport::DONE) << h.reports.back().detail;
-  const auto& box = h.plant.objects().at("box-1");
-  EXPECT_NEAR(box.position.x(), 0.10, 0.01);
-  EXPECT_NEAR(box.position.y(), -0.245, 0.01);
+  sendAgainAndPutDown(h, c, reports);
   // a new object continues the numbering: no id is used twice in the run
   h.plant.addObject("box", 0.05, -0.245, 0.0);
   h.run(3.0);
@@ -485,13 +505,7 @@ TEST(Tlrps, ARestartedTlrpsTakesOverWhatTheFingersClosedOnBeforeItsPredecessorKn
   h.plant.addObject("box", 0.15, 0.195, 0.0);
   h.plant.addObject("cylinder", 0.05, 0.195, 0.0);
   h.run(20.0);
-  TaskCommand c;
-  c.id = 7;
-  c.source = "csr";
-  c.verb = TaskCommand::PUT_AT;
-  c.object = "box-1";
-  c.x = 0.10;
-  c.y = -0.245;
+  TaskCommand c = boxToScrap();
   TaskReport r;
   ASSERT_FALSE(h.tlrps->command(c, true, h.t, &r)) << r.detail;
   std::string text = h.tlrps->state(h.t, "run 1");
@@ -505,10 +519,7 @@ TEST(Tlrps, ARestartedTlrpsTakesOverWhatTheFingersClosedOnBeforeItsPredecessorKn
   ASSERT_NE(text.find("\ncommand 7 "), std::string::npos) << text;
 
   h.plant.stop();
-  TlrpsLog log;
-  log.info = [&h](const std::string& s) { h.infos.push_back(s); };
-  log.error = [&h](const std::string& s) { h.errors.push_back(s); };
-  h.tlrps = std::make_unique<Tlrps>(h.d.arm, h.d.types, h.d.wc, TlrpsParams(), log);
+  h.respawn();
   std::string why;
   ASSERT_TRUE(h.tlrps->restore(text, h.t + 1.0, 1e9, "run 1", &why)) << why;
   h.t += 1.0;
@@ -532,16 +543,8 @@ TEST(Tlrps, ARestartedTlrpsTakesOverWhatTheFingersClosedOnBeforeItsPredecessorKn
   for (std::size_t k = updates; k < h.updates.size(); ++k)
     for (const auto& ch : h.updates[k].changes)
       EXPECT_FALSE(ch.kind == Change::DELETE && ch.object == "box-1") << "the box in the hand deleted";
-  // sent again, it puts the box where it was to go
-  c.id = 8;
-  if (!h.tlrps->command(c, true, h.t, &r))
-    for (int k = 0; k < 1200 && h.reports.size() == reports + 1; ++k)
-      h.run(0.05);
-  ASSERT_EQ(h.reports.size(), reports + 2);
-  EXPECT_EQ(h.reports.back().outcome, TaskReport::DONE) << h.reports.back().detail;
-  const auto& box = h.plant.objects().at("box-1");
-  EXPECT_NEAR(box.position.x(), 0.10, 0.01);
-  EXPECT_NEAR(box.position.y(), -0.245, 0.01);
+  // the command sent again puts the held box where it was to go
+  sendAgainAndPutDown(h, c, reports);
   // an object far from the tool point is not taken for one between the fingers
   EXPECT_FALSE(h.tlrps->executor().adoptGrasp("cylinder-1", h.plant.arm(), &why));
   EXPECT_NE(why.find("not between the fingers"), std::string::npos) << why;
