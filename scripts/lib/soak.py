@@ -120,7 +120,7 @@ def main():
     # components lost track of: at the end, at the quiet moment the belief was taken at (the metrics
     # node's count then), not at the run's last second with a command under way (between the release of
     # a part and its report CSR's belief has it where it was: x41, 1 at 299.9 s, 0 at 304.2 s), nor at
-    # the metrics' last row, written as the nodes stop, after it (x46: a spare that came at 318 s, 1 at
+    # the metrics' last row, written as the nodes stop, after it (session 12: a spare that came at 318 s, 1 at
     # 318.9 s). The last row only where the run recorded no such moment.
     lost = m.get('lost_track', -1)
     if belief.get('quiet') and belief.get('lost_track') is not None:

@@ -460,7 +460,7 @@ def main():
         deadline = time.time() + args.settle
         # (with the metrics node's count of components lost track of at that same moment: the nodes run
         # on until they are stopped, and the metrics' last row may fall on a spare that arrived since, or
-        # a part released, before CSR has it: soak x46, 1 at 318.9 s, a spare that came at 318 s)
+        # a part released, before CSR has it: a soak of session 12, 1 at 318.9 s, a spare that came at 318 s)
         agreement = belief_against_truth(belief[0], watch.truth_msg)
         agreement['quiet'] = watch.quiet(10.0)
         agreement['lost_track'] = watch.metrics.lost_track if watch.metrics is not None else None
