@@ -129,6 +129,43 @@ struct Harness
 };
 }  // namespace
 
+namespace
+{
+/** @brief A put-at of `object` to (x, y), as CSR sends it. */
+TaskCommand putAt(std::uint32_t id, const std::string& object, double x, double y)
+{
+  TaskCommand c;
+  c.id = id;
+  c.source = "csr";
+  c.verb = TaskCommand::PUT_AT;
+  c.object = object;
+  c.x = x;
+  c.y = y;
+  return c;
+}
+
+/** @brief The restart tests' command: box-1 to the scrap area. */
+TaskCommand boxToScrap()
+{
+  return putAt(7, "box-1", 0.10, -0.245);
+}
+
+/** @brief The restart tests' end: the command sent again (id 8) puts the held box where it was to go. */
+void sendAgainAndPutDown(Harness& h, TaskCommand c, std::size_t reports)
+{
+  TaskReport r;
+  c.id = 8;
+  if (!h.tlrps->command(c, true, h.t, &r))
+    for (int k = 0; k < 1200 && h.reports.size() == reports + 1; ++k)
+      h.run(0.05);
+  ASSERT_EQ(h.reports.size(), reports + 2);
+  EXPECT_EQ(h.reports.back().outcome, TaskReport::DONE) << h.reports.back().detail;
+  const auto& box = h.plant.objects().at("box-1");
+  EXPECT_NEAR(box.position.x(), c.x, 0.01);
+  EXPECT_NEAR(box.position.y(), c.y, 0.01);
+}
+}  // namespace
+
 TEST(Tlrps, TheFirstUpdateIsFullAndComesOnlyOnceTheArmIsHomeAndTheSceneWasSeen)
 {
   Harness h;
@@ -327,13 +364,7 @@ TEST(Tlrps, AComponentTheArmLiftsOutIsNoFail)
   sendHealth(h);
   const std::size_t before = h.updates.size();
   ASSERT_EQ(h.tlrps->model().objects().size(), 1u);
-  TaskCommand c;
-  c.id = 1;
-  c.source = "csr";
-  c.verb = TaskCommand::PUT_AT;
-  c.object = h.tlrps->model().objects().begin()->first;
-  c.x = 0.05;
-  c.y = 0.20;
+  TaskCommand c = putAt(1, h.tlrps->model().objects().begin()->first, 0.05, 0.20);
   TaskReport r;
   ASSERT_FALSE(h.tlrps->command(c, true, h.t, &r)) << r.detail;
   for (int k = 0; k < 600 && h.reports.empty(); ++k)
@@ -407,36 +438,6 @@ TEST(Tlrps, ACommandBeforeTheArmIsHomeIsRefused)
   EXPECT_FALSE(h.tlrps->executor().busy());
 }
 
-namespace
-{
-/** @brief The restart tests' command: box-1 to the scrap area, as CSR sends it. */
-TaskCommand boxToScrap()
-{
-  TaskCommand c;
-  c.id = 7;
-  c.source = "csr";
-  c.verb = TaskCommand::PUT_AT;
-  c.object = "box-1";
-  c.x = 0.10;
-  c.y = -0.245;
-  return c;
-}
-
-/** @brief The restart tests' end: the command sent again (id 8) puts the held box where it was to go. */
-void sendAgainAndPutDown(Harness& h, TaskCommand c, std::size_t reports)
-{
-  TaskReport r;
-  c.id = 8;
-  if (!h.tlrps->command(c, true, h.t, &r))
-    for (int k = 0; k < 1200 && h.reports.size() == reports + 1; ++k)
-      h.run(0.05);
-  ASSERT_EQ(h.reports.size(), reports + 2);
-  EXPECT_EQ(h.reports.back().outcome, TaskReport::DONE) << h.reports.back().detail;
-  const auto& box = h.plant.objects().at("box-1");
-  EXPECT_NEAR(box.position.x(), c.x, 0.01);
-  EXPECT_NEAR(box.position.y(), c.y, 0.01);
-}
-}  // namespace
 
 TEST(Tlrps, ARestartedTlrpsCarriesOnFromItsStateWithTheSameIdsAndWhatTheHandHolds)
 {
@@ -564,13 +565,7 @@ TEST(Tlrps, DISABLED_ATriangleInACompartmentIsTakenWhereTheWorldModelHasItAMilli
     h.plant.addObject("triangle", cpt->x, cpt->y, 0.0);
     h.run(20.0);
     ASSERT_EQ(h.tlrps->model().objects().size(), 1u);
-    TaskCommand c;
-    c.id = 1;
-    c.source = "csr";
-    c.verb = TaskCommand::PUT_AT;
-    c.object = h.tlrps->model().objects().begin()->first;
-    c.x = 0.051;
-    c.y = -0.245;
+    TaskCommand c = putAt(1, h.tlrps->model().objects().begin()->first, 0.051, -0.245);
     TaskReport r;
     ASSERT_FALSE(h.tlrps->command(c, true, h.t, &r)) << r.detail;
     for (int k = 0; k < 600 && h.reports.empty(); ++k)
