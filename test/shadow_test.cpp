@@ -344,7 +344,7 @@ TEST(Stack, APartPutOnASpareIsRunIntoOnceThenAvoided)
   TaskReport r = loop.command(TaskCommand::PUT_IN, cyl, "compartment-3-2");
   EXPECT_EQ(r.outcome, TaskReport::COLLISION) << r.detail;
   EXPECT_NE(r.detail.find("unseen-1"), std::string::npos) << r.detail;
-  EXPECT_EQ(loop.tlrps->executor().world().unseenCount(), 1u);
+  EXPECT_EQ(loop.tlrps->executor().world().unseenCount(), 1u) << r.detail;
   EXPECT_TRUE(loop.plant.held().empty()) << "nothing in the hand";
   loop.run(5.0);
   const auto trajectories = loop.trajectories;

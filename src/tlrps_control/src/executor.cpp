@@ -546,7 +546,9 @@ void Executor::startRecovery(const TaskReport& report, bool back_out)
   release_note_.clear();
   if (back_out && had_motion)
     steps_.push_back(Step{ Step::BACK_OUT, back_to, {}, 0.0 });
-  steps_.push_back(Step{ Step::ESCAPE, {}, {}, 0.0 });  // up, out of whatever the hand is near
+  Step escape{ Step::ESCAPE, {}, {}, 0.0 };  // up, out of whatever the hand is near
+  escape.rise_clear = back_out;
+  steps_.push_back(escape);
   if (!held_.empty() && params_.recovery != "hold")
     steps_.push_back(Step{ Step::RETURN, {}, {}, 0.0 });
   steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
@@ -702,7 +704,7 @@ Executor::Phase Executor::startStep(const ArmFeedback& fb, double now, std::vect
     case Step::RETURN:
       return startReturn(fb);
     case Step::ESCAPE:
-      return startEscape(from, fb, now, out);
+      return startEscape(step, from, fb, now, out);
   }
   return Phase::NEXT_STEP;
 }
@@ -933,7 +935,7 @@ Executor::Phase Executor::startReturn(const ArmFeedback& fb)
   return Phase::NEXT_STEP;
 }
 
-Executor::Phase Executor::startEscape(const ArmState& from, const ArmFeedback& fb, double now,
+Executor::Phase Executor::startEscape(const Step& step, const ArmState& from, const ArmFeedback& fb, double now,
                                       std::vector<ArmCommand>* out)
 {
   // straight up from where the hand is, to the approach height: out of what it touches (unchecked: it
@@ -944,12 +946,17 @@ Executor::Phase Executor::startEscape(const ArmState& from, const ArmFeedback& f
   const Eigen::Isometry3d tool = ik_.tool(from);
   const bool touching = !world_.valid(from, nullptr, grasped_);
   const double z = tool.translation().z(), top = params_.pick_place.approach_height;
-  if (tool.linear().col(0).z() > -0.9 || (!touching && z > top - 0.005))
+  // after a stop at contact with something the world model did not have, how tall it is nobody knows
+  // (its mark reaches only up to the grasp point): the hand rises as out of a contact before it moves
+  // sideways over it
+  const bool rise = touching || step.rise_clear;
+  if (tool.linear().col(0).z() > -0.9 || (!rise && z > top - 0.005))
     return Phase::NEXT_STEP;
   const double roll = std::atan2(tool.linear()(1, 1), tool.linear()(0, 1)) / DEG;
   // touching, it rises at least 3 cm, out of what may stand taller than the approach height
   const auto up = pick_place_.line(tool.translation().x(), tool.translation().y(), z,
-                                   touching ? std::max(z + 0.03, top) : top, roll, from.finger);
+                                   rise ? std::max(z + (step.rise_clear ? params_.rise_after_contact : 0.03), top) : top,
+                                   roll, from.finger);
   if (up.empty() && touching)
   {
     fail(fb, TaskReport::COLLISION, "", cmd_.object + ": the arm is in contact and cannot rise out of it", out,

@@ -84,9 +84,20 @@ bool PickPlace::lineFree(const std::vector<ArmState>& path, const std::string& g
   return true;
 }
 
-void PickPlace::note(Failures& f, const Contact& c) const
+std::vector<double> PickPlace::openings(double width, double max_width) const
 {
-  if (movable(c.object))
+  std::vector<double> w;
+  const double narrowest = width + 2.0 * params_.min_clearance;
+  for (double o = std::min(width + 2.0 * params_.finger_clearance, max_width); o >= narrowest - 1e-9; o -= 0.002)
+    w.push_back(o);
+  if (narrowest <= max_width + 1e-9 && (w.empty() || w.back() > narrowest + 1e-4))
+    w.push_back(narrowest);
+  return w;
+}
+
+void PickPlace::note(Failures& f, const Contact& c, const std::string& self) const
+{
+  if (movable(c.object) && c.object != self)
   {
     if (f.blocker.empty())
       f.blocker = c.object;
@@ -171,8 +182,7 @@ HandPose PickPlace::pick(const std::string& id, const std::string& type,
       double lo, hi;
       ty->second.extentRange(theta, d, &lo, &hi);
       const double gx = x + 0.5 * (lo + hi) * std::cos(d * DEG), gy = y + 0.5 * (lo + hi) * std::sin(d * DEG);
-      for (double w = std::min(e + 2.0 * params_.finger_clearance, max_width); w >= e + 2.0 * params_.min_clearance - 1e-9;
-           w -= 0.002)
+      for (const double w : openings(e, max_width))
       {
         const IkResult r = ik_.topDown(gx, gy, z_at, d, w / 2.0);
         if (!r.ok)
@@ -184,7 +194,7 @@ HandPose PickPlace::pick(const std::string& id, const std::string& type,
         Contact c;
         if (!world_.valid(r.state, &c, id))
         {
-          note(f, c);
+          note(f, c, id);
           continue;  // narrower may clear a wall or a neighbour
         }
         const std::vector<ArmState> down = line(gx, gy, z_above, z_at, d, w / 2.0);
@@ -196,7 +206,7 @@ HandPose PickPlace::pick(const std::string& id, const std::string& type,
         }
         if (!lineFree(down, id, &c))
         {
-          note(f, c);
+          note(f, c, id);
           continue;
         }
         const HandPose h = found(d, w, e, down, obj);
@@ -290,9 +300,10 @@ HandPose PickPlace::place(const std::string& id, const std::string& type, const 
     world_.scene().setObject(id, type, released);
     std::vector<double> free_widths;
     bool narrowed = false;
-    for (double w = std::min(held_width + 2.0 * params_.finger_clearance, max_width);
-         w >= held_width + 2.0 * params_.min_clearance - 1e-9 && free_widths.size() < 2; w -= 0.002)
+    for (const double w : openings(held_width, max_width))
     {
+      if (free_widths.size() >= 2)
+        break;
       std::vector<ArmState> up(down.rbegin(), down.rend());
       for (auto& s : up)
         s.finger = w / 2.0;

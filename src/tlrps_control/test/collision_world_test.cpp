@@ -41,6 +41,26 @@ TEST(CollisionWorld, QueriesNameWhatWouldBeHit)
   EXPECT_EQ(c.object, "joint limits");
 }
 
+// Session 13: with Bullet in metres, EPA read this pose (compartment-2-1, the fingers 35.4 mm apart
+// across 120 deg, the left pad's corner 2.2 mm into the wall at y = 26 mm) as 1.2 mm clear of the wall:
+// TLRPS took the grasp, and the arm stopped against the wall as the fingers closed, again and again.
+TEST(CollisionWorld, AFingerCornerTwoMillimetresIntoAWallIsACollisionAndItsDepthIsRead)
+{
+  Fixture f;
+  f.see({});
+  const ArmState s = f.at(0.177585, 0.002684, 0.03151, 0.0177, 120.0);
+  Contact c;
+  EXPECT_FALSE(f.world.valid(s, &c));
+  EXPECT_EQ(c.object, "bin");
+  const auto touches = f.world.scene().contacts(s, "", 0.003);
+  const auto it = touches.find({ "finger_left_link", "bin" });
+  ASSERT_NE(it, touches.end());
+  EXPECT_NEAR(it->second.distance, -0.0022, 0.0003) << "the nearest of the bin's walls, its depth";
+  // 3 mm further from the wall (along the opening, away from it): clear
+  const ArmState off = f.at(0.177585 + 0.0015, 0.002684 - 0.0026, 0.03151, 0.0177, 120.0);
+  EXPECT_TRUE(f.world.valid(off, &c)) << c.link << " " << c.object;
+}
+
 TEST(CollisionWorld, AMotionIsCheckedAlongItsLengthAndStopsBeforeTheContact)
 {
   Fixture f;
@@ -152,8 +172,8 @@ TEST(CollisionWorld, TheObjectATouchingArmStoppedAtIsNamed)
   const ArmState open = f.at(0.22, -0.15, 0.03, 0.019);
   ASSERT_TRUE(f.world.valid(open, &c)) << c.link << " " << c.object;
   EXPECT_EQ(f.world.nearestObject(open, 0.003, {}), "");
-  // 15 mm out: a finger half a millimetre from it; the check passes, the cylinder is named
-  const ArmState near = f.at(0.22, -0.15, 0.03, 0.015);
+  // 15.5 mm out: a finger half a millimetre from it; the check passes, the cylinder is named
+  const ArmState near = f.at(0.22, -0.15, 0.03, 0.0155);
   ASSERT_TRUE(f.world.valid(near, &c)) << c.link << " " << c.object;
   EXPECT_EQ(f.world.nearestObject(near, 0.003, {}), "cylinder-1");
   EXPECT_EQ(f.world.nearestObject(near, 0.003, { "cylinder-1" }), "") << "left out when asked";

@@ -554,9 +554,15 @@ TEST(Tlrps, ARestartedTlrpsTakesOverWhatTheFingersClosedOnBeforeItsPredecessorKn
 // DISABLED: a known failure, not fixed (README, the mission figure, session 12): the world model 1 to
 // 1.5 mm off in y makes TLRPS choose a grasp along 120 degrees, and the plant stops the left finger
 // against the bin one step into the closing (FAILED_GRASP). Run it with --gtest_also_run_disabled_tests.
-TEST(Tlrps, DISABLED_ATriangleInACompartmentIsTakenWhereTheWorldModelHasItAMillimetreOff)
+// wearout, seed 2 (session 12): 15 to 19 FAILED_GRASP a run on the initial triangle of compartment-2-1.
+// The triangle (34 mm a side) leaves 3 mm a side for clearances in its 52 mm compartment. Bullet in
+// metres read a finger corner 2 mm into a wall as clear of it, TLRPS took that grasp, and the arm
+// stopped against the wall as the fingers closed (session 13: Bullet in decimetres). Now: with the
+// world model up to a millimetre off the triangle is taken (the narrowest opening is among those
+// tried); 1.5 mm off there is no room for the fingers by the world model, and TLRPS says so before
+// any motion, never a failed grasp.
+TEST(Tlrps, ATriangleInItsTightCompartmentIsTakenOrRefusedBeforeAnyMotionNeverAFailedGrasp)
 {
-  // wearout, seed 2 (session 12): 15 to 19 FAILED_GRASP a run on the initial triangle of compartment-2-1
   for (double dy : { -0.0015, -0.001, 0.0, 0.001, 0.0015 })
   {
     Harness h;
@@ -567,7 +573,15 @@ TEST(Tlrps, DISABLED_ATriangleInACompartmentIsTakenWhereTheWorldModelHasItAMilli
     ASSERT_EQ(h.tlrps->model().objects().size(), 1u);
     TaskCommand c = putAt(1, h.tlrps->model().objects().begin()->first, 0.051, -0.245);
     TaskReport r;
-    ASSERT_FALSE(h.tlrps->command(c, true, h.t, &r)) << r.detail;
+    const auto trajectories = h.trajectories;
+    if (h.tlrps->command(c, true, h.t, &r))
+    {
+      EXPECT_GT(std::abs(dy), 0.0012) << "refused with the model " << dy << " m off: " << r.detail;
+      EXPECT_EQ(r.outcome, TaskReport::UNREACHABLE_OBJECT) << r.detail;
+      EXPECT_NE(r.detail.find("would touch bin"), std::string::npos) << r.detail;
+      EXPECT_EQ(h.trajectories, trajectories) << "no motion";
+      continue;
+    }
     for (int k = 0; k < 600 && h.reports.empty(); ++k)
       h.run(0.1);
     ASSERT_EQ(h.reports.size(), 1u) << dy;

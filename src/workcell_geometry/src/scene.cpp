@@ -22,14 +22,32 @@ enum Kind
   OBSTACLE = 4   // something the arm ran into that no sensor names (setObstacle)
 };
 
-const double MARGIN = 0.0005;
+// Bullet works in decimetres here. Its GJK and EPA solvers have absolute tolerances (about 1e-4 of a
+// unit, in single precision: Debian's Bullet is built with float) that are tuned for shapes of a unit
+// or so; with the arm's fingers 6 mm thick and the bin's walls 8 mm, in metres, EPA gave a penetration
+// wrong by more than half a millimetre for 62 % of 5817 penetrating finger-wall poses (worst 10 mm; a
+// finger 2.2 mm into a wall read 1.2 mm clear of it), and none in decimetres (btBoxBoxDetector's exact
+// depths as the reference). Everything passed to Bullet is scaled by UNIT, everything read back
+// divided by it; nothing outside this file sees the unit.
+const double UNIT = 10.0;            // Bullet units per metre
+const double MARGIN = 0.0005;        // m
 const double DEG = M_PI / 180.0;  // degrees to radians
+
+btVector3 toBt(double x, double y, double z)
+{
+  return btVector3(x * UNIT, y * UNIT, z * UNIT);
+}
 
 btTransform toBt(const Eigen::Isometry3d& t)
 {
   const Eigen::Matrix3d& r = t.linear();
   btMatrix3x3 m(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2));
-  return btTransform(m, btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
+  return btTransform(m, toBt(t.translation().x(), t.translation().y(), t.translation().z()));
+}
+
+Eigen::Vector3d fromBt(const btVector3& v)
+{
+  return Eigen::Vector3d(v.x(), v.y(), v.z()) / UNIT;
 }
 
 using Touch = Scene::Touch;
@@ -63,24 +81,34 @@ struct Collector : public btCollisionWorld::ContactResultCallback
     if (!touches)
     {
       // check(): the planner's hot path, as before (the filter only for a contact deep enough)
-      if (!hit && cp.getDistance() < -tolerance && !ignore(other))
+      if (!hit && cp.getDistance() / UNIT < -tolerance && !ignore(other))
         hit = other;
       return 0;
     }
     if (ignore(other))
       return 0;
-    if (!hit && cp.getDistance() < -tolerance)
+    const double distance = cp.getDistance() / UNIT;
+    if (!hit && distance < -tolerance)
       hit = other;
     const auto it = touches->find(other);
-    if (it == touches->end() || cp.getDistance() < it->second.distance)
+    if (it == touches->end() || distance < it->second.distance)
     {
       // Bullet's normal on B points from B towards A: turned, if need be, to point at this link
       const btVector3 n = w0->getCollisionObject() == self ? cp.m_normalWorldOnB : -cp.m_normalWorldOnB;
-      (*touches)[other] = Touch{ cp.getDistance(), Eigen::Vector3d(n.x(), n.y(), n.z()), Eigen::Vector3d::Zero() };
+      (*touches)[other] = Touch{ distance, Eigen::Vector3d(n.x(), n.y(), n.z()), Eigen::Vector3d::Zero() };
     }
     return 0;
   }
 };
+
+// Several Bullet objects share a name (the bin's walls are one box each): the nearest of them is the
+// name's touch, not whichever came last.
+void nearest(Scene::Touches* all, const std::pair<std::string, std::string>& key, const Touch& t)
+{
+  const auto it = all->find(key);
+  if (it == all->end() || t.distance < it->second.distance)
+    (*all)[key] = t;
+}
 
 // A downward sweep that passes through the swept object itself and the arm.
 struct RestSweep : public btCollisionWorld::ClosestConvexResultCallback
@@ -124,7 +152,7 @@ struct Scene::Bullet
   Shape* shape(Args&&... args)
   {
     auto s = std::make_unique<Shape>(std::forward<Args>(args)...);
-    s->setMargin(MARGIN);
+    s->setMargin(MARGIN * UNIT);
     Shape* raw = s.get();
     shapes.push_back(std::move(s));
     return raw;
@@ -152,7 +180,7 @@ Scene::Scene(const ArmModel& arm, const workcell_description::ComponentTypes& ty
 
   // the tabletop: a slab whose top is z = 0
   const auto& t = workcell.table;
-  auto* table = b.shape<btBoxShape>(btVector3(t.size_x / 2.0, t.size_y / 2.0, 0.025));
+  auto* table = b.shape<btBoxShape>(toBt(t.size_x / 2.0, t.size_y / 2.0, 0.025));
   Eigen::Isometry3d tp = Eigen::Isometry3d::Identity();
   tp.translation() = Eigen::Vector3d(t.x, t.y, -0.025);
   b.statics.emplace_back(b.add(std::make_unique<btCollisionObject>(), table, toBt(tp), TABLE, "table"));
@@ -165,7 +193,7 @@ Scene::Scene(const ArmModel& arm, const workcell_description::ComponentTypes& ty
   bin.translation() = Eigen::Vector3d(workcell.x, workcell.y, 0.0);
   bin.linear() = Eigen::AngleAxisd(workcell.theta * DEG, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   auto wall = [&](double u, double v, double sx, double sy) {
-    auto* s = b.shape<btBoxShape>(btVector3(sx / 2.0, sy / 2.0, workcell.depth / 2.0));
+    auto* s = b.shape<btBoxShape>(toBt(sx / 2.0, sy / 2.0, workcell.depth / 2.0));
     Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
     p.translation() = Eigen::Vector3d(u, v, workcell.depth / 2.0);
     b.statics.emplace_back(b.add(std::make_unique<btCollisionObject>(), s, toBt(bin * p), WALL, "bin"));
@@ -184,15 +212,15 @@ Scene::Scene(const ArmModel& arm, const workcell_description::ComponentTypes& ty
     {
       btConvexShape* shape = nullptr;
       if (ty.shape == workcell_description::Shape::CYLINDER)
-        shape = b.shape<btCylinderShapeZ>(btVector3(k * ty.size[0] / 2.0, k * ty.size[0] / 2.0, ty.size[1] / 2.0));
+        shape = b.shape<btCylinderShapeZ>(toBt(k * ty.size[0] / 2.0, k * ty.size[0] / 2.0, ty.size[1] / 2.0));
       else if (ty.shape == workcell_description::Shape::BOX)
-        shape = b.shape<btBoxShape>(btVector3(k * ty.size[0] / 2.0, k * ty.size[1] / 2.0, ty.size[2] / 2.0));
+        shape = b.shape<btBoxShape>(toBt(k * ty.size[0] / 2.0, k * ty.size[1] / 2.0, ty.size[2] / 2.0));
       else  // any other outline, as a convex prism
       {
         auto* hull = b.shape<btConvexHullShape>();
         for (const auto& p : ty.outline())
           for (double z : { -ty.size[1] / 2.0, ty.size[1] / 2.0 })
-            hull->addPoint(btVector3(k * p.first, k * p.second, z));
+            hull->addPoint(toBt(k * p.first, k * p.second, z));
         shape = hull;
       }
       (k == 1.0 ? b.type_shapes : b.narrow_shapes)[kv.first] = shape;
@@ -204,9 +232,9 @@ Scene::Scene(const ArmModel& arm, const workcell_description::ComponentTypes& ty
   {
     btCollisionShape* s = nullptr;
     if (ls.type == LinkShape::BOX)
-      s = b.shape<btBoxShape>(btVector3(ls.size.x() / 2.0, ls.size.y() / 2.0, ls.size.z() / 2.0));
+      s = b.shape<btBoxShape>(toBt(ls.size.x() / 2.0, ls.size.y() / 2.0, ls.size.z() / 2.0));
     else
-      s = b.shape<btCylinderShapeZ>(btVector3(ls.size.x(), ls.size.x(), ls.size.y() / 2.0));
+      s = b.shape<btCylinderShapeZ>(toBt(ls.size.x(), ls.size.x(), ls.size.y() / 2.0));
     std::unique_ptr<btCollisionObject> o(
         b.add(std::make_unique<btCollisionObject>(), s, btTransform::getIdentity(), LINK, ls.link));
     b.links.emplace_back(ls, std::move(o));
@@ -250,7 +278,7 @@ void Scene::setObstacle(const std::string& id, double x, double y, double radius
   Bullet& b = *bullet_;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = Eigen::Vector3d(x, y, height / 2.0);
-  btConvexShape* shape = b.shape<btCylinderShapeZ>(btVector3(radius, radius, height / 2.0));
+  btConvexShape* shape = b.shape<btCylinderShapeZ>(toBt(radius, radius, height / 2.0));
   std::unique_ptr<btCollisionObject> obj(b.add(std::make_unique<btCollisionObject>(), shape, toBt(pose), OBSTACLE, id));
   b.objects[id] = std::move(obj);
   b.types[id] = "";
@@ -286,7 +314,7 @@ bool Scene::objectPose(const std::string& id, Eigen::Isometry3d* pose) const
     for (int c = 0; c < 3; ++c)
       m(r, c) = t.getBasis()[r][c];
   pose->linear() = m;
-  pose->translation() = Eigen::Vector3d(t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z());
+  pose->translation() = fromBt(t.getOrigin());
   return true;
 }
 
@@ -397,7 +425,7 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
     if (all)
     {
       c.touches = &touches;
-      c.m_closestDistanceThreshold = static_cast<btScalar>(within);
+      c.m_closestDistanceThreshold = static_cast<btScalar>(within * UNIT);
     }
     c.ignore = [&](const btCollisionObject* other) {
       if (other->getUserIndex() == LINK || other == held)
@@ -412,7 +440,7 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
     for (auto& t : touches)
     {
       t.second.origin = poses.at(link).translation();
-      (*all)[{ link, b.names.at(t.first) }] = t.second;
+      nearest(all, { link, b.names.at(t.first) }, t.second);
     }
     if (c.hit && !all)
     {
@@ -457,14 +485,14 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
     if (all)
     {
       c.touches = &touches;
-      c.m_closestDistanceThreshold = static_cast<btScalar>(within);
+      c.m_closestDistanceThreshold = static_cast<btScalar>(within * UNIT);
     }
     b.world.contactTest(const_cast<btCollisionObject*>(held), c);
-    const btVector3 o = held->getWorldTransform().getOrigin();
+    const Eigen::Vector3d o = fromBt(held->getWorldTransform().getOrigin());
     for (auto& t : touches)
     {
-      t.second.origin = Eigen::Vector3d(o.x(), o.y(), o.z());
-      (*all)[{ attached_, b.names.at(t.first) }] = t.second;
+      t.second.origin = o;
+      nearest(all, { attached_, b.names.at(t.first) }, t.second);
     }
     if (c.hit && !all)
     {

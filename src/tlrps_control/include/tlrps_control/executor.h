@@ -75,6 +75,10 @@ struct ExecutorParams
   // penetration tolerance pass; the world model's shapes and places are a little off): the object the
   // world model has within contact_reach (m) of the stopped arm is what it touched, not an unseen one
   double contact_reach = 0.003;
+  // after a stop at contact the hand rises at least rise_after_contact (m) before it moves sideways:
+  // how tall the thing it met is nobody knows, and the fingers reach 36 mm below where the hand may
+  // have met its top (3 cm left a finger tip 3 mm below a box's top; the move home ran into it)
+  double rise_after_contact = 0.05;
   // where the overhead camera looks from (x y z, table frame; empty: straight down): the arm hides the
   // table along the camera's rays, a link high above casting its shadow centimetres out
   std::vector<double> camera;
@@ -239,6 +243,7 @@ private:
     std::vector<ArmState> line;
     double width = 0.0;
     bool after_escape = false;  // PLAN: the arm already rose out of a contact it started in
+    bool rise_clear = false;    // ESCAPE: after a stop at contact: rise as out of a contact (3 cm at least)
   };
 
   TaskReport reject(const TaskCommand& cmd, const std::string& detail,
@@ -261,7 +266,8 @@ private:
   Phase onReleased(std::vector<Change>* changes);
   Phase startPlace(const ArmFeedback& fb, std::vector<ArmCommand>* out);
   Phase startReturn(const ArmFeedback& fb);
-  Phase startEscape(const ArmState& from, const ArmFeedback& fb, double now, std::vector<ArmCommand>* out);
+  Phase startEscape(const Step& step, const ArmState& from, const ArmFeedback& fb, double now,
+                    std::vector<ArmCommand>* out);
   /** @brief MOVING: follow the piece under way (re-check, next piece, resend, timeout). */
   void tickMotion(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out);
   /** @brief GRIPPING: wait for the gripper, or time out. */

@@ -94,7 +94,12 @@ private:
   };
   HandPose fail(const Failures& f, TaskReport::Outcome unreachable, const std::string& what) const;
   bool lineFree(const std::vector<ArmState>& path, const std::string& grasped, Contact* c);
-  void note(Failures& f, const Contact& c) const;
+  /** `self`: the object picked or placed, which its own hand pose touching is no blocker of */
+  void note(Failures& f, const Contact& c, const std::string& self = "") const;
+  /** @brief The openings to try around an object `width` across, widest first: its width plus the
+   *  finger clearance on each side (at most the gripper's opening), then 2 mm narrower each, and the
+   *  narrowest, with the least clearance, last (a tight compartment may leave room for that only). */
+  std::vector<double> openings(double width, double max_width) const;
 
   ArmModel arm_;
   Kinematics ik_;
