@@ -48,15 +48,31 @@ def busier(scenario_path, factor, out):
 
 
 def exceptions(log_path):
+    """The log's exceptions, one line each: a Python traceback as its exception's line and the last place
+    it names (what a CI log's one line of a failure should say), others as the line that shows them."""
     pats = re.compile(r'Traceback \(most recent call last\)|terminate called|\[FATAL\]|Segmentation fault|core dumped')
     found = []
     try:
         with open(log_path, errors='replace') as f:
-            for line in f:
-                if pats.search(line):
-                    found.append(line.strip()[:200])
+            lines = f.read().splitlines()
     except OSError:
-        pass
+        return found
+    i = 0
+    while i < len(lines):
+        line = lines[i]
+        if 'Traceback (most recent call last)' in line:
+            where, j = '', i + 1
+            while j < len(lines) and (lines[j].startswith((' ', '\t')) or not lines[j].strip()):
+                if lines[j].strip().startswith('File '):
+                    where = lines[j].strip()
+                j += 1
+            what = lines[j].strip() if j < len(lines) else '(the log ends)'
+            found.append(('%s (%s)' % (what, where))[:300])
+            i = j + 1
+            continue
+        if pats.search(line):
+            found.append(line.strip()[:300])
+        i += 1
     return found
 
 
@@ -136,7 +152,7 @@ def main():
     rows = [
         ('run reached its end', r['status'] == 0, 'status %s %s' % (r['status'], r.get('error') or '')),
         ('nodes died', not died, '%d' % len(died)),
-        ('exceptions in the logs', not exc, '%d' % len(exc)),
+        ('exceptions in the logs', not exc, '%d%s' % (len(exc), ', the first: ' + exc[0] if exc else '')),
         ('CSR\'s belief = ground truth', not belief['csr_only'] and not belief['truth_only'],
          '%d agree, %d only CSR, %d only the truth%s' % (belief['agree'], len(belief['csr_only']), len(belief['truth_only']),
                                                           '' if belief.get('quiet') else ' (never quiet)')),

@@ -16,6 +16,7 @@ from workcell_msgs.msg import (Agenda, AgendaTask, CompartmentState, ComponentSt
                                WorkcellState, WorldUpdate)
 
 from workcell_description import config
+from workcell_description.shutdown import quiet_at_shutdown
 from csr_reasoner import messages as m
 from csr_reasoner.reasoner import Params as CoreParams
 from csr_reasoner.reasoner import Reasoner
@@ -199,6 +200,7 @@ class CsrNode(object):
             self.reasoner.set_control(msg.data)
             self.cycle()
 
+    @quiet_at_shutdown
     def on_timer(self, _event):
         with self.lock:
             self.cycle()
@@ -235,6 +237,7 @@ class CsrNode(object):
     OUTPUT_QUIET = 0.005
     OUTPUT_DEFER_MAX = 0.05
 
+    @quiet_at_shutdown
     def write_output(self):
         """The writer thread: log lines and state messages, in the order the cycles made them."""
         while not rospy.is_shutdown():

@@ -7,6 +7,7 @@ from workcell_msgs.msg import SimEvent, SimState, TaskCommand, WorkcellMetrics, 
 from workcell_msgs.srv import MoveObject, ObjectCommand, SpawnObject
 
 from workcell_description import config
+from workcell_description.shutdown import quiet_at_shutdown
 from disturbance_agent.agents import Action, ExternalAgent, WorldObject
 from disturbance_agent.failures import Breakdowns, FailureSampler, FailureSchedule
 from disturbance_agent.metrics import Metrics, TruthObject
@@ -28,6 +29,7 @@ class SimClient(object):
         self.brk = rospy.ServiceProxy('sim/break', ObjectCommand, persistent=True)
         self.events = rospy.Publisher('sim/events', SimEvent, queue_size=100)
 
+    @quiet_at_shutdown
     def do(self, action):
         try:
             if action.kind == 'spawn':
@@ -146,6 +148,7 @@ def component_failures_main():
     latest = {'objects': None}
     lock = threading.Lock()
 
+    @quiet_at_shutdown
     def check(_event=None):
         with lock:
             if latest['objects'] is None:
