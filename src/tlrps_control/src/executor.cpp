@@ -946,17 +946,15 @@ Executor::Phase Executor::startEscape(const Step& step, const ArmState& from, co
   const Eigen::Isometry3d tool = ik_.tool(from);
   const bool touching = !world_.valid(from, nullptr, grasped_);
   const double z = tool.translation().z(), top = params_.pick_place.approach_height;
-  // after a stop at contact with something the world model did not have, how tall it is nobody knows
-  // (its mark reaches only up to the grasp point): the hand rises as out of a contact before it moves
-  // sideways over it
-  const bool rise = touching || step.rise_clear;
-  if (tool.linear().col(0).z() > -0.9 || (!rise && z > top - 0.005))
+  // how far up at least, out of what may stand taller than the approach height: touching, 3 cm; after a
+  // stop at contact with something the world model did not have, rise_after_contact (how tall it is
+  // nobody knows: its mark reaches only up to the grasp point); else to the approach height
+  const double rise = step.rise_clear ? params_.rise_after_contact : touching ? 0.03 : 0.0;
+  if (tool.linear().col(0).z() > -0.9 || (rise <= 0.0 && z > top - 0.005))
     return Phase::NEXT_STEP;
   const double roll = std::atan2(tool.linear()(1, 1), tool.linear()(0, 1)) / DEG;
-  // touching, it rises at least 3 cm, out of what may stand taller than the approach height
-  const auto up = pick_place_.line(tool.translation().x(), tool.translation().y(), z,
-                                   rise ? std::max(z + (step.rise_clear ? params_.rise_after_contact : 0.03), top) : top,
-                                   roll, from.finger);
+  const auto up = pick_place_.line(tool.translation().x(), tool.translation().y(), z, std::max(z + rise, top), roll,
+                                   from.finger);
   if (up.empty() && touching)
   {
     fail(fb, TaskReport::COLLISION, "", cmd_.object + ": the arm is in contact and cannot rise out of it", out,
