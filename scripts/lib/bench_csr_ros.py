@@ -14,7 +14,9 @@ import time
 import warnings
 from runs import free_port
 
-ROUNDS = 100
+# 500 rounds, 1,000 commands: the p99 is the tenth slowest. With 100 rounds it was the second
+# slowest of 200, one scheduler hiccup of the VM deciding a run.
+ROUNDS = 500
 SPARE_SPOTS = {'cylinder': (0.05, 0.21), 'box': (0.10, 0.21), 'triangle': (0.15, 0.21)}
 
 

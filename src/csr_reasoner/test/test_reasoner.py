@@ -302,6 +302,34 @@ class TestFailures(unittest.TestCase):
         h.csr.compartments['compartment-3-3'].reserved = ''
         self.assertFalse(pol.spend_spare(h.csr, deinstall))
 
+    def test_predictive_counts_the_spares_expected_to_arrive(self):
+        # one spare triangle in stock, the other triangles old: with no arrival seen the spare is kept
+        # for their failures; once triangles have been arriving often, the next ones will cover them
+        from csr_reasoner import policies
+        pol = policies.policy('predictive')
+        h = Harness(policy='predictive')
+        h.initial(cylinders=(), extra=[add('triangle-7', 0.05, 0.21)])
+        self.assertEqual(h.csr.arrivals, {}, 'the stock at the start is no arrival')
+        for tid in ('triangle-2', 'triangle-3', 'triangle-4'):
+            h.csr.components[tid].install_time = -1.0 * TYPES['triangle'].mttf
+        deinstall = ag.Task(999, ag.DEINSTALL_COMPONENT, ag.NORMAL, h.t, component='triangle-1',
+                            compartment='compartment-2-1')
+        h.tick(600.0)
+        self.assertFalse(pol.spend_spare(h.csr, deinstall))
+        self.assertEqual(pol.arrivals_expected(h.csr, 'triangle'), 0.0)
+        # six triangles came onto the table and went (a person took them) over the 600 s
+        for k in range(6):
+            h.update(100.0 * (k + 1), [add('triangle-%d' % (20 + k), 0.15, 0.21)])
+            h.update(100.0 * (k + 1) + 1.0, [m.Change(m.DELETE, 'triangle-%d' % (20 + k), '', 0.0, 0.0, 0.0)])
+        self.assertEqual(h.csr.arrivals, {'triangle': 6})
+        self.assertAlmostEqual(pol.arrivals_expected(h.csr, 'triangle'), 6 * pol.lookahead / 601.0, places=6)
+        self.assertTrue(pol.spend_spare(h.csr, deinstall))
+        # the rate is over at least rate_window: one arrival early on is not one every few seconds
+        h2 = Harness(policy='predictive')
+        h2.initial(cylinders=())
+        h2.update(5.0, [add('triangle-9', 0.15, 0.21)])
+        self.assertAlmostEqual(pol.arrivals_expected(h2.csr, 'triangle'), pol.lookahead / pol.rate_window, places=6)
+
     def test_unknown_policy_is_refused(self):
         with self.assertRaises(ValueError):
             Params(policy='greedy')

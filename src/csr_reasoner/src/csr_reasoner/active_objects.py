@@ -32,6 +32,8 @@ class ActiveObjects(object):
                 if comp.id not in mentioned and comp.present and comp.status != HELD:
                     self.info('%s is missing from the full update: deleted' % comp.id)
                     self._on_delete(comp)
+        if self.watch_since is None and self.workcell_seen:
+            self.watch_since = self.now   # what this update brought is the stock at the start, not arrivals
         for tid in sorted(self._grasp_waits):
             task = self.agenda.get(tid)
             if task is None or update.full or task.component in mentioned:
@@ -103,6 +105,8 @@ class ActiveObjects(object):
         cfg = self.cfg.compartment_at(ch.x, ch.y)
         if cfg is None:
             self.info('%s added on the table at (%.3f, %.3f): new' % (comp.id, ch.x, ch.y))
+            if self.watch_since is not None:
+                self.arrivals[comp.type] = self.arrivals.get(comp.type, 0) + 1
             self._reindex(comp)
             self._advertise(comp)
         else:

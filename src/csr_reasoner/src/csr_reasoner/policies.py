@@ -7,7 +7,7 @@
   fifo      no priorities and no usurping: tasks in the order they arose (a naive robot).
   predictive  beyond the paper, as csr but it projects forward (section 4): a routine-replace only for
             a type that wears out, at the age-replacement interval that pays, and only when the spares
-            left still cover the failures expected soon.
+            in stock and expected to arrive still cover the failures expected soon.
 
 A new policy is a subclass here and an entry in POLICIES. No ROS here.
 """
@@ -75,16 +75,19 @@ class Predictive(Policy):
     exponential component is as good as new at any age, so replacing it only spends a spare), at the
     age-replacement interval that maximises a compartment's expected operating fraction by
     renewal-reward (Barlow and Proschan), an unplanned repair costing `failure_delay` s more than a
-    planned one, and half the type's self-test period more when its failures are hidden. When it comes due it spends a spare only if, after it, the spares of that type in
-    stock still cover the failures the installed components of that type are expected to have in
-    the next `lookahead` s (from each one's age) and the compartments already waiting: a scarce
-    spare goes to a repair, not to a working component."""
+    planned one, and half the type's self-test period more when its failures are hidden. When it
+    comes due it spends a spare only if, after it, the spares of that type in stock and those
+    expected to arrive in the next `lookahead` s (at the rate seen so far, over no less than
+    `rate_window` s) still cover the failures the installed components of that type are expected to
+    have in that time (from each one's age) and the compartments already waiting: a scarce spare
+    goes to a repair, not to a working component."""
 
     name = 'predictive'
     failure_delay = 60.0   # s more a failure costs than a planned replacement: detection, a busy arm, a spare
                            # to wait for (demo runs: mean time to repair 25 to 140 s against a 30 s cycle)
     replace_cycle = 30.0   # s the arm takes to deinstall and install
     lookahead = 300.0      # s ahead that expected failures claim spares
+    rate_window = 600.0    # s: the spare arrival rate is what arrived over at least this long
 
     def __init__(self):
         self._interval = {}
@@ -127,7 +130,14 @@ class Predictive(Policy):
             inside = reasoner.components[cpt.component]
             if inside.type == comp.type and inside.install_time is not None:
                 expected += failure_probability(t, reasoner.now - inside.install_time, self.lookahead)
-        return stock - 1 >= waiting + expected
+        return stock - 1 + self.arrivals_expected(reasoner, comp.type) >= waiting + expected
+
+    def arrivals_expected(self, reasoner, type_name):
+        """Spares of the type expected to arrive within the lookahead, at the rate seen so far."""
+        if reasoner.watch_since is None:
+            return 0.0
+        seen = max(reasoner.now - reasoner.watch_since, self.rate_window)
+        return reasoner.arrivals.get(type_name, 0) * self.lookahead / seen
 
 
 def failure_probability(t, age, horizon):

@@ -82,6 +82,8 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         self.waiting = KeyIndex()    # pending tasks that need a spare of a type
         self.holders = KeyIndex()    # pending tasks that hold a spare of a type
         self.spares = {}             # type -> OrderedDict of available component ids (arrival order)
+        self.arrivals = {}           # type -> components that came onto the table after the first update
+        self.watch_since = None      # time of the first update with the workcell: arrivals count from then
         self.components = OrderedDict()
         self.compartments = OrderedDict()
         self._reserving = {}          # compartment id -> workcell order, of those with a reserved spare

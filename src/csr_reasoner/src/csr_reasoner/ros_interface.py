@@ -99,7 +99,10 @@ def agenda_to_msg(reasoner, stamp):
     return msg
 
 
-def workcell_to_msg(reasoner, stamp):
+def workcell_to_msg(reasoner, stamp, gone=None):
+    """CSR's belief as a message. `gone` (component id -> (what the entry says, the entry)), kept by
+    the caller, holds the entries of components no longer in the domain: those seldom change, and
+    over hours of replacements they are most of the message."""
     msg = WorkcellState()
     msg.header.stamp = stamp
     for c in reasoner.compartments.values():
@@ -109,10 +112,20 @@ def workcell_to_msg(reasoner, stamp):
             component_status=comp.status if comp else '', reserved_component=c.reserved,
             empty_since=rospy.Time.from_sec(c.empty_since) if c.empty_since is not None else rospy.Time(0)))
     for k in reasoner.components.values():
+        says = (k.type, k.status, k.x, k.y, k.theta, k.task) if gone is not None and not k.present else None
+        kept = gone.get(k.id) if says else None
+        if kept is not None and kept[0] == says:
+            msg.components.append(kept[1])
+            continue
         # location '': no longer in the domain (TLRPS deleted it); a worn component put in the scrap area
         # is 'removed' from service too, but still lies there (location table)
-        msg.components.append(ComponentState(id=k.id, type=k.type, status=k.status, x=k.x, y=k.y, theta=k.theta,
-                                             location=k.location if k.present else '', task=k.task))
+        entry = ComponentState(id=k.id, type=k.type, status=k.status, x=k.x, y=k.y, theta=k.theta,
+                               location=k.location if k.present else '', task=k.task)
+        if says:
+            gone[k.id] = (says, entry)
+        elif gone is not None:
+            gone.pop(k.id, None)
+        msg.components.append(entry)
     return msg
 
 
@@ -137,6 +150,7 @@ class CsrNode(object):
         self.lock = threading.Lock()
         self.last_input = 0.0        # time.monotonic() of the last update or report taken
         self.published = -1          # the reasoner's revision last published
+        self.gone = {}               # workcell_to_msg's entries of components no longer in the domain
         self.unsent = None           # a command decided before TLRPS was connected
         self.tlrps_node = rospy.resolve_name(params.tlrps_node)
         self.tlrps_publisher = (params.tlrps_publisher if params.tlrps_publisher == '*' else
@@ -216,13 +230,11 @@ class CsrNode(object):
             # hears TLRPS's full update before TLRPS hears it): the command waits for the connection
             self.cmd_pub.publish(command_to_msg(self.unsent, now))
             self.unsent = None
-        state = None
-        if self.reasoner.revision != self.published:
-            # whole-state messages (latched) only when something may have changed
-            self.published = self.reasoner.revision
-            state = (agenda_to_msg(self.reasoner, now), workcell_to_msg(self.reasoner, now))
-        if self.pending_logs or state:
-            self.output.put((self.pending_logs, state))
+        # the whole-state messages are built by the writer thread, in a pause (building the workcell
+        # message takes milliseconds once many components have come and gone): here only a wake-up
+        changed = self.reasoner.revision != self.published
+        if self.pending_logs or changed:
+            self.output.put(self.pending_logs)
             self.pending_logs = []
 
     def tlrps_connected(self):
@@ -230,19 +242,23 @@ class CsrNode(object):
         conns = getattr(self.cmd_pub.impl, 'connections', None) or []
         return any(getattr(c, 'endpoint_id', '') == self.tlrps_node for c in conns)
 
-    # The writer's work (a log line costs about 1 ms; the state messages grow with the workcell) waits
-    # for a pause in what TLRPS sends: an update or report often comes right after a command (a DONE, the
-    # next Fail), and the command it leads to should not share the machine with the last one's logging.
-    # It waits no more than OUTPUT_DEFER_MAX, so that a steady stream delays the logs by that at most.
+    # The writer's work (a log line costs about 1 ms; the state messages grow with the components that
+    # have come and gone, 2 to 4 ms with a hundred) waits for a pause in what TLRPS sends: an update or
+    # report often comes right after a command (a DONE, the next Fail), and the command it leads to
+    # should neither share the machine with the last one's logging nor wait for the lock while the
+    # state is copied. It waits no more than OUTPUT_DEFER_MAX, so that a steady stream delays the logs
+    # and the state by that at most.
     OUTPUT_QUIET = 0.005
     OUTPUT_DEFER_MAX = 0.05
 
     @quiet_at_shutdown
     def write_output(self):
-        """The writer thread: log lines and state messages, in the order the cycles made them."""
+        """The writer thread: log lines in the order the cycles made them, then the whole state as it
+        is after them (latched: a subscriber wants the latest, and several cycles in one pause are one
+        message)."""
         while not rospy.is_shutdown():
             try:
-                logs, state = self.output.get(timeout=0.5)
+                logs = self.output.get(timeout=0.5)
             except queue.Empty:
                 continue
             got = time.monotonic()
@@ -252,11 +268,25 @@ class CsrNode(object):
                 if wait <= 0.0:
                     break
                 time.sleep(wait)
+            while True:   # what the cycles queued meanwhile goes in the same pause
+                try:
+                    logs = logs + self.output.get_nowait()
+                except queue.Empty:
+                    break
             for log, line in logs:
                 log(line)
-            if state is not None:
-                self.agenda_pub.publish(state[0])
-                self.workcell_pub.publish(state[1])
+            self.publish_state()
+
+    def publish_state(self):
+        """The agenda and the workcell as they are now, if they changed since last published."""
+        with self.lock:
+            if self.reasoner.revision == self.published:
+                return
+            self.published = self.reasoner.revision
+            now = rospy.Time.now()
+            agenda, workcell = agenda_to_msg(self.reasoner, now), workcell_to_msg(self.reasoner, now, self.gone)
+        self.agenda_pub.publish(agenda)
+        self.workcell_pub.publish(workcell)
 
 
 # The interpreter hands its lock from a busy thread to a waiting one every 5 ms by default: an update
