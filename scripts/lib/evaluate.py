@@ -13,12 +13,13 @@ import csv
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
 import time
 
 from disturbance_agent import bounds
-from disturbance_agent.failures import FailureSampler
+from disturbance_agent.failures import FailureSampler, installation_key
 from workcell_description import config
 from runs import seeds
 
@@ -66,10 +67,10 @@ def scenario_facts(path):
 
 def initial_uptime(path, seed, horizon):
     """The up-time within the horizon of the components installed at the start, from the lives the
-    failure agent draws for them with this seed (each keyed by its id and install time 0)."""
+    failure agent draws for them with this seed (each keyed as its first installation)."""
     sc = config.load_scenario(path)
     sampler = FailureSampler(sc.component_types, seed)
-    return sum(min(horizon, sampler.draw(o.type, '%s@%.3f' % (o.id, 0.0)))
+    return sum(min(horizon, sampler.draw(o.type, installation_key(o.id, 1)))
                for o in sc.initial_objects if o.compartment)
 
 
@@ -181,6 +182,22 @@ def run_all(args, root, todo):
     results, running = {}, []
     t0 = time.time()
     total = len(todo)
+    try:
+        return run_queue(args, root, todo, results, running, t0, total)
+    finally:
+        # stopped (Ctrl-C, SIGTERM) or failed: each run still going stops its nodes (its own SIGTERM
+        # handler), so that no master, plant or node outlives the evaluation
+        for _key, _out, p in running:
+            if p.poll() is None:
+                p.terminate()
+        for _key, _out, p in running:
+            try:
+                p.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                p.kill()
+
+
+def run_queue(args, root, todo, results, running, t0, total):
     while todo or running:
         while todo and len(running) < args.jobs:
             key = todo.pop(0)
@@ -220,7 +237,13 @@ def series(out):
         return []
 
 
+def terminated(signum, _frame):
+    """SIGTERM: leave through run_all's finally, which stops the runs still going."""
+    raise SystemExit(128 + signum)
+
+
 def main():
+    signal.signal(signal.SIGTERM, terminated)
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.dirname(os.path.dirname(here))
     scen_dir = os.path.join(root, 'src/workcell_description/config/scenarios')
@@ -349,7 +372,8 @@ def main():
                 m('mean_time_to_repair', '%.0f'), m('spares_used'), m('spares_wasted'), m('commands_per_hour', '%.0f'),
                 ', '.join('%s %s' % kv for kv in sorted(r['exceptions'].items())) or '-'))
         if sc['paired']:
-            print('  paired over the seeds (every policy of a seed meets the same failures, arrivals and agents):\n    ' +
+            print('  paired over the seeds (a seed gives every policy the same arrivals and agents, and a component\n'
+                  '  the same life whenever it goes in; the runs still differ by timing):\n    ' +
                   ', '.join('%s %+.3f +- %.3f (%d seeds)' % (name, d, h if h is not None else float('nan'), n)
                             for name, (d, h, n) in sc['paired'].items()))
     with open(os.path.join(args.out, 'evaluation.json'), 'w') as fh:
@@ -363,8 +387,10 @@ def main():
 
 def paired(rows):
     """{'csr - reactive': (mean, half-width, n)}: the differences of availability seed by seed, csr
-    against each other policy and predictive against csr. The seeds fix every random stream, so the
-    difference of two policies on one seed is far less spread than either policy over the seeds."""
+    against each other policy and predictive against csr. The seeds fix every random stream and each
+    component's life (common random numbers), so the difference of two policies on one seed is less
+    spread than either policy over the seeds; timing still makes two runs of one policy and seed
+    differ (an A/A check: README)."""
     by = dict((r['policy'], r.get('by_seed', {})) for r in rows)
     pairs = [('csr', p) for p in by if p not in ('csr', 'csr (camera)')]
     if 'predictive' in by:

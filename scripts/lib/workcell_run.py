@@ -329,6 +329,11 @@ def plot(path, csv_rows, events, title, compartments):
     plt.close(fig)
 
 
+def terminated(signum, _frame):
+    """SIGTERM: leave through the finally clauses, which stop what was started."""
+    raise SystemExit(128 + signum)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('scenario')
@@ -371,6 +376,9 @@ def main():
               'lcm_url:=udpm://239.255.76.67:%d?ttl=0' % (7700 + port % 1000)]
     if args.bag:
         launch += ['record:=true', 'bag:=' + os.path.join(out, 'run.bag')]
+    # roslaunch runs in a session of its own (a Ctrl-C at the terminal reaches this script, which stops
+    # it): a SIGTERM (kill, timeout, a cancelled job) must stop it too, through the finally below
+    signal.signal(signal.SIGTERM, terminated)
     proc = subprocess.Popen(launch, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
     watch = Watch()
     watch.until = args.seconds

@@ -5,7 +5,8 @@ import unittest
 
 from workcell_description import config
 
-from disturbance_agent.failures import Breakdowns, FailureSampler, FailureSchedule, cdf, shows_at, weibull_scale
+from disturbance_agent.failures import (Breakdowns, FailureSampler, FailureSchedule, cdf, installation_key, shows_at,
+                                      weibull_scale)
 
 TYPES = config.load_component_types(os.path.join(config.package_config_dir(), 'component_types.yaml'))
 N = 10000
@@ -84,6 +85,20 @@ class TestSchedule(unittest.TestCase):
         self.assertNotEqual(sched.installed['box-1'][1], first)
         sched.observe([('box-1', 'box', 'compartment-3-1', True, 20.0)], 21.0)
         self.assertNotIn('box-1', sched.installed)
+
+    def test_a_component_gets_the_same_life_whenever_it_is_installed(self):
+        # two runs of one seed (two policies): box-4 goes in at 100 s in one and 130.25 s in the other,
+        # and lives as long in both (common random numbers); its second installation draws anew
+        a, b = FailureSchedule(FailureSampler(TYPES, 3)), FailureSchedule(FailureSampler(TYPES, 3))
+        a.observe([('box-4', 'box', 'compartment-1-3', False, 100.0)], 100.0)
+        b.observe([('box-4', 'box', 'compartment-3-1', False, 130.25)], 131.0)
+        life = a.installed['box-4'][1] - 100.0
+        self.assertAlmostEqual(b.installed['box-4'][1] - 130.25, life, places=9)
+        a.observe([], 150.0)
+        a.observe([('box-4', 'box', 'compartment-1-3', False, 160.0)], 160.0)
+        self.assertNotAlmostEqual(a.installed['box-4'][1] - 160.0, life, places=3)
+        self.assertAlmostEqual(a.installed['box-4'][1] - 160.0,
+                               FailureSampler(TYPES, 3).draw('box', installation_key('box-4', 2)), places=9)
 
 
 if __name__ == '__main__':

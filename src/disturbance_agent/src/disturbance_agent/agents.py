@@ -137,9 +137,12 @@ class ExternalAgent(object):
             spot = self._free_spot(world, due_at)
             fresh = [r for r in self.recent if self.area.contains(r[0], r[1])
                      and not any(math.hypot(r[0] - o.x, r[1] - o.y) < self.clearance for o in in_area)]
-            if (len(in_area) + len(fresh) < self.scenario.max_spares and spot is not None
-                    and self.scenario.spare_types):
-                out.append(Action(now, 'spares', 'spawn', type_name=self._pick_type(), x=spot[0], y=spot[1]))
+            # every arrival draws its type, also one that finds the area full: the k-th arrival is of
+            # the same type under every policy (a policy that keeps more spares in stock does not
+            # shift the types of all later ones)
+            type_name = self._pick_type() if self.scenario.spare_types else None
+            if len(in_area) + len(fresh) < self.scenario.max_spares and spot is not None and type_name:
+                out.append(Action(now, 'spares', 'spawn', type_name=type_name, x=spot[0], y=spot[1]))
                 self._take(spot, due_at)
         if self.next_collection is not None and self.next_collection <= now:
             while self.next_collection <= now:

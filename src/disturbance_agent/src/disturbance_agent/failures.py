@@ -6,8 +6,12 @@ multiple of the period in ROS time. Breakdowns says which failures to announce a
 components to break in the plant.
 
 Exponential: rate 1 / MTTF. Weibull with shape k: scale MTTF / Gamma(1 + 1/k), so that the mean is
-the MTTF. Every draw has its own generator seeded from (seed, component id, install time) and counts from
-the plant's install time, so a run is reproducible whatever order and delay installs are seen with.
+the MTTF. Every draw has its own generator seeded from (seed, component id, which installation of that
+id it is: 1 for its first) and counts from the plant's install time, so a run is reproducible whatever
+order and delay installs are seen with; and runs of one seed under different policies give a component
+the same life whenever it is installed (common random numbers: a policy comparison seed by seed is
+then of the policies, not of lives drawn anew because an install came a second later. Until session
+14 the key was the id and the install time).
 """
 import hashlib
 import math
@@ -41,12 +45,17 @@ class FailureSampler(object):
         return random.Random(int.from_bytes(digest[:8], 'big'))
 
     def draw(self, type_name, key):
-        """Seconds until a component of type_name fails; key names the installation (id and time)."""
+        """Seconds until a component of type_name fails; key names the installation (installation_key)."""
         t = self.types[type_name]
         rng = self._rng(key)
         if t.distribution == 'exponential':
             return rng.expovariate(1.0 / t.mttf)
         return rng.weibullvariate(weibull_scale(t.mttf, t.weibull_shape), t.weibull_shape)
+
+
+def installation_key(oid, n):
+    """The key of the life drawn for the n-th installation (1, 2, ...) of component oid."""
+    return '%s#%d' % (oid, n)
 
 
 class FailureSchedule(object):
@@ -55,6 +64,7 @@ class FailureSchedule(object):
     def __init__(self, sampler):
         self.sampler = sampler
         self.installed = {}   # id -> (compartment, fails_at)
+        self.installs = {}    # id -> how many installations of it so far (its draws' keys)
 
     def observe(self, objects, now):
         """objects: iterable of (id, type, compartment, failed, installed_at); installed_at is the plant's
@@ -67,9 +77,11 @@ class FailureSchedule(object):
             seen.add(oid)
             entry = self.installed.get(oid)
             if entry is None or entry[0] != compartment:
-                # keyed and timed by the install time, so the run does not depend on when it was seen
+                # keyed by the installation's number, timed by the install time: the run does not
+                # depend on when it was seen
                 since = now if installed_at is None else installed_at
-                fails_at = since + self.sampler.draw(type_name, '%s@%.3f' % (oid, since))
+                n = self.installs[oid] = self.installs.get(oid, 0) + 1
+                fails_at = since + self.sampler.draw(type_name, installation_key(oid, n))
                 self.installed[oid] = (compartment, fails_at)
                 entry = self.installed[oid]
             if now >= entry[1]:
