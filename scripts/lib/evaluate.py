@@ -13,7 +13,6 @@ import csv
 import json
 import math
 import os
-import signal
 import subprocess
 import sys
 import time
@@ -21,7 +20,7 @@ import time
 from disturbance_agent import bounds
 from disturbance_agent.failures import FailureSampler, installation_key
 from workcell_description import config
-from runs import seeds
+from runs import seeds, stop_on_sigterm
 
 T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228}
 
@@ -237,13 +236,8 @@ def series(out):
         return []
 
 
-def terminated(signum, _frame):
-    """SIGTERM: leave through run_all's finally, which stops the runs still going."""
-    raise SystemExit(128 + signum)
-
-
 def main():
-    signal.signal(signal.SIGTERM, terminated)
+    stop_on_sigterm()
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.dirname(os.path.dirname(here))
     scen_dir = os.path.join(root, 'src/workcell_description/config/scenarios')

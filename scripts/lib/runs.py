@@ -1,4 +1,6 @@
-"""What the scripts that start whole runs share: a free port for a run's own ROS master, and seed lists."""
+"""What the scripts that start whole runs share: a free port for a run's own ROS master, seed lists, and
+leaving through the finally clauses on SIGTERM."""
+import signal
 import socket
 
 
@@ -18,3 +20,12 @@ def seeds(text):
         a, _, b = part.partition('-')
         out += list(range(int(a), int(b or a) + 1))
     return out
+
+
+def stop_on_sigterm():
+    """A SIGTERM (kill, timeout, a cancelled job) raises SystemExit, so that the finally clauses that
+    stop what the script started run, as they do on Ctrl-C; by default Python would just end."""
+    def terminated(signum, _frame):
+        raise SystemExit(128 + signum)
+    signal.signal(signal.SIGTERM, terminated)
+

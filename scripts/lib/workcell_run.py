@@ -29,7 +29,7 @@ import signal
 import subprocess
 import sys
 import time
-from runs import free_port
+from runs import free_port, stop_on_sigterm
 
 VERBS = {0: 'put-in', 1: 'put-at', 2: 'put-down'}
 OUTCOMES = ('DONE', 'FAILED_GRASP', 'COLLISION', 'UNREACHABLE_OBJECT', 'UNREACHABLE_LOCATION', 'REJECTED')
@@ -329,11 +329,6 @@ def plot(path, csv_rows, events, title, compartments):
     plt.close(fig)
 
 
-def terminated(signum, _frame):
-    """SIGTERM: leave through the finally clauses, which stop what was started."""
-    raise SystemExit(128 + signum)
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('scenario')
@@ -378,7 +373,7 @@ def main():
         launch += ['record:=true', 'bag:=' + os.path.join(out, 'run.bag')]
     # roslaunch runs in a session of its own (a Ctrl-C at the terminal reaches this script, which stops
     # it): a SIGTERM (kill, timeout, a cancelled job) must stop it too, through the finally below
-    signal.signal(signal.SIGTERM, terminated)
+    stop_on_sigterm()
     proc = subprocess.Popen(launch, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
     watch = Watch()
     watch.until = args.seconds
