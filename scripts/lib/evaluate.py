@@ -178,11 +178,9 @@ def finished(args, key):
 
 
 def run_all(args, root, todo):
-    results, running = {}, []
-    t0 = time.time()
-    total = len(todo)
+    running = []   # (key, out, process) of the runs going: run_queue adds and removes them
     try:
-        return run_queue(args, root, todo, results, running, t0, total)
+        return run_queue(args, root, todo, running)
     finally:
         # stopped (Ctrl-C, SIGTERM) or failed: each run still going stops its nodes (its own SIGTERM
         # handler), so that no master, plant or node outlives the evaluation
@@ -196,7 +194,10 @@ def run_all(args, root, todo):
                 p.kill()
 
 
-def run_queue(args, root, todo, results, running, t0, total):
+def run_queue(args, root, todo, running):
+    results = {}
+    t0 = time.time()
+    total = len(todo)
     while todo or running:
         while todo and len(running) < args.jobs:
             key = todo.pop(0)
