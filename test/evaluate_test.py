@@ -2,12 +2,14 @@
 """The short evaluation: scripts/lib/evaluate.py on the default scenario, one seed, 600 simulated
 seconds, policies csr and none; the table has the scenario's bounds and a row per policy, every run
 finished, and csr's availability is above none's (nothing is repaired without CSR); run again with
---resume, it keeps both runs and runs nothing."""
+--resume, it keeps both runs and runs nothing. Stopped by SIGTERM, it leaves no node of its runs running."""
 import json
 import os
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 import rostest
@@ -56,6 +58,41 @@ class TestEvaluate(unittest.TestCase):
             resumed = json.load(f)
         self.assertEqual([r['availability'] for r in resumed['scenarios'][0]['rows']],
                          [r['availability'] for r in sc['rows']])
+
+    def test_a_terminated_evaluation_leaves_no_node_running(self):
+        # SIGTERM (kill, timeout, a cancelled job) while two runs are going: every master, plant and
+        # node of theirs stops (each run's roslaunch is in a session of its own, out of the signal's way)
+        out = tempfile.mkdtemp(prefix='evaluate_term_')
+        p = subprocess.Popen([sys.executable, os.path.join(ROOT, 'scripts', 'lib', 'evaluate.py'), '--scenarios',
+                              'default', '--policies', 'csr,none', '--seeds', '1', '--seconds', '600', '--speed', '5',
+                              '--no-camera', '--jobs', '2', '--out', out], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL)
+        deadline = time.time() + 60
+        while time.time() < deadline and len([c for c in running(out) if 'csr_node' in c]) < 1:
+            time.sleep(0.5)
+        self.assertTrue(any('csr_node' in c for c in running(out)), 'the runs started their nodes')
+        p.send_signal(signal.SIGTERM)
+        p.wait(timeout=90)
+        deadline = time.time() + 30
+        while time.time() < deadline and running(out):
+            time.sleep(0.5)
+        self.assertEqual(running(out), [], 'processes of the runs still going after the evaluation stopped')
+
+
+def running(out):
+    """The command lines of the processes that name the directory out (each node's __log:= does)."""
+    found = []
+    for pid in os.listdir('/proc'):
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            with open('/proc/%s/cmdline' % pid, 'rb') as f:
+                cmd = f.read().replace(b'\0', b' ').decode(errors='replace')
+        except OSError:
+            continue
+        if out in cmd:
+            found.append(cmd)
+    return found
 
 
 if __name__ == '__main__':

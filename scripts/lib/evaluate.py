@@ -20,7 +20,7 @@ import time
 from disturbance_agent import bounds
 from disturbance_agent.failures import FailureSampler, installation_key
 from workcell_description import config
-from runs import seeds, stop_on_sigterm
+from runs import run_tag, seeds, stop_on_sigterm, sweep
 
 T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228}
 
@@ -187,11 +187,13 @@ def run_all(args, root, todo):
         for _key, _out, p in running:
             if p.poll() is None:
                 p.terminate()
-        for _key, _out, p in running:
+        for _key, out, p in running:
             try:
                 p.wait(timeout=60)
             except subprocess.TimeoutExpired:
                 p.kill()
+                p.wait()
+            sweep(run_tag(out, p.pid))   # what a run killed before its own cleanup left
 
 
 def run_queue(args, root, todo, running):

@@ -1,7 +1,9 @@
-"""What the scripts that start whole runs share: a free port for a run's own ROS master, seed lists, and
-leaving through the finally clauses on SIGTERM."""
+"""What the scripts that start whole runs share: a free port for a run's own ROS master, seed lists,
+leaving through the finally clauses on SIGTERM, and stopping whatever is left of a run."""
+import os
 import signal
 import socket
+import time
 
 
 def free_port():
@@ -29,3 +31,50 @@ def stop_on_sigterm():
         raise SystemExit(128 + signum)
     signal.signal(signal.SIGTERM, terminated)
 
+
+TAG = 'WORKCELL_RUN'   # the environment variable that marks every process of one run
+
+
+def run_tag(out, pid):
+    """The tag of the run that writes to directory out, started by workcell_run process pid."""
+    return '%s:%d' % (os.path.abspath(out), pid)
+
+
+def tagged(tag):
+    """The pids of the live processes whose environment has WORKCELL_RUN=tag (a zombie has none)."""
+    mark = ('%s=%s' % (TAG, tag)).encode() + b'\0'
+    found = []
+    for pid in os.listdir('/proc'):
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            with open('/proc/%s/environ' % pid, 'rb') as f:
+                env = f.read()
+        except OSError:
+            continue
+        if env.startswith(mark) or b'\0' + mark in env:
+            found.append(int(pid))
+    return found
+
+
+def sweep(tag, grace=10.0):
+    """Stop every process left of the run tagged `tag` once its roslaunch has gone: SIGTERM, then
+    SIGKILL after grace s to any still there. roslaunch starts each node in a session of its own
+    (setsid), so no signal to its group reaches them, and a roslaunch told to stop while it is still
+    starting nodes can exit with its master and some nodes running ("cannot add process ... after
+    process monitor has been shut down"); the environment they inherit still marks them. Returns
+    how many processes were left."""
+    left = tagged(tag)
+    for sig, wait in ((signal.SIGTERM, grace), (signal.SIGKILL, 5.0)):
+        pids = tagged(tag)
+        if not pids:
+            break
+        for pid in pids:
+            try:
+                os.kill(pid, sig)
+            except ProcessLookupError:
+                pass
+        deadline = time.time() + wait
+        while time.time() < deadline and tagged(tag):
+            time.sleep(0.1)
+    return len(left)

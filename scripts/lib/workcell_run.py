@@ -29,7 +29,7 @@ import signal
 import subprocess
 import sys
 import time
-from runs import free_port, stop_on_sigterm
+from runs import TAG, free_port, run_tag, stop_on_sigterm, sweep
 
 VERBS = {0: 'put-in', 1: 'put-at', 2: 'put-down'}
 OUTCOMES = ('DONE', 'FAILED_GRASP', 'COLLISION', 'UNREACHABLE_OBJECT', 'UNREACHABLE_LOCATION', 'REJECTED')
@@ -360,6 +360,8 @@ def main():
     os.makedirs(ros_home, exist_ok=True)
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port, ROS_HOME=ros_home)
+    # every process of this run inherits the tag, which the cleanup stops by (runs.sweep)
+    env[TAG] = run_tag(out, os.getpid())
     os.environ.update(ROS_MASTER_URI=env['ROS_MASTER_URI'], ROS_HOME=ros_home)
     log_path = os.path.join(out, 'nodes.log')
     log = open(log_path, 'w')
@@ -500,6 +502,9 @@ def main():
             except ProcessLookupError:
                 pass
             proc.wait()
+        left = sweep(env[TAG])
+        if left:
+            log.write('workcell_run: %d process(es) of the run outlived roslaunch; stopped\n' % left)
         log.close()
 
     # the ground-truth metrics at the run's end exactly, from the time series written as it stopped

@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""scripts/lib/runs.py: sweep stops every process left of one run, found by the tag in its
+environment, though each is in a session of its own (as roslaunch starts its nodes) and its parent
+has gone; it SIGKILLs one that ignores SIGTERM, and touches no process of another run."""
+import os
+import subprocess
+import sys
+import time
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'lib'))
+from runs import TAG, sweep, tagged  # noqa: E402
+
+# a parent that starts a child in a session of its own and exits at once, leaving the child behind
+LEAVE_ONE = "import os, subprocess, sys; subprocess.Popen([sys.executable, '-c', %r], preexec_fn=os.setsid)"
+SLEEPER = "import time; time.sleep(120)"
+STUBBORN = "import signal, time; signal.signal(signal.SIGTERM, signal.SIG_IGN); time.sleep(120)"
+
+
+def leave(tag, child):
+    subprocess.run([sys.executable, '-c', LEAVE_ONE % child], env=dict(os.environ, **{TAG: tag}), check=True)
+    deadline = time.time() + 10
+    while time.time() < deadline and not tagged(tag):
+        time.sleep(0.05)
+    time.sleep(0.3)   # the child has set its handlers
+
+
+class TestSweep(unittest.TestCase):
+
+    def test_a_process_left_in_a_session_of_its_own_is_stopped(self):
+        tag = 'test-a-%d' % os.getpid()
+        leave(tag, SLEEPER)
+        self.assertEqual(len(tagged(tag)), 1, 'the child outlived its parent')
+        self.assertEqual(sweep(tag, grace=5.0), 1)
+        self.assertEqual(tagged(tag), [])
+
+    def test_one_that_ignores_sigterm_is_killed(self):
+        tag = 'test-b-%d' % os.getpid()
+        leave(tag, STUBBORN)
+        t0 = time.time()
+        self.assertEqual(sweep(tag, grace=1.0), 1)
+        self.assertEqual(tagged(tag), [])
+        self.assertLess(time.time() - t0, 8.0)
+
+    def test_nothing_left_and_other_runs_are_left_alone(self):
+        other = subprocess.Popen([sys.executable, '-c', SLEEPER], env=dict(os.environ, **{TAG: 'other-run'}))
+        try:
+            self.assertEqual(sweep('test-c-%d' % os.getpid()), 0)
+            self.assertEqual(sweep('other-ru'), 0, 'a tag is matched whole')
+            self.assertIsNone(other.poll(), 'a process of another run was stopped')
+            self.assertEqual(tagged('other-run'), [other.pid])
+        finally:
+            other.kill()
+            other.wait()
+
+
+if __name__ == '__main__':
+    unittest.main()
