@@ -56,7 +56,21 @@ def scenario_facts(path):
     # only an install, no deinstall first
     removals = sc.random_rates.get('remove', 0.0)
     scheduled_removals = [e.t for e in sc.events if e.action == 'remove']
+    # for the spare-price bound: the compartments by the types they take and the type each holds at
+    # 0, and the spares of each type there are to install (the stock, the arrivals expected over the
+    # scenario's duration, and what an outsider's scripted add brings)
+    holds = dict((o.compartment, o.type) for o in installed)
+    groups = [[1, list(c.accepts), holds.get(c.id)] for c in sc.workcell.compartments]
+    spare_types = dict((t, 0.0) for t in sc.component_types)
+    for o in spares:
+        spare_types[o.type] += 1.0
+    for e in sc.events:
+        if e.action == 'add' and e.type in spare_types:
+            spare_types[e.type] += 1.0
     return {'name': sc.name, 'path': path, 'description': sc.description, 'compartments': n, 'installed': len(installed),
+            'groups': groups, 'stock_by_type': spare_types, 'spare_mix': dict((t, w / total) for t, w in mix.items()),
+            'all_laws': dict((t, (c.mttf, c.distribution, c.weibull_shape, c.self_test))
+                             for t, c in sc.component_types.items()),
             'removal_rate': removals, 'scheduled_removals': scheduled_removals,
             'stock': len(spares), 'spare_rate': sc.spare_rate, 'max_spares': sc.max_spares,
             'mttf': 1.0 / lam, 'weibull_shape': min(t.weibull_shape for t in weibull) if weibull else None,
@@ -130,6 +144,12 @@ def scenario_bounds(f, horizon, cycle, runs, seed_list=None):
             if best is None or a > best[2]:
                 best = (name, t0, a)
         b['age replacement, this horizon (%s, t0 %s)' % (best[0], 'never' if best[1] is None else '%.0f s' % best[1])] = best[2]
+        # spares and wear-out together: the least over a price of a spare of each type (bounds.py)
+        if f.get('groups'):
+            spares = dict((t, f['stock_by_type'].get(t, 0.0) + sigma * horizon * f['spare_mix'].get(t, 0.0))
+                          for t in f['all_laws'])
+            a, prices = bounds.spare_price_bound(n, f['groups'], f['all_laws'], spares, horizon, tau)
+            b['spare price (a spare worth %s)' % ', '.join('%s %.0f s' % (t, prices[t]) for t in sorted(prices))] = a
     oracles = []
     for r in runs:
         if r.get('failure_times') is not None:
@@ -142,14 +162,18 @@ def scenario_bounds(f, horizon, cycle, runs, seed_list=None):
     # run's lives and spares (the chain and the long-run age replacement are models of the best
     # policy, the long-run flow a limit the horizon need not reach); a row is measured against the
     # mean of its own runs' bounds, the scenario's BOUND the mean over all runs
-    age = [v for k, v in b.items() if k.startswith('age replacement, this')]
+    # the age-replacement figure is the best policy of one kind (a fixed age), and a policy that
+    # watches the self-tests can beat it, so it is a bound only where no spare-price figure is
+    price = [v for k, v in b.items() if k.startswith('spare price')]
+    age = price or [v for k, v in b.items() if k.startswith('age replacement, this')]
     for r in runs:
         own = [v for v in (r.get('_flow_bound'), r.get('_oracle')) if v is not None] + age
         if own:
             r['_bound'] = min(own)
     per = [r['_bound'] for r in runs if '_bound' in r]
     b['BOUND'] = sum(per) / len(per) if per else min(
-        v for k, v in b.items() if k.startswith('flow, this horizon') or k.startswith('instant') or k.startswith('age replacement, this'))
+        v for k, v in b.items() if k.startswith('flow, this horizon') or k.startswith('instant') or
+        k.startswith('spare price' if price else 'age replacement, this'))
     return b
 
 
@@ -352,7 +376,7 @@ def main():
                                                    sc['cycle']))
         for name, v in sc['bounds'].items():
             print('  %-44s %.3f' % (('bound: ' + name) if name != 'BOUND' else
-                                    'BOUND (each run: the least of its flow, its oracle and the age figure; mean)', v))
+                                    'BOUND (each run: the least of its flow, its oracle and the spare-price figure; mean)', v))
         print('  %-16s %5s %-15s %6s %7s %7s %7s %7s %7s %7s %7s  %s' % (
             'policy', 'runs', 'availability', 'of own', 'fail', 'repair', 'routine', 'MTTR s', 'spares', 'wasted',
             'cmd/h', 'exceptions per run'))

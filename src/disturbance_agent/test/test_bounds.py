@@ -161,3 +161,75 @@ class TestAgeReplacementOverAHorizon(unittest.TestCase):
         # no self-test, a planned replacement as long as a repair: never replacing is best
         t0, _ = bounds.age_replacement_horizon(600.0, 'weibull', 3.0, 30.0, 30.0, 3600.0)
         self.assertIsNone(t0)
+
+
+EXP = {'a': (100.0, 'exponential', 1.0, 0.0)}
+WEAR = {'w': (600.0, 'weibull', 3.0, 240.0)}
+
+
+class TestSparePrice(unittest.TestCase):
+    """compartment_values (one compartment, spares at a price) and spare_price_bound (the least over
+    the price: Lagrangian relaxation)."""
+
+    def test_a_spare_too_dear_to_use_leaves_the_first_life(self):
+        # exponential, mean 100 s, 300 s: never refilled, E[min(X, 300)] = 100 (1 - e^-3); counted
+        # from each step's start, so a little more, never less
+        new, empty = bounds.compartment_values(EXP, ['a'], 1e6, 300.0, 4.0, dt=0.5)
+        want = 100.0 * (1.0 - math.exp(-3.0))
+        self.assertGreaterEqual(new['a'], want - 1e-6)
+        self.assertLess(new['a'], want + 0.5)
+        self.assertEqual(empty, 0.0)
+
+    def test_free_spares_and_no_wear_refill_at_each_failure(self):
+        # memoryless: replacing a working component gains nothing, so the best is renewal at failure
+        new, empty = bounds.compartment_values(EXP, ['a'], 0.0, 1000.0, 10.0, dt=0.5)
+        want = bounds.renewal_uptime(100.0, 'exponential', 1.0, None, 10.0, 10.0, 1000.0, dt=0.5)
+        self.assertGreaterEqual(new['a'], want - 1.0)
+        self.assertLess(new['a'], want + 0.5 * 10)   # at most a step more for each of about 9 failures
+        # an empty compartment is filled at once: a new component from 10 s, the same over 990 s
+        later = bounds.renewal_uptime(100.0, 'exponential', 1.0, None, 10.0, 10.0, 990.0, dt=0.5)
+        self.assertGreaterEqual(empty, later - 1.0)
+        self.assertLess(empty, later + 0.5 * 10)
+
+    def test_watching_the_self_tests_beats_a_fixed_age(self):
+        # the best fixed age replacement is one policy of many: the program may also time a swap
+        # by the self-tests, so it gets at least as much and here more
+        t0, frac = bounds.age_replacement_horizon(600.0, 'weibull', 3.0, 8.0, 8.0, 1800.0, self_test=240.0)
+        new, _ = bounds.compartment_values(WEAR, ['w'], 0.0, 1800.0, 8.0, dt=2.0)
+        self.assertGreater(new['w'] / 1800.0, frac + 0.005)
+        self.assertLessEqual(new['w'], 1800.0)
+
+    def test_the_best_type_a_compartment_takes(self):
+        # two types, one lasting ten times longer: a compartment that takes both installs the better
+        laws = {'short': (50.0, 'exponential', 1.0, 0.0), 'long': (500.0, 'exponential', 1.0, 0.0)}
+        both, _ = bounds.compartment_values(laws, ['short', 'long'], 20.0, 600.0, 5.0, dt=1.0)
+        only, _ = bounds.compartment_values(laws, ['short'], 20.0, 600.0, 5.0, dt=1.0)
+        self.assertGreater(both['short'], only['short'])
+
+    def test_plenty_of_spares_price_nothing_and_none_leave_the_first_lives(self):
+        groups = [(2, ['w'], 'w'), (1, ['w'], None)]
+        free, _ = bounds.compartment_values(WEAR, ['w'], 0.0, 1800.0, 8.0)
+        a, prices = bounds.spare_price_bound(3, groups, WEAR, {'w': 1000.0}, 1800.0, 8.0)
+        new, empty = bounds.compartment_values(WEAR, ['w'], 0.0, 1800.0, 8.0)
+        self.assertAlmostEqual(prices['w'], 0.0, places=3)
+        self.assertAlmostEqual(a, (2 * new['w'] + empty) / (3 * 1800.0), places=6)
+        a0, _ = bounds.spare_price_bound(3, groups, WEAR, {'w': 0.0}, 1800.0, 8.0)
+        first = bounds.expected_uptime(1800.0, 600.0, 'weibull', 3.0)
+        self.assertAlmostEqual(a0, 2 * first / (3 * 1800.0), delta=0.003)
+
+    def test_fewer_spares_lower_the_bound_and_raise_their_price(self):
+        groups = [(3, ['w'], 'w')]
+        a, p = [], []
+        for spares in (2.0, 6.0, 12.0):
+            x, prices = bounds.spare_price_bound(3, groups, WEAR, {'w': spares}, 1800.0, 8.0, dt=4.0)
+            a.append(x)
+            p.append(prices['w'])
+        self.assertLess(a[0], a[1])
+        self.assertLess(a[1], a[2])
+        self.assertGreater(p[0], p[1])
+        self.assertGreater(p[1], p[2])
+
+    def test_the_grid_must_be_finer_than_the_downtime(self):
+        with self.assertRaises(ValueError) as cm:
+            bounds.compartment_values(WEAR, ['w'], 0.0, 1800.0, 3.0, dt=4.0)
+        self.assertIn('dt', str(cm.exception))

@@ -36,11 +36,19 @@ replace cycle. No ROS here.
                    E[u(T - C)], C the cycle: min(X, t0) plus the downtime, tau_p after a planned
                    replacement, tau_f plus the wait for the next self-test after a failure (a
                    hidden failure shows only then). The best t0 (or never) for one compartment with
-                   an arm of its own and spares at hand: no scheduler of the shared arm does better.
+                   an arm of its own and spares at hand. The best of fixed-age policies only: where
+                   failures are hidden, one that times its swaps by the self-tests does better, so
+                   it is no bound there (spare_price_bound is).
+  spare_price_bound  spares and wear-out together, by Lagrangian relaxation: for prices p_t >= 0 of
+                   a spare of each type, up-time <= sum over compartments of the most of
+                   E[up - sum_t p_t spares of t used] for that compartment alone
+                   (compartment_values: dynamic programming over time and age, hidden failures
+                   included) + sum_t p_t E[spares of t there are]; the least over p found.
   oracle           from a run's own failure and spare-arrival times: each failed or empty
                    compartment is refilled the instant a spare is in stock (no arm time, no
                    detection delay).
 """
+import collections
 import math
 
 import numpy as np
@@ -267,3 +275,121 @@ def oracle(n, horizon, failures, arrivals, initially_working, stock0, max_stock=
         down, stock = down - fill, stock - fill
     up_time += (n - down) * (horizon - last)
     return up_time / (n * horizon)
+
+
+def compartment_values(laws, accepts, price, horizon, tau, dt=2.0):
+    """One compartment alone, with an arm of its own and spares at hand, each spare of type t costing
+    price[t] seconds of up-time (price: a dict, or one figure for every type; a price may be an
+    array, by the step at which the install starts, steps + 1 long): the most of
+    E[up-time within [0, horizon]] - E[the price of the spares used], by dynamic programming over
+    (time, age of the component inside) on a grid of dt seconds. laws: type -> (mttf, distribution,
+    k, self_test); accepts: the types the compartment takes (each install takes the best of them). A
+    type with a self_test period fails hidden: the compartment sees a failure only at the next
+    multiple of that period, and the belief that the component still works is R(age) / R(age at the
+    last test passed); without one a failure shows within the step. Every install or swap keeps the
+    compartment down tau s, rounded down to the grid (dt no more than tau). The policy may swap its component at any step,
+    whatever its age, and may leave an empty compartment empty: every non-anticipating policy is one
+    of these, so no scheduler does better (the expected up-time of a step is counted from its start,
+    where the belief is highest). Returns (value of a component of each type new at 0: type -> s,
+    value of the compartment empty at 0: s)."""
+    if not isinstance(price, dict):
+        price = dict((t, price) for t in accepts)
+    if not 0.0 < dt <= tau:
+        raise ValueError('the grid step dt (%s s) must be positive and no more than the downtime tau (%s s)' % (dt, tau))
+    steps = int(round(horizon / dt))
+    k_down = int(math.floor(tau / dt + 1e-9))
+    ages = np.arange(steps + 2) * dt
+    law = {}
+    for t in accepts:
+        mttf, dist, k, self_test = laws[t]
+        r = np.exp(-(ages / weibull_scale(mttf, k)) ** k) if dist == 'weibull' else np.exp(-ages / mttf)
+        period = max(1, int(round(self_test / dt))) if self_test > 0 else 1
+        law[t] = (np.maximum(r, 1e-300), period)
+    # w0[i]: the best of installing a new component (of the best type, less its price) that starts
+    # working at step i; empty[i]: the value of an empty (or known failed) compartment at step i.
+    # Both 0 past the horizon.
+    w0 = np.full(steps + k_down + 2, 0.0)
+    w0[:steps + 1] = -np.inf
+    empty = np.zeros(steps + k_down + 2)
+    nxt = dict((t, np.zeros(steps + 2)) for t in law)   # V at step i + 1 by age index
+    j = np.arange(steps + 1)
+    first = {}
+    price = dict((t, np.broadcast_to(np.asarray(p, dtype=float), (steps + 1,))) for t, p in price.items())
+    for i in range(steps, -1, -1):
+        refill = w0[i + k_down]
+        cur = {}
+        for t, (r, period) in law.items():
+            last_test = (i // period) * period
+            jl = np.maximum(j - (i - last_test), 0)          # the age at the last test passed
+            belief = r[j] / r[jl]
+            cont = belief * dt
+            if i < steps:
+                if (i + 1) % period == 0:                    # a test at the next step
+                    jl1 = np.minimum(j + 1, steps + 1)
+                    q = 1.0 - r[jl1] / r[jl]                 # fails by then, given it passed the last
+                    cont = cont + (1.0 - q) * nxt[t][1:steps + 2] + q * empty[i + 1]
+                else:
+                    cont = cont + nxt[t][1:steps + 2]
+            v = np.maximum(cont, refill)                     # keep it, or swap it now
+            cur[t] = np.concatenate([v, [0.0]])
+            first[t] = cont[0]
+        w0[i] = max(first[t] - price[t][i] for t in law)
+        empty[i] = max(empty[i + 1], refill)
+        nxt = cur
+    return dict((t, float(first[t])) for t in law), float(empty[0])
+
+def spare_price_bound(n, groups, laws, spares, horizon, tau, dt=2.0, sweeps=2, iterations=14):
+    """An upper bound on availability over [0, horizon] that counts spares and wear-out together,
+    by Lagrangian relaxation (weak duality): for any prices p_t >= 0 of a spare of each type t, the
+    up-time of any policy is at most the sum over compartments of max E[up - sum_t p_t * spares of t
+    used] (each alone, with an arm of its own: compartment_values) + sum_t p_t * E[spares of t there
+    are], since no policy installs more spares of a type than there are. Every choice of prices
+    gives a bound; the least found (golden-section search on each price in turn, the dual being
+    convex; `iterations` steps of it find a price to 0.2 % of the horizon, and a price a little off
+    gives a bound a little looser, never a wrong one) is returned, with those prices (each a spare's shadow value in s of up-time). groups:
+    (count, accepts, type installed at 0 or None: empty); spares: type -> the expected number there
+    are to install (the stock at 0 and the expected arrivals; a full staging area, the arm's sharing
+    and when each spare comes are relaxed away). Returns (bound, prices)."""
+    types = sorted(spares)
+    cache = {}
+    sets = collections.OrderedDict()                         # the compartments by the types they take
+    for count, accepts, installed in groups:
+        sets.setdefault(tuple(sorted(accepts)), []).append((count, installed))
+
+    def dual(prices):
+        key = tuple(round(prices[t], 6) for t in types)
+        if key not in cache:
+            total = sum(prices[t] * spares[t] for t in types)
+            for accepts, members in sets.items():
+                new, empty = compartment_values(laws, accepts, dict((t, prices.get(t, 0.0)) for t in accepts),
+                                                horizon, tau, dt)
+                total += sum(count * (new[installed] if installed else empty) for count, installed in members)
+            cache[key] = total
+        return cache[key]
+
+    def least(f):
+        """Golden-section search of a convex f over [0, horizon]: (f at the best, the best)."""
+        phi = (math.sqrt(5.0) - 1.0) / 2.0
+        lo, hi = 0.0, float(horizon)
+        a, b = hi - phi * (hi - lo), lo + phi * (hi - lo)
+        fa, fb = f(a), f(b)
+        for _ in range(iterations):
+            if fa <= fb:
+                hi, b, fb = b, a, fa
+                a = hi - phi * (hi - lo)
+                fa = f(a)
+            else:
+                lo, a, fa = a, b, fb
+                b = lo + phi * (hi - lo)
+                fb = f(b)
+        return min((f(0.0), 0.0), (fa, a), (fb, b))
+    # one price for every type first (the dual is not smooth: a search on one price at a time from 0
+    # stalls where a compartment that takes several types turns to a free one), then each in turn
+    best, x = least(lambda v: dual(dict((t, v) for t in types)))
+    prices = dict((t, x) for t in types)
+    for _ in range(sweeps if len(types) > 1 else 0):
+        for t in types:
+            value, x = least(lambda v: dual(dict(prices, **{t: v})))
+            if value < best:
+                best, prices[t] = value, x
+    return min(1.0, best / (n * horizon)), prices
