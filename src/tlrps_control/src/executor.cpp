@@ -375,6 +375,7 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
     // the grasp and the release are chosen together: a grasp is taken only if the object can be
     // released where it is to go with it (a shallow compartment wants a grasp high up the object)
     HandPose first_place;
+    const std::vector<double> avoid = avoidFor(cmd_.object, now);
     pick_ = pick_place_.pick(cmd_.object, type_, [&](const HandPose& grasp) {
       const Eigen::Isometry3d held =
           world_.scene().linkPoses(grasp.at).at(pick_place_.handLink()).inverse() * grasp.object;
@@ -383,7 +384,7 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
       if (!place_.ok && first_place.why.empty())
         first_place = place_;
       return place_.ok;
-    });
+    }, avoid);
     if (!pick_.ok && pick_.declined)
       place_ = first_place;  // the object can be grasped, but not released there: say why not
     else if (!pick_.ok)
@@ -1007,6 +1008,43 @@ void Executor::tickGripper(const ArmFeedback& fb, double now, std::vector<ArmCom
   }
 }
 
+std::vector<double> Executor::avoidFor(const std::string& id, double now)
+{
+  const auto it = touched_.find(id);
+  if (it == touched_.end())
+    return {};
+  const WorldObject* o = model_.find(id);
+  // moved (or gone): the directions that came down on it where it was say nothing about it now; and
+  // like an unseen obstacle's mark they lapse after unseen_life s (what they stopped on may have been
+  // something on it after all, since taken away)
+  if (!o || std::hypot(o->x - it->second.x, o->y - it->second.y) > 0.003 ||
+      std::abs(std::remainder(o->theta - it->second.theta, 360.0)) > 3.0 ||
+      (params_.unseen_life > 0.0 && now - it->second.since > params_.unseen_life))
+  {
+    touched_.erase(it);
+    return {};
+  }
+  return it->second.directions;
+}
+
+bool Executor::cameDownOnTarget(const ArmState& at)
+{
+  // the finger tips stopped at the height of the top of the object they go down to grasp, over it:
+  // nothing the world model lacks stands on it (an object on it stops them at least its height
+  // higher, and the shortest type is 32 mm tall)
+  Eigen::Isometry3d pose;
+  const WorldObject* o = model_.find(cmd_.object);
+  if (!o || params_.target_reach <= 0.0 || !world_.scene().objectPose(cmd_.object, &pose))
+    return false;
+  const auto ty = types_.find(o->type);
+  if (ty == types_.end())
+    return false;
+  const double top = pose.translation().z() + ty->second.height() / 2.0;
+  const Eigen::Vector3d tool = ik_.tool(at).translation();
+  return std::abs(world_.scene().lowest(at, "finger") - top) <= params_.target_reach &&
+         std::hypot(tool.x() - o->x, tool.y() - o->y) <= ty->second.footprint() / 2.0 + params_.target_reach;
+}
+
 void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmCommand>* out)
 {
   const bool acknowledged = static_cast<std::int32_t>(fb.trajectories - traj_base_) >= 0;
@@ -1068,6 +1106,22 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
         std::set<std::string> leave_out{ held_, cmd_.object };
         const std::string near = world_.nearestObject(fb.state, params_.contact_reach, leave_out, grasped_);
         blocker = model_.find(near) ? near : "";
+      }
+      if (blocker.empty() && held_.empty() && grasped_ == cmd_.object && cameDownOnTarget(fb.state))
+      {
+        // the fingers came down on the object to grasp: it is a little off where the world model has
+        // it, or its outline is; no unseen obstacle on it, and not that direction again
+        const WorldObject* o = model_.find(cmd_.object);
+        Touched& t = touched_[cmd_.object];
+        if (o && t.directions.empty())  // (where it was at this command's start: avoidFor kept it then)
+          t = Touched{ o->x, o->y, o->theta, now, {} };
+        t.directions.push_back(pick_.opening_deg);
+        fail(fb, TaskReport::FAILED_GRASP, "",
+             cmd_.object + ": the fingers came down on " + cmd_.object + " itself on the way to grasp it across " +
+                 num(pick_.opening_deg) + " deg (the controller names it " + fb.stopped_by +
+                 "); that direction is not used for it again while it lies there",
+             out, false);
+        return;
       }
       const std::string what = blocker.empty() ? fb.stopped_by : blocker;
       std::string mark;

@@ -124,7 +124,7 @@ HandPose PickPlace::fail(const Failures& f, TaskReport::Outcome unreachable, con
 }
 
 HandPose PickPlace::pick(const std::string& id, const std::string& type,
-                         const std::function<bool(const HandPose&)>& accept)
+                         const std::function<bool(const HandPose&)>& accept, const std::vector<double>& avoid_deg)
 {
   Eigen::Isometry3d obj;
   const auto ty = types_.find(type);
@@ -161,6 +161,28 @@ HandPose PickPlace::pick(const std::string& id, const std::string& type,
   order.erase(std::unique(order.begin(), order.end(),
                           [](const auto& a, const auto& b) { return axisDiff(std::get<2>(a), std::get<2>(b)) < 0.5; }),
               order.end());
+  const std::size_t directions = order.size();
+  order.erase(std::remove_if(order.begin(), order.end(),
+                             [&](const auto& c) {
+                               for (double a : avoid_deg)
+                                 if (axisDiff(std::get<2>(c), a) < 5.0)
+                                   return true;
+                               return false;
+                             }),
+              order.end());
+  // and the directions farthest across from those come first (by 30 degree bands, the narrowest first
+  // within a band): a finger that came down on the object's rim across one direction lands on it
+  // across the nearby ones too, and clears it best at right angles
+  if (!avoid_deg.empty())
+    std::stable_sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+      const auto band = [&](double d) {
+        double nearest = 90.0;
+        for (double v : avoid_deg)
+          nearest = std::min(nearest, axisDiff(d, v));
+        return static_cast<int>(nearest / 30.0);
+      };
+      return band(std::get<2>(a)) > band(std::get<2>(b));
+    });
 
   // grasp heights, deepest first: where walls or neighbours keep the finger tips out of a shallow
   // compartment (the small parts of a breadboard), the fingers close higher up the object
@@ -171,7 +193,8 @@ HandPose PickPlace::pick(const std::string& id, const std::string& type,
   Failures f;
   bool declined = false;
   if (order.empty())
-    f.ik_why = "it is wider than the gripper opens";
+    f.ik_why = directions > 0 ? "the fingers came down on it in every direction they fit across it"
+                              : "it is wider than the gripper opens";
   for (const double g : depths)
   {
     for (const auto& cand : order)

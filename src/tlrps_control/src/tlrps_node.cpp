@@ -114,6 +114,7 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   read("unseen_radius", e.unseen_radius, e.unseen_radius);
   read("unseen_life", e.unseen_life, e.unseen_life);
   read("contact_reach", e.contact_reach, e.contact_reach);
+  read("target_reach", e.target_reach, e.target_reach);
   read("rise_after_contact", e.rise_after_contact, e.rise_after_contact);
   read("approach_height", e.pick_place.approach_height, e.pick_place.approach_height);
   read("grasp_below_top", e.pick_place.grasp_below_top, e.pick_place.grasp_below_top);

@@ -685,6 +685,66 @@ TEST(Executor, AGraspOnAnObjectThatWasMovedIsAFailedGrasp)
   EXPECT_LT(c.fromHome(), 0.01) << "out of the camera's view: " << r.detail;
 }
 
+TEST(Executor, FingersComingDownOnTheObjectToGraspMarkNothingAndTryAnotherDirection)
+{
+  // the world model has the cylinder a little off where it is (here: moved under a blind camera):
+  // a finger going down to grasp it lands on its rim. That was taken for an unseen obstacle on it, and
+  // every grasp of it was then UNREACHABLE_OBJECT for 600 s; now it is a FAILED_GRASP, and the next
+  // grasp of it goes across another direction
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  const std::string id = c.seen(p);
+  ASSERT_FALSE(id.empty());
+  c.camera = false;
+  c.plant.moveObject(p, 0.10 + 0.011, 0.20, 0.0);
+  const TaskReport r = c.command(TaskCommand::PUT_AT, id, "", 0.12, -0.22);
+  EXPECT_EQ(r.outcome, TaskReport::FAILED_GRASP) << r.detail;
+  EXPECT_NE(r.detail.find("came down on " + id + " itself"), std::string::npos) << r.detail;
+  EXPECT_EQ(r.detail.find("unseen"), std::string::npos) << r.detail;
+  EXPECT_EQ(c.exec->held(), "");
+  // the same world model, the same object: across another direction (at right angles) the fingers
+  // clear its rim and go down round it; with the model still 11 mm off they may close on it off its
+  // middle (the force switch then does not close), but they do not come down on it again, and no
+  // grasp of it is refused
+  const TaskReport again = c.command(TaskCommand::PUT_AT, id, "", 0.12, -0.22);
+  EXPECT_TRUE(again.outcome == TaskReport::DONE || again.outcome == TaskReport::FAILED_GRASP) << again.detail;
+  EXPECT_EQ(again.detail.find("came down"), std::string::npos) << again.detail;
+  EXPECT_EQ(again.detail.find("unseen"), std::string::npos) << again.detail;
+  if (again.outcome != TaskReport::DONE)
+  {
+    // the camera sees again: the world model has the cylinder where it is, and the grasp is taken
+    c.camera = true;
+    c.run(1.0);
+    const TaskReport seen = c.command(TaskCommand::PUT_AT, id, "", 0.12, -0.22);
+    EXPECT_EQ(seen.outcome, TaskReport::DONE) << seen.detail;
+  }
+  EXPECT_NEAR(c.plant.objects().at(p).position.x(), 0.12, 0.01);
+}
+
+TEST(Executor, DirectionsThatCameDownOnAnObjectAreTriedAgainAfterUnseenLife)
+{
+  // what the fingers stopped on may have been something on the object, since taken away: like an
+  // unseen obstacle's mark, the directions kept from it lapse after unseen_life s
+  ExecutorParams params;
+  params.unseen_life = 5.0;
+  Cell c(params);
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  const std::string id = c.seen(p);
+  ASSERT_FALSE(id.empty());
+  c.camera = false;
+  c.plant.moveObject(p, 0.10 + 0.011, 0.20, 0.0);
+  const TaskReport first = c.command(TaskCommand::PUT_AT, id, "", 0.12, -0.22);
+  ASSERT_EQ(first.outcome, TaskReport::FAILED_GRASP) << first.detail;
+  const std::size_t across = first.detail.find(" across ");
+  ASSERT_NE(across, std::string::npos) << first.detail;
+  const std::string direction = first.detail.substr(across, first.detail.find(" deg", across) - across);
+  c.run(6.0);
+  const TaskReport again = c.command(TaskCommand::PUT_AT, id, "", 0.12, -0.22);
+  EXPECT_EQ(again.outcome, TaskReport::FAILED_GRASP) << again.detail;
+  EXPECT_NE(again.detail.find("came down on " + id + " itself"), std::string::npos) << again.detail;
+  EXPECT_NE(again.detail.find(direction + " deg"), std::string::npos) << direction << ": " << again.detail;
+}
+
 TEST(Executor, AGraspBlockedByNeighboursNamesOne)
 {
   Cell c;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 #include <vector>
@@ -54,6 +55,18 @@ using Touch = Scene::Touch;
 
 // Collects the first contact deeper than the tolerance that the filter does not ignore (and, asked,
 // each object's closest point).
+// the lowest point of a link's collision shape (a box or a cylinder) with the link at `pose`
+double lowestZ(const LinkShape& ls, const Eigen::Isometry3d& pose)
+{
+  const Eigen::Isometry3d t = pose * ls.origin;
+  const Eigen::Matrix3d& r = t.linear();
+  double low = t.translation().z();
+  if (ls.type == LinkShape::BOX)
+    return low - (std::abs(r(2, 0)) * ls.size.x() + std::abs(r(2, 1)) * ls.size.y() + std::abs(r(2, 2)) * ls.size.z()) / 2.0;
+  const double az = std::abs(r(2, 2));
+  return low - (az * ls.size.y() / 2.0 + ls.size.x() * std::sqrt(std::max(0.0, 1.0 - az * az)));
+}
+
 struct Collector : public btCollisionWorld::ContactResultCallback
 {
   const btCollisionObject* self = nullptr;
@@ -396,6 +409,16 @@ bool Scene::check(const ArmState& s, Contact* contact, const std::string& graspe
   return probe(s, grasped, contact, nullptr);
 }
 
+double Scene::lowest(const ArmState& s, const std::string& part) const
+{
+  const LinkPoses poses = linkPoses(s);
+  double low = std::numeric_limits<double>::infinity();
+  for (const auto& entry : bullet_->links)
+    if (entry.first.link.find(part) != std::string::npos)
+      low = std::min(low, lowestZ(entry.first, poses.at(entry.first.link)));
+  return low;
+}
+
 Scene::Touches Scene::contacts(const ArmState& s, const std::string& grasped, double within)
 {
   Touches all;
@@ -456,16 +479,7 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
     if (base_link_[li])
       continue;  // the base stands on the table
     const LinkShape& ls = b.links[li].first;
-    const Eigen::Isometry3d t = poses.at(ls.link) * ls.origin;
-    const Eigen::Matrix3d& r = t.linear();
-    double low = t.translation().z();
-    if (ls.type == LinkShape::BOX)
-      low -= (std::abs(r(2, 0)) * ls.size.x() + std::abs(r(2, 1)) * ls.size.y() + std::abs(r(2, 2)) * ls.size.z()) / 2.0;
-    else
-    {
-      const double az = std::abs(r(2, 2));
-      low -= az * ls.size.y() / 2.0 + ls.size.x() * std::sqrt(std::max(0.0, 1.0 - az * az));
-    }
+    const double low = lowestZ(ls, poses.at(ls.link));
     if (all && low < within)
       (*all)[{ ls.link, "table" }] = Touch{ low, Eigen::Vector3d::UnitZ(), poses.at(ls.link).translation() };
     if (low < -penetration_ && !all)

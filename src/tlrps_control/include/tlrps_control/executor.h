@@ -22,6 +22,7 @@
 // against the plant, and in benchmarks.
 #pragma once
 
+#include <map>
 #include "tlrps_control/pick_place.h"
 #include "tlrps_control/planner.h"
 #include "tlrps_control/geometry.h"
@@ -75,6 +76,15 @@ struct ExecutorParams
   // penetration tolerance pass; the world model's shapes and places are a little off): the object the
   // world model has within contact_reach (m) of the stopped arm is what it touched, not an unseen one
   double contact_reach = 0.003;
+  // the fingers, going down to grasp, stopped at contact with no object of the world model there, their
+  // tips within target_reach (m) of the height of the top of the object to grasp, over it: they came
+  // down on that object itself (its outline or place is a little off in the world model). No unseen
+  // obstacle is marked on it (that blocked every grasp of it for unseen_life s), the report is a
+  // FAILED_GRASP, and that opening direction is not used for it again while the world model has it
+  // where it was, nor after unseen_life s. (A part standing on it that the palm meets leaves the
+  // tips its height less the fingers' 36.5 mm above the object's top: 3.5 mm for the 40 mm types.)
+  // 0: off
+  double target_reach = 0.002;
   // after a stop at contact the hand rises at least rise_after_contact (m) before it moves sideways:
   // how tall the thing it met is nobody knows, and the fingers reach 36 mm below where the hand may
   // have met its top (3 cm left a finger tip 3 mm below a box's top; the move home ran into it)
@@ -354,6 +364,18 @@ private:
   long rechecks_ = 0;
 
   std::string held_;
+  /** @brief Grasp directions whose fingers came down on an object, with where the world model had it. */
+  struct Touched
+  {
+    double x = 0.0, y = 0.0, theta = 0.0;
+    double since = 0.0;  // plant time of the first of them
+    std::vector<double> directions;
+  };
+  std::map<std::string, Touched> touched_;
+  /** @brief The directions not to grasp object id across at plant time now (see target_reach). */
+  std::vector<double> avoidFor(const std::string& id, double now);
+  /** @brief Whether the fingers, stopped at `at` going down to grasp, came down on the object itself. */
+  bool cameDownOnTarget(const ArmState& at);
   Eigen::Isometry3d in_hand_ = Eigen::Isometry3d::Identity();
   double held_width_ = 0.0;
   double tallest_ = 0.0;  // the tallest component type (m): the highest tops the arm's shadow falls on

@@ -59,9 +59,11 @@ public:
 
   /** @brief How to grasp the object `id` (in the collision world, synced) from above: the deepest,
    *  narrowest free grasp, or, given `accept`, the first free grasp that `accept` takes (the executor
-   *  takes only a grasp with which the object can be released where it is to go). */
+   *  takes only a grasp with which the object can be released where it is to go). avoid_deg: opening
+   *  directions not to use (within 5 degrees): ones whose fingers came down on this object before. */
   HandPose pick(const std::string& id, const std::string& type,
-                const std::function<bool(const HandPose&)>& accept = nullptr);
+                const std::function<bool(const HandPose&)>& accept = nullptr,
+                const std::vector<double>& avoid_deg = {});
 
   /** @brief How to release the object held as `in_hand` (its pose in the hand frame, held at
    *  held_width across the fingers) with its centre over (x y); a compartment's walls and floor bound

@@ -85,6 +85,10 @@ public:
    *  overlaps however shallow included (check() ignores those within the penetration tolerance). */
   Touches contacts(const ArmState& s, const std::string& grasped = "", double within = 1e-3);
 
+  /** @brief The height (m) of the lowest point of the arm's links whose names contain `part` (the
+   *  finger tips: "finger") with the arm at s; infinity if no link's name does. */
+  double lowest(const ArmState& s, const std::string& part) const;
+
   /** @brief Every arm link's pose in the table frame. */
   LinkPoses linkPoses(const ArmState& s) const;
   const Eigen::Isometry3d& base() const
