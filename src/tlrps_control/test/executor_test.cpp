@@ -685,6 +685,17 @@ TEST(Executor, AGraspOnAnObjectThatWasMovedIsAFailedGrasp)
   EXPECT_LT(c.fromHome(), 0.01) << "out of the camera's view: " << r.detail;
 }
 
+// a cylinder the world model has at (0.10, 0.20), moved 11 mm along x once the camera is blind: the
+// world model keeps it where it was; p its plant id, id the world model's
+bool seenThenMovedUnderABlindCamera(Cell& c, std::string* p, std::string* id)
+{
+  *p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  *id = c.seen(*p);
+  c.camera = false;
+  c.plant.moveObject(*p, 0.10 + 0.011, 0.20, 0.0);
+  return !id->empty();
+}
+
 TEST(Executor, FingersComingDownOnTheObjectToGraspMarkNothingAndTryAnotherDirection)
 {
   // the world model has the cylinder a little off where it is (here: moved under a blind camera):
@@ -692,11 +703,8 @@ TEST(Executor, FingersComingDownOnTheObjectToGraspMarkNothingAndTryAnotherDirect
   // every grasp of it was then UNREACHABLE_OBJECT for 600 s; now it is a FAILED_GRASP, and the next
   // grasp of it goes across another direction
   Cell c;
-  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
-  const std::string id = c.seen(p);
-  ASSERT_FALSE(id.empty());
-  c.camera = false;
-  c.plant.moveObject(p, 0.10 + 0.011, 0.20, 0.0);
+  std::string p, id;
+  ASSERT_TRUE(seenThenMovedUnderABlindCamera(c, &p, &id));
   const TaskReport r = c.command(TaskCommand::PUT_AT, id, "", 0.12, -0.22);
   EXPECT_EQ(r.outcome, TaskReport::FAILED_GRASP) << r.detail;
   EXPECT_NE(r.detail.find("came down on " + id + " itself"), std::string::npos) << r.detail;
@@ -728,11 +736,8 @@ TEST(Executor, DirectionsThatCameDownOnAnObjectAreTriedAgainAfterUnseenLife)
   ExecutorParams params;
   params.unseen_life = 5.0;
   Cell c(params);
-  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
-  const std::string id = c.seen(p);
-  ASSERT_FALSE(id.empty());
-  c.camera = false;
-  c.plant.moveObject(p, 0.10 + 0.011, 0.20, 0.0);
+  std::string p, id;
+  ASSERT_TRUE(seenThenMovedUnderABlindCamera(c, &p, &id));
   const TaskReport first = c.command(TaskCommand::PUT_AT, id, "", 0.12, -0.22);
   ASSERT_EQ(first.outcome, TaskReport::FAILED_GRASP) << first.detail;
   const std::size_t across = first.detail.find(" across ");
