@@ -679,6 +679,23 @@ class TestExceptions(unittest.TestCase):
         retry = h.report(120.0, move_cmd)
         self.assertEqual((retry.verb, retry.object, retry.compartment), (m.PUT_IN, 'cylinder-3', 'compartment-1-1'))
 
+    def test_a_blocker_that_cannot_be_reached_is_not_moved_again_at_once(self):
+        # busy, reactive, seed 10 (session 16): box-5 blocked every grasp of box-3, and box-5 itself was
+        # UNREACHABLE_OBJECT; each COLLISION made a new move of box-5, which failed at once: 107
+        # COLLISIONs and 108 UNREACHABLE_OBJECTs, 200 commands in 0.2 s of plant time. A blocker CSR
+        # knows it cannot reach where it is is not moved: the task waits a retry_period instead
+        h, cmd = self.repair()
+        move_cmd = h.report(111.0, cmd, m.COLLISION, object_in_path='cylinder-5')
+        self.assertEqual((move_cmd.verb, move_cmd.object), (m.PUT_AT, 'cylinder-5'))
+        retry = h.report(112.0, move_cmd, m.UNREACHABLE_OBJECT)
+        self.assertEqual(h.comp('cylinder-5').status, 'unreachable')
+        self.assertEqual((retry.verb, retry.object), (m.PUT_IN, 'cylinder-3'))
+        after = h.report(113.0, retry, m.COLLISION, object_in_path='cylinder-5')
+        self.assertIsNone(after, 'no move of a blocker that cannot be reached, no command at once')
+        self.assertIsNone(h.tick(113.0 + h.csr.params.retry_period - 1.0))
+        again = h.tick(113.0 + h.csr.params.retry_period + 1.0)
+        self.assertEqual((again.verb, again.object), (m.PUT_IN, 'cylinder-3'), 'after a retry_period')
+
     def test_unreachable_object_is_not_offered_until_it_moves(self):
         h, cmd = self.repair()
         nxt = h.report(111.0, cmd, m.UNREACHABLE_OBJECT)

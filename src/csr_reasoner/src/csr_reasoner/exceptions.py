@@ -203,7 +203,11 @@ class TlrpsExceptions(object):
             task.blocked_until = float('inf')   # until the put-down is done
             return
         blocker = self.components.get(report.object_in_path)
-        if (blocker is not None and blocker.present and blocker.status != HELD and blocker.location == TABLE
+        # a blocker CSR knows it cannot reach where it is (UNREACHABLE_OBJECT, or refused) is not moved:
+        # its move would fail at once, and the next COLLISION make another (busy, seed 10: 200 commands
+        # in 0.2 s of plant time); the task retries later, as for a blocker CSR cannot move
+        if (blocker is not None and blocker.present and blocker.status not in (HELD, UNREACHABLE)
+                and not blocker.refused and blocker.location == TABLE
                 and blocker.id != task.component and not self._clears_way_for(task, blocker.id)):
             self.info('COLLISION: %s blocks %r: move it to a free staging spot (now), then retry' % (
                 blocker.id, task))
