@@ -68,6 +68,12 @@ std::string CollisionWorld::markUnseen(double x, double y, double radius, double
   return id;
 }
 
+void CollisionWorld::removeUnseen(const std::string& id)
+{
+  if (unseen_.erase(id))
+    scene_.removeObject(id);
+}
+
 void CollisionWorld::expireUnseen(double now)
 {
   for (auto it = unseen_.begin(); it != unseen_.end();)

@@ -1027,6 +1027,18 @@ std::vector<double> Executor::avoidFor(const std::string& id, double now)
   return it->second.directions;
 }
 
+bool Executor::fingersLeading() const
+{
+  // the piece the arm was in goes down, nearly straight, with the hand pointing down: the finger tips
+  // lead, and what it stopped at is under them. Elsewhere (across, up, a recovery near home) another
+  // link may have met it anywhere along the arm, and a mark round the tool would block the wrong spot
+  if (piece_ >= pieces_.size())
+    return false;
+  const Eigen::Isometry3d a = ik_.tool(pieces_[piece_][0]), b = ik_.tool(pieces_[piece_][1]);
+  const Eigen::Vector3d d = b.translation() - a.translation();
+  return b.linear().col(0).z() < -0.9 && d.z() < 0.0 && std::hypot(d.x(), d.y()) < -d.z();
+}
+
 bool Executor::cameDownOnTarget(const ArmState& at)
 {
   // the finger tips stopped at the height of the top of the object they go down to grasp, over it:
@@ -1125,7 +1137,7 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
       }
       const std::string what = blocker.empty() ? fb.stopped_by : blocker;
       std::string mark;
-      if (blocker.empty() && params_.unseen_life > 0.0)
+      if (blocker.empty() && params_.unseen_life > 0.0 && fingersLeading())
       {
         // nothing the world model has is there: mark the spot, up to where the hand stopped
         const Eigen::Vector3d tool = ik_.tool(fb.state).translation();
@@ -1133,8 +1145,17 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
         const double top = tool.z() - 0.005;
         const std::string id =
             world_.markUnseen(tool.x(), tool.y(), params_.unseen_radius, top, now + params_.unseen_life);
-        mark = "; " + at(tool.x(), tool.y()) + " up to " + num(top) + " m is " + id +
-               ", an obstacle the camera does not see, for " + num(params_.unseen_life) + " s";
+        Contact home;
+        if (!world_.valid(home_, &home) && home.object == id)
+        {
+          // a mark the arm at home would stand in blocks every command for unseen_life s (busy,
+          // predictive, seed 12: the last 290 s of the run): not marked
+          world_.removeUnseen(id);
+          mark = "; not marked as an unseen obstacle: " + home.link + " would touch it at the home pose";
+        }
+        else
+          mark = "; " + at(tool.x(), tool.y()) + " up to " + num(top) + " m is " + id +
+                 ", an obstacle the camera does not see, for " + num(params_.unseen_life) + " s";
       }
       fail(fb, TaskReport::COLLISION, blocker,
            cmd_.object + ": the arm stopped at contact with " + what + " (the controller names it " +

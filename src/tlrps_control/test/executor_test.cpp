@@ -620,6 +620,40 @@ TEST(Executor, WhenItsPlaceIsTakenTheHeldObjectIsPutDownNearby)
   EXPECT_EQ(c.plant.objects().size(), 3u) << "nothing lost";
 }
 
+TEST(Executor, AStopAcrossTheWayMarksNoUnseenObstacleRoundTheTool)
+{
+  // the same stack under the transit, but the camera blind: the carried cylinder runs into it on the
+  // way across. Some link met it somewhere along the arm, not the finger tips under the tool: no
+  // unseen obstacle is marked round the tool (one near home blocked every command for 600 s: busy,
+  // predictive, seed 12), and the arm still gets home with nothing in the hand
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  c.run(1.0);
+  const std::string id = c.modelId(p);
+  std::vector<std::string> stack;
+  const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1", 0, 0, 60.0, [&] {
+    if (!stack.empty() || c.exec->held().empty() || c.toolZ() < 0.08 || c.exec->path().size() < 2)
+      return;
+    const Eigen::Vector3d a = c.plant.linkPoses(c.exec->path().front()).at("tool_link").translation();
+    const Eigen::Vector3d b = c.plant.linkPoses(c.exec->path().back()).at("tool_link").translation();
+    if ((b - a).head<2>().norm() < 0.05)
+      return;  // not the transit yet
+    ArmState mid = c.exec->path().front();
+    for (std::size_t j = 0; j < 5; ++j)
+      mid.q[j] = 0.5 * (c.exec->path().front().q[j] + c.exec->path().back().q[j]);
+    const Eigen::Vector3d m = c.plant.linkPoses(mid).at("tool_link").translation();
+    c.camera = false;
+    stack.push_back(c.plant.addObject("box", m.x(), m.y(), 0.0));
+    stack.push_back(c.plant.addObject("box", m.x(), m.y(), 0.0));
+  });
+  ASSERT_EQ(stack.size(), 2u) << "the script never ran";
+  EXPECT_EQ(r.outcome, TaskReport::COLLISION) << r.detail;
+  EXPECT_NE(r.detail.find("stopped at contact"), std::string::npos) << r.detail;
+  EXPECT_EQ(r.detail.find("unseen-"), std::string::npos) << r.detail;
+  EXPECT_EQ(c.exec->world().unseenCount(), 0u) << r.detail;
+  EXPECT_EQ(c.exec->held(), "");
+}
+
 TEST(Executor, AContactTheWorldModelDidNotKnowIsACollisionToo)
 {
   Cell c;

@@ -24,6 +24,8 @@ public:
    *  another, which the camera above cannot see): a vertical cylinder of radius up to height (m), an
    *  obstacle for every check until plant time `until`. Its id ("unseen-<k>") is returned. */
   std::string markUnseen(double x, double y, double radius, double height, double until);
+  /** @brief Take away the unseen obstacle id (nothing if there is none). */
+  void removeUnseen(const std::string& id);
   /** @brief Take away the unseen obstacles whose time is up. */
   void expireUnseen(double now);
   /** @brief Whether id is one of the unseen obstacles. */

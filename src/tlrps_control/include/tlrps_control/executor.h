@@ -374,6 +374,9 @@ private:
   std::map<std::string, Touched> touched_;
   /** @brief The directions not to grasp object id across at plant time now (see target_reach). */
   std::vector<double> avoidFor(const std::string& id, double now);
+  /** @brief Whether the arm was going down, hand first, in the piece it was in (an unseen obstacle
+   *  met then is under the fingers). */
+  bool fingersLeading() const;
   /** @brief Whether the fingers, stopped at `at` going down to grasp, came down on the object itself. */
   bool cameDownOnTarget(const ArmState& at);
   Eigen::Isometry3d in_hand_ = Eigen::Isometry3d::Identity();
