@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """scripts/lib/runs.py: sweep stops every process left of one run, found by the tag in its
 environment, though each is in a session of its own (as roslaunch starts its nodes) and its parent
-has gone; it SIGKILLs one that ignores SIGTERM, and touches no process of another run."""
+has gone; it SIGKILLs one that ignores SIGTERM, and touches no process of another run. free_udp_port
+never gives a port an LCM receiver holds."""
 import os
 import subprocess
 import sys
@@ -9,7 +10,8 @@ import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'lib'))
-from runs import TAG, sweep, tagged  # noqa: E402
+import socket  # noqa: E402
+from runs import TAG, free_udp_port, sweep, tagged  # noqa: E402
 
 # a parent that starts a child in a session of its own and exits at once, leaving the child behind
 LEAVE_ONE = "import os, subprocess, sys; subprocess.Popen([sys.executable, '-c', %r], preexec_fn=os.setsid)"
@@ -52,6 +54,31 @@ class TestSweep(unittest.TestCase):
         finally:
             other.kill()
             other.wait()
+
+
+class TestFreeUdpPort(unittest.TestCase):
+
+    def test_a_port_an_lcm_receiver_holds_is_never_given(self):
+        # LCM's udpm binds its receive socket with SO_REUSEADDR; hold 20 ports that way
+        held = []
+        for _ in range(20):
+            h = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            h.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+            h.bind(('', 0))
+            held.append(h)
+        ports = set(h.getsockname()[1] for h in held)
+        try:
+            given = [free_udp_port() for _ in range(200)]
+            self.assertFalse(ports & set(given), 'a held port given out')
+            for p in given[:20]:
+                # and each given port can be taken as LCM takes it
+                s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+                s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+                s.bind(('', p))
+                s.close()
+        finally:
+            for h in held:
+                h.close()
 
 
 if __name__ == '__main__':

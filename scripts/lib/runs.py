@@ -1,4 +1,4 @@
-"""What the scripts that start whole runs share: a free port for a run's own ROS master, seed lists,
+"""What the scripts that start whole runs share: free ports for a run's own ROS master and LCM, seed lists,
 leaving through the finally clauses on SIGTERM, and stopping whatever is left of a run."""
 import os
 import signal
@@ -10,6 +10,18 @@ def free_port():
     """A TCP port nobody listens on now (for a roscore or roslaunch of one run's own)."""
     s = socket.socket()
     s.bind(('127.0.0.1', 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def free_udp_port():
+    """A UDP port no socket is bound to now (for one run's own LCM multicast: LCM ignores ROS masters,
+    and two runs on one port hear each other's workspace descriptions). It was 7700 + the master's
+    port mod 1000, and two runs of one evaluation whose masters' ports ended alike (55895 and 41895)
+    shared it: each TLRPS saw the other's parts, and both runs fell to 0.13 and 0.22."""
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(('', 0))   # no SO_REUSEADDR: a port LCM holds (with it) is not free
     port = s.getsockname()[1]
     s.close()
     return port

@@ -29,7 +29,7 @@ import signal
 import subprocess
 import sys
 import time
-from runs import TAG, free_port, run_tag, stop_on_sigterm, sweep
+from runs import TAG, free_port, free_udp_port, run_tag, stop_on_sigterm, sweep
 
 VERBS = {0: 'put-in', 1: 'put-at', 2: 'put-down'}
 OUTCOMES = ('DONE', 'FAILED_GRASP', 'COLLISION', 'UNREACHABLE_OBJECT', 'UNREACHABLE_LOCATION', 'REJECTED')
@@ -370,7 +370,7 @@ def main():
               'seed:=%d' % args.seed, 'vision:=' + args.vision, 'recovery:=' + args.recovery,
               'lockstep:=%g' % args.lockstep,
               # LCM multicast ignores ROS masters: a port of this run's own
-              'lcm_url:=udpm://239.255.76.67:%d?ttl=0' % (7700 + port % 1000)]
+              'lcm_url:=udpm://239.255.76.67:%d?ttl=0' % free_udp_port()]
     if args.bag:
         launch += ['record:=true', 'bag:=' + os.path.join(out, 'run.bag')]
     # roslaunch runs in a session of its own (a Ctrl-C at the terminal reaches this script, which stops
