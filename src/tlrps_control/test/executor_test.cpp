@@ -501,6 +501,26 @@ TEST(Executor, TargetsOutOfReachAreReportedBeforeAnyMotion)
   EXPECT_EQ(c.trajectories, 0u);
 }
 
+// as the arm starts to carry what it holds across (the tool above 8 cm, the path going 5 cm or more
+// sideways), two boxes stacked under the middle of its path, taller than the carried object's bottom;
+// true when it put them there
+bool stackUnderTheTransit(Cell& c, std::vector<std::string>* stack)
+{
+  if (!stack->empty() || c.exec->held().empty() || c.toolZ() < 0.08 || c.exec->path().size() < 2)
+    return false;
+  const Eigen::Vector3d a = c.plant.linkPoses(c.exec->path().front()).at("tool_link").translation();
+  const Eigen::Vector3d b = c.plant.linkPoses(c.exec->path().back()).at("tool_link").translation();
+  if ((b - a).head<2>().norm() < 0.05)
+    return false;  // not the transit yet
+  ArmState mid = c.exec->path().front();
+  for (std::size_t j = 0; j < 5; ++j)
+    mid.q[j] = 0.5 * (c.exec->path().front().q[j] + c.exec->path().back().q[j]);
+  const Eigen::Vector3d m = c.plant.linkPoses(mid).at("tool_link").translation();
+  stack->push_back(c.plant.addObject("box", m.x(), m.y(), 0.0));
+  stack->push_back(c.plant.addObject("box", m.x(), m.y(), 0.0));
+  return true;
+}
+
 TEST(Executor, AnObjectPutIntoThePathIsCaughtAheadAndTheArmReturnsWhatItHeldAndGoesHome)
 {
   Cell c;
@@ -513,20 +533,9 @@ TEST(Executor, AnObjectPutIntoThePathIsCaughtAheadAndTheArmReturnsWhatItHeldAndG
   // taller than the carried cylinder's bottom; the camera sees them at once
   const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1", 0, 0, 60.0, [&] {
     touched = touched || !c.plant.stoppedBy().empty();
-    if (!stack.empty() || c.exec->held().empty() || c.toolZ() < 0.08 || c.exec->path().size() < 2)
-      return;
-    const Eigen::Vector3d a = c.plant.linkPoses(c.exec->path().front()).at("tool_link").translation();
-    const Eigen::Vector3d b = c.plant.linkPoses(c.exec->path().back()).at("tool_link").translation();
-    if ((b - a).head<2>().norm() < 0.05)
-      return;  // not the transit yet
-    ArmState mid = c.exec->path().front();
-    for (std::size_t j = 0; j < 5; ++j)
-      mid.q[j] = 0.5 * (c.exec->path().front().q[j] + c.exec->path().back().q[j]);
-    const Eigen::Vector3d m = c.plant.linkPoses(mid).at("tool_link").translation();
-    stack.push_back(c.plant.addObject("box", m.x(), m.y(), 0.0));
-    stack.push_back(c.plant.addObject("box", m.x(), m.y(), 0.0));
-    for (int k = 0; k < 3; ++k)
-      c.frame();
+    if (stackUnderTheTransit(c, &stack))
+      for (int k = 0; k < 3; ++k)
+        c.frame();
   });
   ASSERT_EQ(stack.size(), 2u) << "the script never ran";
   EXPECT_GT(c.plant.objects().at(stack[1]).position.z(), 0.05) << "stacked";
@@ -631,21 +640,9 @@ TEST(Executor, AStopAcrossTheWayMarksNoUnseenObstacleRoundTheTool)
   c.run(1.0);
   const std::string id = c.modelId(p);
   std::vector<std::string> stack;
-  const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1", 0, 0, 60.0, [&] {
-    if (!stack.empty() || c.exec->held().empty() || c.toolZ() < 0.08 || c.exec->path().size() < 2)
-      return;
-    const Eigen::Vector3d a = c.plant.linkPoses(c.exec->path().front()).at("tool_link").translation();
-    const Eigen::Vector3d b = c.plant.linkPoses(c.exec->path().back()).at("tool_link").translation();
-    if ((b - a).head<2>().norm() < 0.05)
-      return;  // not the transit yet
-    ArmState mid = c.exec->path().front();
-    for (std::size_t j = 0; j < 5; ++j)
-      mid.q[j] = 0.5 * (c.exec->path().front().q[j] + c.exec->path().back().q[j]);
-    const Eigen::Vector3d m = c.plant.linkPoses(mid).at("tool_link").translation();
-    c.camera = false;
-    stack.push_back(c.plant.addObject("box", m.x(), m.y(), 0.0));
-    stack.push_back(c.plant.addObject("box", m.x(), m.y(), 0.0));
-  });
+  c.camera = false;
+  const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1", 0, 0, 60.0,
+                                 [&] { stackUnderTheTransit(c, &stack); });
   ASSERT_EQ(stack.size(), 2u) << "the script never ran";
   EXPECT_EQ(r.outcome, TaskReport::COLLISION) << r.detail;
   EXPECT_NE(r.detail.find("stopped at contact"), std::string::npos) << r.detail;
