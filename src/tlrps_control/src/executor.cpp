@@ -1010,21 +1010,22 @@ void Executor::tickGripper(const ArmFeedback& fb, double now, std::vector<ArmCom
 
 std::vector<double> Executor::avoidFor(const std::string& id, double now)
 {
-  const auto it = touched_.find(id);
-  if (it == touched_.end())
-    return {};
-  const WorldObject* o = model_.find(id);
-  // moved (or gone): the directions that came down on it where it was say nothing about it now; and
-  // like an unseen obstacle's mark they lapse after unseen_life s (what they stopped on may have been
-  // something on it after all, since taken away)
-  if (!o || std::hypot(o->x - it->second.x, o->y - it->second.y) > 0.003 ||
-      std::abs(std::remainder(o->theta - it->second.theta, 360.0)) > 3.0 ||
-      (params_.unseen_life > 0.0 && now - it->second.since > params_.unseen_life))
+  // moved (or gone): the directions that came down on an object where it was say nothing about it
+  // now; and like an unseen obstacle's mark they lapse after unseen_life s (what they stopped on may
+  // have been something on it after all, since taken away). Every such entry goes, not only id's: an
+  // object deleted from the world model is never asked about again
+  for (auto it = touched_.begin(); it != touched_.end();)
   {
-    touched_.erase(it);
-    return {};
+    const WorldObject* o = model_.find(it->first);
+    if (!o || std::hypot(o->x - it->second.x, o->y - it->second.y) > 0.003 ||
+        std::abs(std::remainder(o->theta - it->second.theta, 360.0)) > 3.0 ||
+        (params_.unseen_life > 0.0 && now - it->second.since > params_.unseen_life))
+      it = touched_.erase(it);
+    else
+      ++it;
   }
-  return it->second.directions;
+  const auto it = touched_.find(id);
+  return it == touched_.end() ? std::vector<double>{} : it->second.directions;
 }
 
 bool Executor::fingersLeading() const
@@ -1041,9 +1042,9 @@ bool Executor::fingersLeading() const
 
 bool Executor::cameDownOnTarget(const ArmState& at)
 {
-  // the finger tips stopped at the height of the top of the object they go down to grasp, over it:
-  // nothing the world model lacks stands on it (an object on it stops them at least its height
-  // higher, and the shortest type is 32 mm tall)
+  // the finger tips stopped at the height of the top of the object they go down to grasp, over it
+  // (a part standing on it stops the palm on its top, the tips then 3.5 mm above the object's for
+  // the 40 mm types: see ExecutorParams::target_reach)
   Eigen::Isometry3d pose;
   const WorldObject* o = model_.find(cmd_.object);
   if (!o || params_.target_reach <= 0.0 || !world_.scene().objectPose(cmd_.object, &pose))
