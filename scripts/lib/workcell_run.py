@@ -34,6 +34,7 @@ from runs import TAG, free_port, free_udp_port, run_tag, stop_on_sigterm, sweep
 VERBS = {0: 'put-in', 1: 'put-at', 2: 'put-down'}
 OUTCOMES = ('DONE', 'FAILED_GRASP', 'COLLISION', 'UNREACHABLE_OBJECT', 'UNREACHABLE_LOCATION', 'REJECTED')
 MATCH = 0.025   # m: a TLRPS object is the ground-truth object of its type nearest it, if this near
+WATCHER = 'workcell_run_%d' % os.getpid()   # this watcher's node: the last to subscribe /csr/workcell
 REDETECT = 60.0  # s: an Add this soon after a false Delete, of the same ground-truth object, is churn
 
 
@@ -366,9 +367,11 @@ def main():
     log_path = os.path.join(out, 'nodes.log')
     log = open(log_path, 'w')
     launch = ['roslaunch', '-p', str(port), 'workcell_bringup', 'workcell.launch',
-              'scenario:=' + scenario, 'real_time_factor:=%g' % args.speed, 'hold:=3.0', 'policy:=' + args.policy,
+              'scenario:=' + scenario, 'real_time_factor:=%g' % args.speed, 'policy:=' + args.policy,
               'seed:=%d' % args.seed, 'vision:=' + args.vision, 'recovery:=' + args.recovery,
               'lockstep:=%g' % args.lockstep,
+              # the plant's clock starts once this watcher is up too (it sees the run from t = 0)
+              'wait_for_more:=/%s:/csr/workcell' % WATCHER,
               # LCM multicast ignores ROS masters: a port of this run's own
               'lcm_url:=udpm://239.255.76.67:%d?ttl=0' % free_udp_port()]
     if args.bag:
@@ -404,7 +407,7 @@ def main():
         from rosgraph_msgs.msg import Clock
         from workcell_msgs.msg import (CycleTime, SimEvent, SimState, TaskCommand, TaskReport, WorkcellMetrics,
                                        WorldUpdate)
-        rospy.init_node('workcell_run', anonymous=True, disable_signals=True)
+        rospy.init_node(WATCHER, disable_signals=True)
         rospy.Subscriber('/clock', Clock, watch.on_clock)
         rospy.Subscriber('/sim/objects', SimState, watch.on_objects)
         rospy.Subscriber('/sim/events', SimEvent, watch.on_event, queue_size=100)

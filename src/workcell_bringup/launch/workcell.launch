@@ -17,13 +17,18 @@
        scenario: every node reads it (or its component types and workcell): the plant, vision, TLRPS,
                CSR, the agents and the metrics
        real_time_factor: plant seconds per wall second, default 1 (scripts/demo runs at 20)
-       hold: wall seconds the plant holds at t = 0 while the other nodes connect, default 3
+       hold: wall seconds the plant holds at t = 0 at least, default 0; beyond it the plant's clock
+               stays at t = 0 until every node of this launch is up (arm_sim's start gate: each node
+               subscribes the topic it subscribes last), for wait_timeout wall seconds at most
+       wait_for_more: NODE:TOPIC entries the start gate waits for too (a test's or a runner's own node)
        lockstep: wall seconds, at most, the plant goes at real time once the arm comes to rest, waiting
                for TLRPS's next motion (0: off; workcell_sim/README.md)
        Each arg's default is in its tag below; workcell_bringup/README.md has them all in a table. -->
   <arg name="scenario" default="$(find workcell_description)/config/scenarios/default.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
-  <arg name="hold" default="3.0"/>
+  <arg name="hold" default="0.0"/>
+  <arg name="wait_timeout" default="120.0"/>
+  <arg name="wait_for_more" default=""/>
   <arg name="lockstep" default="0.1"/>
   <arg name="policy" default="csr"/>
   <arg name="vision" default="camera"/>
@@ -39,10 +44,19 @@
   <arg name="lcm_url" default=""/>
   <!-- where TLRPS listens: the vision's group unless a test puts a lossy link between (lcm_loss.test) -->
   <arg name="tlrps_lcm_url" default="$(arg lcm_url)"/>
+  <!-- the start gate: each node of this launch and the subscription it makes once its setup is done -->
+  <arg name="wait_for" value="$(eval ' '.join(
+       ['/tlrps:/arm/status', '/component_failures:/sim/objects', '/external_agent:/tlrps/command',
+        '/workcell_metrics:/csr/workcell']
+       + (['/truth_vision:/sim/objects'] if vision == 'truth' else ['/camera_sim:/joint_states', '/classifier:/camera/image_raw'])
+       + (['/csr:/tlrps/control'] if policy != 'none' else [])
+       + ([wait_for_more] if wait_for_more else [])))"/>
   <include file="$(find workcell_sim)/launch/arm_sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="hold" value="$(arg hold)"/>
+    <arg name="wait_for" value="$(arg wait_for)"/>
+    <arg name="wait_timeout" value="$(arg wait_timeout)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
   </include>
   <!-- the arm's tf and the static frames (the camera's pose among them) -->

@@ -5,6 +5,10 @@
   <arg name="sim_time" default="true"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="hold" default="0.0"/>
+  <!-- the start gate: NODE:TOPIC entries; the clock stays at t = 0 until each node subscribes its topic
+       (after hold; for wait_timeout wall seconds at most). "" : no gate -->
+  <arg name="wait_for" default=""/>
+  <arg name="wait_timeout" default="120.0"/>
   <!-- wall seconds, at most, the plant goes at real time once the arm comes to rest, waiting for the
        controller's next command (0: off; workcell_sim/README.md, Lockstep) -->
   <arg name="lockstep" default="0.1"/>
@@ -15,6 +19,8 @@
     <param name="scenario_file" value="$(arg scenario)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="hold" value="$(arg hold)"/>
+    <param name="wait_for" value="$(arg wait_for)"/>
+    <param name="wait_timeout" value="$(arg wait_timeout)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 </launch>

@@ -13,10 +13,12 @@
 #include <workcell_msgs/WorkcellHealth.h>
 
 #include <ros/callback_queue.h>
+#include <ros/master.h>
 #include <ros/package.h>
 
 #include "workcell_sim/lockstep.h"
 #include "workcell_sim/plant.h"
+#include "workcell_sim/start_gate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +26,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <memory>
+#include <set>
+#include <stdexcept>
 
 namespace
 {
@@ -46,6 +51,10 @@ struct ArmSimParams
                                   // and costs a rospy node a tenth of a core at 2 ms (what TLRPS and CSR do
                                   // is driven by messages, not by the clock)
   double hold = 0.0;              // s of wall time to hold the plant at t = 0 while other nodes connect
+  // the start gate: after hold, the plant stays at t = 0 until each NODE:TOPIC listed here is up (the
+  // node subscribes the topic), for wait_timeout wall seconds at most ("": no gate; start_gate.h)
+  std::string wait_for;
+  double wait_timeout = 120.0;
   // lockstep: once the arm comes to rest (a motion or the fingers done, or stopped at contact) the
   // plant's clock goes at real time (1 x) until the controller's next trajectory or gripper command, for
   // at most this many wall seconds (0: never). What the controller computes and the round trip of its
@@ -75,6 +84,8 @@ ArmSimParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("health_rate", p.health_rate, p.health_rate);
   pnh.param("clock_period", p.clock_period, p.clock_period);
   pnh.param("hold", p.hold, p.hold);
+  pnh.param("wait_for", p.wait_for, p.wait_for);
+  pnh.param("wait_timeout", p.wait_timeout, p.wait_timeout);
   pnh.param("lockstep", p.lockstep, p.lockstep);
   const char* ros_home = std::getenv("ROS_HOME");
   const char* home = std::getenv("HOME");
@@ -92,6 +103,7 @@ public:
     : params_(params), plant_(std::move(plant)), own_clock_(own_clock)
   {
     key_ = stateKey();
+    awaited_ = workcell_sim::parseAwaited(params_.wait_for);   // std::invalid_argument: main says which
     lockstep_ = workcell_sim::Lockstep(params_.lockstep);
     names_ = plant_->model().jointNames();
     joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
@@ -114,9 +126,33 @@ public:
   {
     const double dt = params_.step;
     // hold the plant at its start while the rest of the system connects (like a simulator started paused)
-    const ros::WallTime hold_until = ros::WallTime::now() + ros::WallDuration(carried_on_ ? 0.0 : params_.hold);
-    while (ros::ok() && ros::WallTime::now() < hold_until)
+    const ros::WallTime held_at = ros::WallTime::now();
+    const ros::WallTime hold_until = held_at + ros::WallDuration(carried_on_ ? 0.0 : params_.hold);
+    const ros::WallTime wait_until = hold_until + ros::WallDuration(params_.wait_timeout);
+    // a respawned arm_sim carries on at once: the others are up, and its clock must not stand still
+    std::vector<workcell_sim::Awaited> waiting = carried_on_ ? std::vector<workcell_sim::Awaited>() : awaited_;
+    ros::WallTime next_check = held_at;
+    while (ros::ok())
     {
+      const ros::WallTime wall = ros::WallTime::now();
+      if (!waiting.empty() && wall >= next_check)
+      {
+        waiting = workcell_sim::notUp(waiting, subscribers());
+        next_check = wall + ros::WallDuration(0.1);
+      }
+      if (wall >= hold_until && waiting.empty())
+      {
+        if (!awaited_.empty() && !carried_on_)
+          ROS_INFO("arm_sim: every node waited for is up after %.1f s of wall time: the plant's clock starts",
+                   (wall - held_at).toSec());
+        break;
+      }
+      if (wall >= wait_until)
+      {
+        ROS_WARN("arm_sim: the plant's clock starts after %.0f s of wall time (~wait_timeout) without %s",
+                 (wall - held_at).toSec(), workcell_sim::describe(waiting).c_str());
+        break;
+      }
       ros::getGlobalCallbackQueue()->callAvailable();
       if (own_clock_)
       {
@@ -235,6 +271,28 @@ public:
   }
 
 private:
+  /** @brief Each topic's subscribing nodes, from the master (none known if it does not answer). */
+  static std::map<std::string, std::set<std::string>> subscribers()
+  {
+    std::map<std::string, std::set<std::string>> out;
+    XmlRpc::XmlRpcValue request, response, payload;
+    request[0] = ros::this_node::getName();
+    if (!ros::master::execute("getSystemState", request, response, payload, false) ||
+        payload.getType() != XmlRpc::XmlRpcValue::TypeArray || payload.size() < 2)
+      return out;
+    XmlRpc::XmlRpcValue& subs = payload[1];
+    for (int i = 0; i < subs.size(); ++i)
+    {
+      XmlRpc::XmlRpcValue& entry = subs[i];
+      if (entry.getType() != XmlRpc::XmlRpcValue::TypeArray || entry.size() < 2)
+        continue;
+      auto& nodes = out[static_cast<std::string>(entry[0])];
+      for (int j = 0; j < entry[1].size(); ++j)
+        nodes.insert(static_cast<std::string>(entry[1][j]));
+    }
+    return out;
+  }
+
   std::string stateKey() const
   {
     std::string run_id;
@@ -490,6 +548,7 @@ private:
   bool changed_ = true;  // the ground truth changed: publish it now rather than at the next tick
   bool dirty_ = true;    // the plant changed since the state file was written
   bool carried_on_ = false;
+  std::vector<workcell_sim::Awaited> awaited_;   // ~wait_for
   workcell_sim::Lockstep lockstep_{ 0.0 };   // (its limit set from ~lockstep in the constructor)
   ros::WallTime last_save_;
   std::string key_;      // this launch's key in the state file
@@ -537,7 +596,17 @@ int main(int argc, char** argv)
   }
   bool sim_time = false;
   ros::param::param("/use_sim_time", sim_time, false);
-  ArmSim sim(nh, params, std::move(plant), sim_time);
+  std::unique_ptr<ArmSim> sim_ptr;
+  try
+  {
+    sim_ptr = std::make_unique<ArmSim>(nh, params, std::move(plant), sim_time);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_FATAL("arm_sim: ~%s", e.what());
+    return 1;
+  }
+  ArmSim& sim = *sim_ptr;
   sim.carryOn();
   sim.run();
   return 0;
