@@ -50,6 +50,7 @@
         '/workcell_metrics:/csr/workcell']
        + (['/truth_vision:/sim/objects'] if vision == 'truth' else ['/camera_sim:/joint_states', '/classifier:/camera/image_raw'])
        + (['/csr:/tlrps/control'] if policy != 'none' else [])
+       + (['/recorder:/arm/status'] if str(record).lower() in ('true', '1') else [])
        + ([wait_for_more] if wait_for_more else [])))"/>
   <include file="$(find workcell_sim)/launch/arm_sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
