@@ -7,7 +7,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-find_package(catkin REQUIRED COMPONENTS roscpp roslib rosgraph_msgs sensor_msgs trajectory_msgs tf2_ros tf2_eigen
+find_package(catkin REQUIRED COMPONENTS roscpp roslib rosgraph_msgs sensor_msgs std_msgs trajectory_msgs tf2_ros tf2_eigen
   workcell_msgs workcell_description workcell_geometry workcell_lcm vision_classifier)
 find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
