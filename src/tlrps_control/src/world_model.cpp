@@ -157,14 +157,18 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     // nor is anything seen where the arm is: partly hidden, or held in the hand and carried along;
     // nor a detection of another type right where a known object is (the same object, misread; one of
     // the same type there is another, stacked on it)
-    // (unless it has been seen so for stack_frames: a part put on it, which rests on it)
+    // (unless it has been seen so for stack_frames: a part put on it, which rests on it; or the known
+    // object is seen itself in the same picture: two parts, not one misread, the other put on or
+    // against it, which a vision that sees the lower one too reports at once: truth_vision. Default,
+    // seed 2, at 300 x: a person's move put box-4 on a spare, the box was never added, and four
+    // put-ins of the spare ran into it)
     bool on_known = false;
     std::string base;
     for (const auto& kv : objects_)
       if (!kv.second.held && kv.second.type != d.type &&
           std::hypot(kv.second.x - d.x, kv.second.y - d.y) < params_.min_separation)
       {
-        if (kv.second.covered >= params_.stack_frames && !carries(kv.first))
+        if ((kv.second.covered >= params_.stack_frames || matched_objects.count(kv.first)) && !carries(kv.first))
           base = kv.first;
         else
           on_known = true;

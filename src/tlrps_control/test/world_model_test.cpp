@@ -229,6 +229,35 @@ TEST(WorldModel, APartPutOnAnotherIsANewObjectRestingOnIt)
   EXPECT_TRUE(m.find("triangle-1")->under.empty());
 }
 
+// Both seen at once, right on each other: two parts, not one misread (truth_vision sees the lower one
+// too). A box a person moved from elsewhere onto a cylinder is that box, moved, and it rests on the
+// cylinder; the cylinder stays. (Default, seed 2, 300 x: the box was never added, and four put-ins of
+// the cylinder ran into it.)
+TEST(WorldModel, APartSeenOnAnotherThatIsSeenToo)
+{
+  WorldModelParams p;
+  WorldModel m(p);
+  frames(m, { Detection{ "cylinder", 0.1, 0.1, 0.0 }, Detection{ "box", 0.25, 0.0, 0.0 } }, 3);
+  ASSERT_NE(m.find("box-1"), nullptr);
+  const auto c = frames(m, { Detection{ "cylinder", 0.1, 0.1, 0.0 }, Detection{ "box", 0.109, 0.096, 45.0 } },
+                        p.add_frames + 2);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, Change::MOVE);
+  EXPECT_EQ(c[0].object, "box-1");
+  EXPECT_NEAR(m.find("box-1")->x, 0.109, 1e-9);
+  EXPECT_EQ(m.find("box-1")->under, "cylinder-1");
+  ASSERT_NE(m.find("cylinder-1"), nullptr);
+  EXPECT_EQ(m.objects().size(), 2u);
+  // a new part put so: added, resting on it
+  WorldModel n(p);
+  frames(n, { Detection{ "cylinder", 0.1, 0.1, 0.0 } }, 3);
+  const auto a = frames(n, { Detection{ "cylinder", 0.1, 0.1, 0.0 }, Detection{ "triangle", 0.108, 0.1, 0.0 } },
+                        p.add_frames + 2);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].kind, Change::ADD);
+  EXPECT_EQ(n.find(a[0].object)->under, "cylinder-1");
+}
+
 // Nor is a stack taken from a misread where the arm hides the object (its shadow makes misreads)
 TEST(WorldModel, NoStackIsTakenFromWhatTheArmHides)
 {
