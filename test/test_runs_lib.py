@@ -4,6 +4,7 @@ environment, though each is in a session of its own (as roslaunch starts its nod
 has gone; it SIGKILLs one that ignores SIGTERM, and touches no process of another run. free_udp_port
 never gives a port an LCM receiver holds."""
 import os
+import random
 import subprocess
 import sys
 import time
@@ -11,7 +12,7 @@ import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'lib'))
 import socket  # noqa: E402
-from runs import TAG, free_udp_port, sweep, tagged  # noqa: E402
+from runs import TAG, ephemeral_ports, free_udp_port, sweep, tagged  # noqa: E402
 
 # a parent that starts a child in a session of its own and exits at once, leaving the child behind
 LEAVE_ONE = "import os, subprocess, sys; subprocess.Popen([sys.executable, '-c', %r], preexec_fn=os.setsid)"
@@ -59,26 +60,43 @@ class TestSweep(unittest.TestCase):
 class TestFreeUdpPort(unittest.TestCase):
 
     def test_a_port_an_lcm_receiver_holds_is_never_given(self):
-        # LCM's udpm binds its receive socket with SO_REUSEADDR; hold 20 ports that way
+        # LCM's udpm binds its receive socket with SO_REUSEADDR; hold 20 ports of the range that way,
+        # and make the choice try them first
         held = []
-        for _ in range(20):
+        port = 20000
+        while len(held) < 20:
             h = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
             h.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-            h.bind(('', 0))
-            held.append(h)
-        ports = set(h.getsockname()[1] for h in held)
+            try:
+                h.bind(('', port))
+                held.append(h)
+            except OSError:
+                h.close()
+            port += 1
+        ports = [h.getsockname()[1] for h in held]
+
+        class HeldFirst(object):
+            def __init__(self):
+                self.left = list(ports)
+
+            def randrange(self, low, high):
+                return self.left.pop(0) if self.left else random.randrange(low, high)
         try:
-            given = [free_udp_port() for _ in range(200)]
-            self.assertFalse(ports & set(given), 'a held port given out')
-            for p in given[:20]:
-                # and each given port can be taken as LCM takes it
-                s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-                s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-                s.bind(('', p))
-                s.close()
+            given = free_udp_port(HeldFirst())
+            self.assertNotIn(given, ports, 'a held port given out')
+            # and the port can be taken as LCM takes it
+            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+            s.bind(('', given))
+            s.close()
         finally:
             for h in held:
                 h.close()
+
+    def test_the_port_lies_below_the_ephemeral_range(self):
+        # a port the kernel may hand to the next socket bound to port 0 is none of a run's
+        low, _ = ephemeral_ports()
+        self.assertTrue(all(10000 <= free_udp_port() < low for _ in range(200)))
 
 
 if __name__ == '__main__':

@@ -1,6 +1,7 @@
 """What the scripts that start whole runs share: free ports for a run's own ROS master and LCM, seed lists,
 leaving through the finally clauses on SIGTERM, and stopping whatever is left of a run."""
 import os
+import random
 import signal
 import socket
 import time
@@ -15,16 +16,36 @@ def free_port():
     return port
 
 
-def free_udp_port():
-    """A UDP port no socket is bound to now (for one run's own LCM multicast: LCM ignores ROS masters,
-    and two runs on one port hear each other's workspace descriptions). It was 7700 + the master's
-    port mod 1000, and two runs of one evaluation whose masters' ports ended alike (55895 and 41895)
-    shared it: each TLRPS saw the other's parts, and both runs fell to 0.13 and 0.22."""
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    s.bind(('', 0))   # no SO_REUSEADDR: a port LCM holds (with it) is not free
-    port = s.getsockname()[1]
-    s.close()
-    return port
+def ephemeral_ports(path='/proc/sys/net/ipv4/ip_local_port_range'):
+    """(low, high) of the ports the kernel hands out to sockets bound to port 0."""
+    try:
+        with open(path) as f:
+            low, high = (int(x) for x in f.read().split())
+        return low, high
+    except (OSError, ValueError):
+        return 32768, 60999   # Linux's default
+
+
+def free_udp_port(rng=random):
+    """A UDP port no socket is bound to now, below the kernel's ephemeral range, for one run's own LCM
+    multicast (LCM ignores ROS masters, and two runs on one port hear each other's workspace
+    descriptions: both runs of session 16's evaluation that shared one fell to 0.13 and 0.22).
+    Below the ephemeral range, because a port in it, free when chosen, is handed to the next socket
+    bound to port 0 (another run's LCM sender, say), and LCM's receiver then cannot bind it (session
+    17, wearout, csr, seed 3: "bind: Address already in use", TLRPS heard no picture, 0 commands)."""
+    low = 10000
+    high = max(low + 1000, min(ephemeral_ports()[0], 65536))
+    for _ in range(1000):
+        port = rng.randrange(low, high)
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        try:
+            s.bind(('', port))   # no SO_REUSEADDR: a port LCM holds (with it) is not free
+        except OSError:
+            continue
+        finally:
+            s.close()
+        return port
+    raise RuntimeError('no free UDP port in %d to %d' % (low, high - 1))
 
 
 def seeds(text):
