@@ -291,7 +291,8 @@ def belief_against_truth(belief, truth):
 
 
 def dead_node(log_path, seen):
-    """The first 'process has died' that roslaunch wrote and the lines before it, or None."""
+    """The first 'process has died' that roslaunch wrote and the lines before it, or LCM's failure to
+    bind the run's port, or None."""
     try:
         with open(log_path, errors='replace') as f:
             lines = f.readlines()
@@ -300,6 +301,10 @@ def dead_node(log_path, seen):
     for i in range(seen[0], len(lines)):
         if 'process has died' in lines[i] and 'recorder' not in lines[i]:
             return ''.join(lines[max(0, i - 12):i + 2])
+        if lines[i].startswith('bind: Address already in use'):
+            # LCM could not bind the run's port (its receiver then hears nothing, and the run goes on
+            # with no picture: no command in 1,800 s); a run without vision is no run
+            return 'LCM could not bind its port (another socket holds it): ' + ''.join(lines[max(0, i - 2):i + 1])
     seen[0] = max(0, len(lines) - 1)
     return None
 
