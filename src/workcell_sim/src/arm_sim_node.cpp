@@ -50,7 +50,7 @@ struct ArmSimParams
   double clock_period = 0.005;    // s of wall time between /clock messages, at most: each goes to every node,
                                   // and costs a rospy node a tenth of a core at 2 ms (what TLRPS and CSR do
                                   // is driven by messages, not by the clock)
-  double hold = 0.0;              // s of wall time to hold the plant at t = 0 while other nodes connect
+  double hold = 0.0;              // s of wall time to hold the plant at t = 0 at least (then the start gate)
   // the start gate: after hold, the plant stays at t = 0 until each NODE:TOPIC listed here is up (the
   // node subscribes the topic), for wait_timeout wall seconds at most ("": no gate; start_gate.h)
   std::string wait_for;
