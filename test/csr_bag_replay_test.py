@@ -83,7 +83,11 @@ class TestCsrBagReplay(unittest.TestCase):
             for _ in range(n):
                 cmd = commands.get(timeout=10.0)
                 at(5.0)
-                rep.publish(TaskReport(command_id=cmd.id, outcome=TaskReport.DONE, object=cmd.object))
+                # stamped as TLRPS stamps its reports: the bag's clock tick and this report share
+                # one recorded time, and the player can deliver them in either order
+                report = TaskReport(command_id=cmd.id, outcome=TaskReport.DONE, object=cmd.object)
+                report.header.stamp = rospy.Time.from_sec(t[0])
+                rep.publish(report)
 
         c = lambda kind, obj, x=0.0, y=0.0, typ='': ObjectChange(kind=kind, object=obj, type=typ, x=x, y=y)
         changes = [c(ObjectChange.ADD, 'workcell', WORKCELL.x, WORKCELL.y, 'workcell')]

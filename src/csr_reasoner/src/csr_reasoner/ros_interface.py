@@ -203,8 +203,12 @@ class CsrNode(object):
         if msg.source not in ('csr', ''):
             return  # the report of a user's command (it may reuse the id of CSR's); '': a sender that does
             # not name the source (a stand-in, an older TLRPS) is matched by id and object alone
+        # the report's own stamp (when the command ended, by TLRPS's clock), not the time it is heard:
+        # a bag replay delivers the clock tick and the report recorded with it in either order, and
+        # CSR's decision must not depend on which came first
+        stamp = msg.header.stamp.to_sec() if not msg.header.stamp.is_zero() else rospy.Time.now().to_sec()
         report = m.Report(msg.command_id, msg.outcome, msg.object, msg.object_in_path, msg.x, msg.y, msg.detail,
-                          stamp=rospy.Time.now().to_sec(), rejection=msg.rejection, held=msg.held)
+                          stamp=stamp, rejection=msg.rejection, held=msg.held)
         with self.lock:
             self.reasoner.process_report(report)
             self.cycle()
