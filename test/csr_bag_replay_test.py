@@ -82,6 +82,11 @@ class TestCsrBagReplay(unittest.TestCase):
         def serve(n):
             for _ in range(n):
                 cmd = commands.get(timeout=10.0)
+                # the recorder may hear the message that led to this command some milliseconds after
+                # CSR did: let it record that message at this clock tick, not the next one (one CI run
+                # had the first update recorded at the first report's time; the player then sent both
+                # at once, and the report of command 1 came before the fresh node had issued it)
+                time.sleep(0.5)
                 at(5.0)
                 # stamped as TLRPS stamps its reports: the bag's clock tick and this report share
                 # one recorded time, and the player can deliver them in either order
@@ -123,6 +128,8 @@ class TestCsrBagReplay(unittest.TestCase):
             for topic, _, _ in bag.read_messages():
                 counts[topic] += 1
         print("recorded commands: %s; messages per topic: %s" % (recorded, counts))
+        with rosbag.Bag(bag_path) as bag:
+            print("recorded (topic, bag time): %s" % [(tp, round(tt.to_sec(), 2)) for tp, _, tt in bag.read_messages()][:30])
         self.assertGreaterEqual(len(recorded), 4, counts)
         self.assertGreater(counts['/tlrps/report'], 3)
 
