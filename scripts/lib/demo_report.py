@@ -13,10 +13,24 @@ def main(out):
         print('demo: the metrics node wrote no time series (%s)' % os.path.join(out, 'ros_home'))
         return 1
     print('==> demo: metrics from the ground truth over the first %.0f s' % m['elapsed'])
+    # components lost track of: at the quiet moment CSR's belief was compared with the ground truth
+    # at the end (nothing moved for 10 s of plant time). The metrics' last row is an instant and can
+    # fall on a spare that has just arrived, or a part just let go, before the camera shows it to CSR
+    # (a demo in a fresh clone of session 17: 1 at 899.9 s, 0 at the quiet moment after)
+    b = r.get('belief') or {}
+    if b.get('quiet') and b.get('lost_track') is not None:
+        lost = '%d (at a quiet moment at the end; %d in the last row)' % (b['lost_track'], m['lost_track'])
+        if b['lost_track'] == m['lost_track']:
+            lost = '%d' % b['lost_track']
+    else:
+        lost = '%d (in the last row; there was no quiet moment at the end)' % m['lost_track']
     print('  availability %.3f, failures %d, repairs %d, routine replacements %d, spares used %d, '
-          'mean time to repair %.1f s, components lost track of %d' % (
+          'mean time to repair %.1f s, components lost track of %s' % (
               m['availability'], m['failures'], m['repairs'], m['routine_replacements'], m['spares_used'],
-              m['mean_time_to_repair'], m['lost_track']))
+              m['mean_time_to_repair'], lost))
+    if b and (b.get('csr_only') or b.get('truth_only')):
+        print('  CSR\'s belief against the ground truth at the end: only CSR has %s; only the plant has %s' % (
+            ', '.join(b.get('csr_only') or []) or 'nothing', ', '.join(b.get('truth_only') or []) or 'nothing'))
     print('  %d commands; reports %s; real-time factor reached %.1f' % (
         r['commands'], ', '.join('%s %d' % kv for kv in sorted(r['reports'].items())) or 'none',
         r['real_time_factor'] or 0.0))
