@@ -101,8 +101,36 @@ def seed_plan(text):
     return plan
 
 
-def scenario_bounds(f, horizon, cycle, runs, seed_list=None):
-    """The bounds of a scenario (see disturbance_agent/bounds.py), cycle the measured replace cycle."""
+def spare_price_inputs(f, horizon, runs):
+    """The arguments of the scenario's spare-price bound (bounds.spare_price_bound), or None where it
+    has none: the quickest put-in any run measured is the downtime of a swap."""
+    installs = [r['command_seconds']['put-in'] for r in runs if (r.get('command_seconds') or {}).get('put-in')]
+    if not installs or not f.get('groups'):
+        return None
+    sigma = f['spare_rate']
+    spares = dict((t, f['stock_by_type'].get(t, 0.0) + sigma * horizon * f['spare_mix'].get(t, 0.0))
+                  for t in f['all_laws'])
+    return (f['compartments'], f['groups'], f['all_laws'], spares, horizon, min(installs))
+
+
+def spare_price_bound(inputs):
+    return None if inputs is None else bounds.spare_price_bound(*inputs)
+
+
+def spare_price_bounds(inputs, jobs):
+    """spare_price_bound of each scenario's inputs, jobs at a time in processes of their own (the
+    dynamic programme takes seconds a scenario; the rest of the bounds, milliseconds)."""
+    if jobs <= 1 or sum(1 for i in inputs if i is not None) <= 1:
+        return [spare_price_bound(i) for i in inputs]
+    import concurrent.futures
+    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs) as pool:
+        return list(pool.map(spare_price_bound, inputs))
+
+
+def scenario_bounds(f, horizon, cycle, runs, seed_list=None, spare_price=False):
+    """The bounds of a scenario (see disturbance_agent/bounds.py), cycle the measured replace cycle;
+    spare_price: spare_price_bound's result if computed already (None: there is none), False to
+    compute it here."""
     n, mttf, sigma = f['compartments'], f['mttf'], f['spare_rate']
     b = collections.OrderedDict()
     b['flow, long run'] = bounds.flow_bound(n, mttf, sigma, cycle)
@@ -144,12 +172,12 @@ def scenario_bounds(f, horizon, cycle, runs, seed_list=None):
             if best is None or a > best[2]:
                 best = (name, t0, a)
         b['age replacement, this horizon (%s, t0 %s)' % (best[0], 'never' if best[1] is None else '%.0f s' % best[1])] = best[2]
-        # spares and wear-out together: the least over a price of a spare of each type (bounds.py)
-        if f.get('groups'):
-            spares = dict((t, f['stock_by_type'].get(t, 0.0) + sigma * horizon * f['spare_mix'].get(t, 0.0))
-                          for t in f['all_laws'])
-            a, prices = bounds.spare_price_bound(n, f['groups'], f['all_laws'], spares, horizon, tau)
-            b['spare price (a spare worth %s)' % ', '.join('%s %.0f s' % (t, prices[t]) for t in sorted(prices))] = a
+    # spares and wear-out together: the least over a price of a spare of each type (bounds.py)
+    if spare_price is False:
+        spare_price = spare_price_bound(spare_price_inputs(f, horizon, runs))
+    if spare_price is not None:
+        a, prices = spare_price
+        b['spare price (a spare worth %s)' % ', '.join('%s %.0f s' % (t, prices[t]) for t in sorted(prices))] = a
     oracles = []
     for r in runs:
         if r.get('failure_times') is not None:
@@ -332,13 +360,18 @@ def main():
               'wall_seconds': round(wall),
               'scenarios': []}
     failed_runs = 0
+    facts = dict((s, scenario_facts(s)) for s in scenarios)
+    ok_runs = dict((s, [r for (sc, p, k, v), r in results.items() if sc == s and r.get('status') == 0])
+                   for s in scenarios)
+    priced = dict(zip(scenarios, spare_price_bounds(
+        [spare_price_inputs(facts[s], args.seconds, ok_runs[s]) for s in scenarios], args.jobs)))
     for s in scenarios:
-        f = scenario_facts(s)
-        runs = [r for (sc, p, k, v), r in results.items() if sc == s and r.get('status') == 0]
+        f = facts[s]
+        runs = ok_runs[s]
         took = [sum(r['command_seconds'].values()) / len(r['command_seconds']) for r in runs if r.get('command_seconds')]
         cycle = 2.0 * (sum(took) / len(took)) if took else 30.0   # a replacement: a deinstall and an install
         seed_list = seeds_of(s)
-        b = scenario_bounds(f, args.seconds, cycle, runs, seed_list)
+        b = scenario_bounds(f, args.seconds, cycle, runs, seed_list, spare_price=priced[s])
         rows = []
         for p in policies + ([] if args.no_camera else ['csr (camera)']):
             vision = 'camera' if p.endswith('(camera)') else 'truth'

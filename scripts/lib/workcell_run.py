@@ -335,6 +335,17 @@ def plot(path, csv_rows, events, title, compartments):
     plt.close(fig)
 
 
+def wall_phases(launched, started, clock_end, stopping, stopped):
+    """{'start', 'run', 'end', 'stop', 'all'}: wall seconds from roslaunch to the plant's clock moving,
+    the clock running, from its end to stopping the nodes, stopping them; None where a phase did not
+    happen."""
+    def span(a, b):
+        return round(b - a, 2) if a is not None and b is not None else None
+    t_start = started[0] if started else None
+    return {'start': span(launched, t_start), 'run': span(t_start, clock_end), 'end': span(clock_end, stopping),
+            'stop': span(stopping, stopped), 'all': span(launched, stopped)}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('scenario')
@@ -389,6 +400,7 @@ def main():
     watch.until = args.seconds
     status, died = 1, None
     wall0 = time.time()
+    clock_end = stopping = stopped = None
     agreement, memory = None, {}
     cpu_start, cpu_share = {}, {}
     try:
@@ -465,6 +477,7 @@ def main():
             if name in cpu_start and cpu_start[name][0] == pid and wall > 0:
                 cpu_share[name] = round((c - cpu_start[name][1]) / wall, 3)
         rtf = (watch.now - (started[1] if started else 0.0)) / max(1e-6, wall)
+        clock_end = time.time()
         time.sleep(1.0)  # the last reports
         # CSR's belief against the ground truth at the end, at a quiet moment (nothing in the plant moved
         # for 10 s of its time, no command under way: what just happened may not have reached CSR yet);
@@ -501,6 +514,7 @@ def main():
         else:
             status = 0
     finally:
+        stopping = time.time()
         try:
             os.killpg(proc.pid, signal.SIGINT)
             proc.wait(timeout=30)
@@ -511,6 +525,7 @@ def main():
                 pass
             proc.wait()
         left = sweep(env[TAG])
+        stopped = time.time()
         if left:
             log.write('workcell_run: %d process(es) of the run outlived roslaunch; stopped\n' % left)
         log.close()
@@ -545,6 +560,9 @@ def main():
         'scenario': scenario, 'policy': args.policy, 'seed': args.seed, 'seconds': args.seconds,
         'speed': args.speed, 'vision': args.vision, 'recovery': args.recovery, 'lockstep': args.lockstep,
         'status': status, 'error': died, 'real_time_factor': round(rtf, 2) if status != 3 else None,
+        # where the run's wall time went: launch to the plant's clock starting, the clock running,
+        # from there to the stop (the last reports, the belief), the nodes stopping
+        'wall_seconds': wall_phases(wall0, started, clock_end, stopping, stopped),
         'metrics': final, 'commands': len(watch.commands),
         'commands_by_source': dict(collections.Counter(c.source for c in watch.commands.values())),
         'reports': dict(by_outcome),

@@ -311,31 +311,48 @@ def compartment_values(laws, accepts, price, horizon, tau, dt=2.0):
     w0 = np.full(steps + k_down + 2, 0.0)
     w0[:steps + 1] = -np.inf
     empty = np.zeros(steps + k_down + 2)
-    nxt = dict((t, np.zeros(steps + 2)) for t in law)   # V at step i + 1 by age index
     j = np.arange(steps + 1)
+    jl1 = np.minimum(j + 1, steps + 1)
+    # By the offset o = i - (the step of the last test) the belief and the chance of failing by the next
+    # step depend on j alone, not on i: computed once for each offset a type has (one, without a self
+    # test), not at every step (the loop below is the evaluation's bound; session 18: 44 ms a call
+    # before, 2,700 calls per evaluation)
+    tables = {}
+    for t, (r, period) in law.items():
+        by_offset = []
+        for o in range(period):
+            jl = np.maximum(j - o, 0)
+            belief = r[j] / r[jl]
+            survive = r[jl1] / r[jl]                         # 1 - q: passes a test at the next step
+            by_offset.append((belief * dt, survive))
+        tables[t] = (period, by_offset)
+    # V at step i + 1 by age index (steps + 2 long, 0 past the last age), and a buffer to build V at i
+    nxt = dict((t, np.zeros(steps + 2)) for t in law)
+    buf = dict((t, np.zeros(steps + 2)) for t in law)
     first = {}
     price = dict((t, np.broadcast_to(np.asarray(p, dtype=float), (steps + 1,))) for t, p in price.items())
     for i in range(steps, -1, -1):
         refill = w0[i + k_down]
-        cur = {}
-        for t, (r, period) in law.items():
-            last_test = (i // period) * period
-            jl = np.maximum(j - (i - last_test), 0)          # the age at the last test passed
-            belief = r[j] / r[jl]
-            cont = belief * dt
+        for t, (period, by_offset) in tables.items():
+            up, survive = by_offset[i % period]
+            later = nxt[t][1:steps + 2]
+            v = buf[t][:steps + 1]
             if i < steps:
                 if (i + 1) % period == 0:                    # a test at the next step
-                    jl1 = np.minimum(j + 1, steps + 1)
-                    q = 1.0 - r[jl1] / r[jl]                 # fails by then, given it passed the last
-                    cont = cont + (1.0 - q) * nxt[t][1:steps + 2] + q * empty[i + 1]
+                    # up + survive * later + (1 - survive) * empty[i + 1]
+                    np.subtract(later, empty[i + 1], out=v)
+                    np.multiply(v, survive, out=v)
+                    v += empty[i + 1]
+                    v += up
                 else:
-                    cont = cont + nxt[t][1:steps + 2]
-            v = np.maximum(cont, refill)                     # keep it, or swap it now
-            cur[t] = np.concatenate([v, [0.0]])
-            first[t] = cont[0]
+                    np.add(up, later, out=v)
+            else:
+                v[:] = up
+            first[t] = float(v[0])
+            np.maximum(v, refill, out=v)                     # keep it, or swap it now
+            buf[t], nxt[t] = nxt[t], buf[t]                  # buf[t]'s last entry stays 0
         w0[i] = max(first[t] - price[t][i] for t in law)
         empty[i] = max(empty[i + 1], refill)
-        nxt = cur
     return dict((t, float(first[t])) for t in law), float(empty[0])
 
 def spare_price_bound(n, groups, laws, spares, horizon, tau, dt=2.0, sweeps=2, iterations=14):
