@@ -261,7 +261,7 @@ def run_queue(args, root, todo, running):
                    '--seed', str(seed), '--seconds', str(args.seconds), '--speed',
                    str(args.speed if vision == 'truth' else args.camera_speed), '--vision', vision, '--out', out,
                    # CSR's belief against the truth is no part of the figure: no waiting for a quiet moment
-                   '--settle', '0']
+                   '--settle', '0'] + (['--no-tf'] if vision == 'truth' else [])
             running.append((key, out, subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)))
         time.sleep(0.5)
         for item in list(running):

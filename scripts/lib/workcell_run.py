@@ -43,7 +43,8 @@ class Watch(object):
 
     def __init__(self):
         self.now = 0.0
-        self.truth = {}          # ground-truth id -> SimObject, the latest /sim/objects
+        self._truth = {}         # ground-truth id -> SimObject, of _truth_of (the truth property)
+        self._truth_of = None
         self.world = {}          # TLRPS id -> [type, x, y]
         self.plant_of = {}       # TLRPS id -> ground-truth id
         self.timeline = []       # (t, text)
@@ -89,15 +90,31 @@ class Watch(object):
     def on_clock(self, msg):
         self.now = msg.clock.to_sec()
 
+    @property
+    def truth(self):
+        """ground-truth id -> SimObject, of the latest /sim/objects (built when asked: the plant sends
+        it twice a second of its time, 280 times a second of wall time at 140 x)"""
+        msg = self.truth_msg
+        if msg is not self._truth_of:
+            self._truth, self._truth_of = dict((o.id, o) for o in msg.objects), msg
+        return self._truth
+
     def on_objects(self, msg):
-        self.truth = dict((o.id, o) for o in msg.objects)
         self.truth_msg = msg
+
+    def check_truth(self):
+        """Whether the plant's objects moved since the last check (called a few times a second of wall
+        time: the run's loop; a change is dated at the check that sees it, a little late, never early)."""
+        msg = self.truth_msg
+        if msg is None:
+            return
         sig = tuple(sorted((o.id, round(o.x, 3), round(o.y, 3), o.held) for o in msg.objects))
         if sig != self.truth_sig:
             self.truth_sig, self.truth_changed = sig, self.now
 
     def quiet(self, seconds):
         """Nothing in the plant moved for `seconds` of its time and every command has its report."""
+        self.check_truth()
         return self.now - self.truth_changed >= seconds and all(c in self.answered for c in self.commands)
 
     def on_event(self, e):
@@ -357,6 +374,9 @@ def main():
     ap.add_argument('--recovery', default='return', choices=['return', 'hold'])
     ap.add_argument('--lockstep', type=float, default=0.1, metavar='SECONDS',
                     help="wall seconds, at most, the plant goes at real time once the arm comes to rest (0: off)")
+    ap.add_argument('--no-tf', action='store_true',
+                    help='no robot_state_publisher and static frames (nothing reads tf with --vision truth; '
+                         'the camera\'s classifier does, and keeps them)')
     ap.add_argument('--out', required=True, help='folder for what the run leaves')
     ap.add_argument('--bag', action='store_true', help='record run.bag')
     ap.add_argument('--plot', action='store_true', help='draw plot.png')
@@ -392,6 +412,8 @@ def main():
               'lcm_url:=udpm://239.255.76.67:%d?ttl=0' % free_udp_port()]
     if args.bag:
         launch += ['record:=true', 'bag:=' + os.path.join(out, 'run.bag')]
+    if args.no_tf:
+        launch += ['tf:=false']
     # roslaunch runs in a session of its own (a Ctrl-C at the terminal reaches this script, which stops
     # it): a SIGTERM (kill, timeout, a cancelled job) must stop it too, through the finally below
     stop_on_sigterm()
@@ -442,9 +464,11 @@ def main():
         seen, last_print, started = [0], 0.0, None
         while watch.now < args.seconds and time.time() < deadline:
             time.sleep(0.2)
+            watch.check_truth()
             if started is None and watch.now > 0.0:
                 started = (time.time(), watch.now)
                 cpu_start = cpu_sample(ros_home)
+                own_cpu = sum(os.times()[:2])   # this watcher's own (its rospy threads)
             died = dead_node(log_path, seen)
             if died or proc.poll() is not None:
                 break
@@ -476,9 +500,13 @@ def main():
         for name, (pid, c) in cpu_end.items():
             if name in cpu_start and cpu_start[name][0] == pid and wall > 0:
                 cpu_share[name] = round((c - cpu_start[name][1]) / wall, 3)
+        if started and wall > 0:
+            cpu_share['watcher'] = round((sum(os.times()[:2]) - own_cpu) / wall, 3)
+            cpu_share = dict(sorted(cpu_share.items(), key=lambda kv: -kv[1]))
         rtf = (watch.now - (started[1] if started else 0.0)) / max(1e-6, wall)
         clock_end = time.time()
-        time.sleep(1.0)  # the last reports
+        # the last reports (an evaluation, --settle 0, counts none after the end: a quarter of a second)
+        time.sleep(1.0 if args.settle > 0 else 0.25)
         # CSR's belief against the ground truth at the end, at a quiet moment (nothing in the plant moved
         # for 10 s of its time, no command under way: what just happened may not have reached CSR yet);
         # the first agreeing one within 30 s of wall time, else the last quiet one, else the last

@@ -1,10 +1,12 @@
 """Ground-truth metrics from synthetic sequences of snapshots (no ROS)."""
 import csv
+import math
 import os
+import random
 import tempfile
 import unittest
 
-from disturbance_agent.metrics import Metrics, TruthObject as T
+from disturbance_agent.metrics import Metrics, TruthObject as T, lost_track
 
 C = ['c1', 'c2']
 
@@ -98,6 +100,29 @@ class TestMetrics(unittest.TestCase):
         m.observe(100.5, [T('a', 'x', 'c1')])   # a snapshot after the end (the node stopping) changes no file
         with open(path) as f:
             self.assertEqual(len(list(csv.DictReader(f))), 101)
+
+
+class TestLostTrack(unittest.TestCase):
+    """lost_track (by a grid of cells) counts what the plain all-pairs test counts."""
+
+    def test_against_all_pairs_on_random_scenes(self):
+        rng = random.Random(3)
+        for _ in range(500):
+            d = rng.choice([0.01, 0.02, 0.05])
+            objs = [T('o%d' % k, rng.choice('abc'), '', False, rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3),
+                      rng.random() < 0.1) for k in range(rng.randint(0, 40))]
+            belief = [(o.type, o.x + rng.gauss(0, d), o.y + rng.gauss(0, d)) for o in objs if rng.random() < 0.8]
+            belief += [(rng.choice('abc'), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)) for _ in range(5)]
+            plain = sum(1 for o in objs if not o.held and not any(
+                t == o.type and math.hypot(x - o.x, y - o.y) <= d for t, x, y in belief))
+            self.assertEqual(lost_track(objs, belief, d), plain)
+
+    def test_an_entry_just_within_the_distance_across_a_cell_border(self):
+        # the object at the left edge of its cell, the entry in the next cell to the left
+        o = T('b1', 'box', '', False, 0.0401, 0.0, False)
+        self.assertEqual(lost_track([o], [('box', 0.0401 - 0.0199, 0.0)], 0.02), 0)
+        self.assertEqual(lost_track([o], [('box', 0.0401 - 0.0201, 0.0)], 0.02), 1)
+        self.assertEqual(lost_track([o], [('cylinder', 0.0401, 0.0)], 0.02), 1)   # another type
 
 
 if __name__ == '__main__':

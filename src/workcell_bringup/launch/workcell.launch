@@ -23,6 +23,9 @@
        wait_for_more: NODE:TOPIC entries the start gate waits for too (a test's or a runner's own node)
        lockstep: wall seconds, at most, the plant goes at real time once the arm comes to rest, waiting
                for TLRPS's next motion (0: off; workcell_sim/README.md)
+       tf: true (the default) runs robot_state_publisher and the static workcell frames (rviz, and the
+               classifier's camera pose); false leaves them out where nothing reads tf: vision:=truth
+               headless (an evaluation run: 7 % of the run's CPU)
        Each arg's default is in its tag below; workcell_bringup/README.md has them all in a table. -->
   <arg name="scenario" default="$(find workcell_description)/config/scenarios/default.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
@@ -36,6 +39,7 @@
   <arg name="seed" default="-1"/>
   <arg name="record" default="false"/>
   <arg name="markers" default="false"/>
+  <arg name="tf" default="true"/>
   <arg name="bag" default="workcell.bag"/>
   <!-- the sensors' noise streams: the run's seed, or 1 as before when the scenario's own is used -->
   <arg name="sensor_seed" value="$(eval 1 if int(seed) &lt; 0 else int(seed))"/>
@@ -61,7 +65,8 @@
     <arg name="lockstep" value="$(arg lockstep)"/>
   </include>
   <!-- the arm's tf and the static frames (the camera's pose among them) -->
-  <include file="$(find workcell_description)/launch/description.launch">
+  <include if="$(eval str(tf).lower() in ('true', '1') or vision == 'camera')"
+           file="$(find workcell_description)/launch/description.launch">
     <arg name="joint_states" value="/arm_sim/display_joint_states"/>
   </include>
   <include if="$(eval vision == 'camera')" file="$(find workcell_sim)/launch/camera_sim.launch">

@@ -26,6 +26,25 @@ class TruthObject(object):
         self.held = held
 
 
+def lost_track(objects, belief, distance):
+    """How many of objects (not held) have no belief entry (type, x, y) of their type within distance:
+    by a grid of cells `distance` wide, each object against the entries of its own cell and the eight
+    around it (a large workcell: 100 objects against 100 entries, twice a second of plant time)."""
+    cells = {}
+    for t, x, y in belief:
+        cells.setdefault((t, int(math.floor(x / distance)), int(math.floor(y / distance))), []).append((x, y))
+    lost = 0
+    for o in objects:
+        if o.held:
+            continue
+        i, j = int(math.floor(o.x / distance)), int(math.floor(o.y / distance))
+        if not any(math.hypot(x - o.x, y - o.y) <= distance
+                   for di in (-1, 0, 1) for dj in (-1, 0, 1)
+                   for x, y in cells.get((o.type, i + di, j + dj), ())):
+            lost += 1
+    return lost
+
+
 class Metrics(object):
     """Feed it snapshots of the ground truth in time order; read summary() at any time. The time series
     has a row per `every` s of ROS time: streamed to csv_path as it goes when given (memory stays flat
@@ -101,8 +120,7 @@ class Metrics(object):
                 self._transition(c, self.state[c], new[c], now)
             self.state = new
         if belief is not None:
-            self.lost = sum(1 for o in objects if not o.held and not any(
-                t == o.type and math.hypot(x - o.x, y - o.y) <= self.match_distance for t, x, y in belief))
+            self.lost = lost_track(objects, belief, self.match_distance)
         row = self.summary()
         self._latest, self._latest_out = row, False
         if row['elapsed'] >= self._next_row:
