@@ -374,6 +374,41 @@ class TestSeams(unittest.TestCase):
         self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-2'))
         self.assertEqual(h.errors, [])
 
+    def test_two_routine_replacements_due_together_go_one_swap_after_the_other(self):
+        # the emptied compartment gets its spare before the next working component comes out: each is
+        # down one deinstall and one install, not while the other is taken out too (wear-out runs of
+        # session 17: four due together were four deinstalls, then four installs, 40 to 47 s down each)
+        h = self.two_due()
+        cmd = h.tick(480.0)
+        self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-1'))
+        cmd = h.report(490.0, cmd)
+        self.assertEqual((cmd.verb, cmd.compartment), (m.PUT_IN, 'compartment-1-1'))
+        cmd = h.report(500.0, cmd)
+        self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-2'))
+        cmd = h.report(510.0, cmd)
+        self.assertEqual((cmd.verb, cmd.compartment), (m.PUT_IN, 'compartment-2-3'))
+        self.assertIsNone(h.report(520.0, cmd))
+        self.assertEqual(h.errors, [])
+
+    def test_routine_replacements_due_apart_go_one_swap_after_the_other(self):
+        # as in the wear-out runs: due seconds apart (installed at 0 and at 5 s), both due when looked at
+        h = Harness()
+        cmd = h.initial(cylinders=[('cylinder-1', 'compartment-1-1')],
+                        extra=[add('cylinder-2', 0.05, 0.21), add('cylinder-3', 0.10, 0.21),
+                               add('cylinder-4', 0.15, 0.21)])
+        self.assertEqual((cmd.verb, cmd.compartment), (m.PUT_IN, 'compartment-2-3'))
+        self.assertIsNone(h.report(5.0, cmd))
+        due = TYPES['cylinder'].replace_after
+        verbs = []
+        cmd = h.tick(due + 5.0)
+        t = due + 5.0
+        while cmd is not None and len(verbs) < 6:
+            verbs.append((cmd.verb, cmd.compartment if cmd.verb == m.PUT_IN else cmd.object))
+            t += 5.0
+            cmd = h.report(t, cmd)
+        self.assertEqual([v for v, _ in verbs], [m.PUT_AT, m.PUT_IN, m.PUT_AT, m.PUT_IN], verbs)
+        self.assertEqual(h.errors, [])
+
     def test_a_working_component_is_not_deinstalled_once_its_spare_is_gone(self):
         h = self.two_due()
         cmd = h.tick(480.0)

@@ -287,7 +287,13 @@ class ActiveObjects(object):
         spare = self.components.get(cpt.reserved)
         if (spare is not None and spare.present and spare.status == NEW and spare.location == TABLE
                 and not spare.refused):
-            install = self._new_primitive(ag.INSTALL_COMPONENT, cpt.reserved_priority or ag.ASAP, None,
+            # asap at least, whoever reserved the spare: the compartment is empty, out of operation like
+            # any other that awaits a component (a routine-replace's install goes before the next
+            # routine deinstall: one swap is finished before another starts)
+            priority = cpt.reserved_priority or ag.ASAP
+            if ag.PRIORITY_RANK[priority] > ag.PRIORITY_RANK[ag.ASAP]:
+                priority = ag.ASAP
+            install = self._new_primitive(ag.INSTALL_COMPONENT, priority, None,
                                           spare.id, cpt.id, timestamp=cpt.reserved_timestamp)
             spare.task = install.id
             spare.reserved_for = ''
