@@ -305,7 +305,10 @@ def main():
     ap.add_argument('--speed', type=float, default=140.0, help='real-time factor asked of the truth_vision runs')
     ap.add_argument('--camera-speed', type=float, default=100.0, help='real-time factor asked of the camera runs')
     ap.add_argument('--no-camera', action='store_true', help='no run with the camera and the classifier')
-    ap.add_argument('--jobs', type=int, default=2)
+    # three at a time on 2 cores: a run is bound by its lockstep (the plant at real time while the arm
+    # rests) and its start and stop as much as by CPU, so a third fills the gaps (session 18, wear-out,
+    # csr and predictive, 12 seeds: 24 runs in 349 s at 3, 381 s at 2, the same figures within their spread)
+    ap.add_argument('--jobs', type=int, default=3)
     ap.add_argument('--out', default=os.path.join(root, 'results', 'evaluate'))
     ap.add_argument('--report-only', action='store_true', help='tabulate the runs already under --out, run nothing')
     ap.add_argument('--resume', action='store_true',
