@@ -103,8 +103,9 @@ class Watch(object):
         self.truth_msg = msg
 
     def check_truth(self):
-        """Whether the plant's objects moved since the last check (called a few times a second of wall
-        time: the run's loop; a change is dated at the check that sees it, a little late, never early)."""
+        """Notes when the plant's objects last moved (truth_changed), from the latest /sim/objects: called
+        a few times a second of wall time by the run's loop and by quiet(); a change is dated at the check
+        that sees it, a little late, never early."""
         msg = self.truth_msg
         if msg is None:
             return
