@@ -127,10 +127,10 @@ def spare_price_bounds(inputs, jobs):
         return list(pool.map(spare_price_bound, inputs))
 
 
-def scenario_bounds(f, horizon, cycle, runs, seed_list=None, spare_price=False):
+def scenario_bounds(f, horizon, cycle, runs, spare_price):
     """The bounds of a scenario (see disturbance_agent/bounds.py), cycle the measured replace cycle;
-    spare_price: spare_price_bound's result if computed already (None: there is none), False to
-    compute it here."""
+    spare_price: the scenario's spare_price_bound (computed for all scenarios at once, in processes
+    of their own), None where it has none."""
     n, mttf, sigma = f['compartments'], f['mttf'], f['spare_rate']
     b = collections.OrderedDict()
     b['flow, long run'] = bounds.flow_bound(n, mttf, sigma, cycle)
@@ -173,8 +173,6 @@ def scenario_bounds(f, horizon, cycle, runs, seed_list=None, spare_price=False):
                 best = (name, t0, a)
         b['age replacement, this horizon (%s, t0 %s)' % (best[0], 'never' if best[1] is None else '%.0f s' % best[1])] = best[2]
     # spares and wear-out together: the least over a price of a spare of each type (bounds.py)
-    if spare_price is False:
-        spare_price = spare_price_bound(spare_price_inputs(f, horizon, runs))
     if spare_price is not None:
         a, prices = spare_price
         b['spare price (a spare worth %s)' % ', '.join('%s %.0f s' % (t, prices[t]) for t in sorted(prices))] = a
@@ -374,7 +372,7 @@ def main():
         took = [sum(r['command_seconds'].values()) / len(r['command_seconds']) for r in runs if r.get('command_seconds')]
         cycle = 2.0 * (sum(took) / len(took)) if took else 30.0   # a replacement: a deinstall and an install
         seed_list = seeds_of(s)
-        b = scenario_bounds(f, args.seconds, cycle, runs, seed_list, spare_price=priced[s])
+        b = scenario_bounds(f, args.seconds, cycle, runs, priced[s])
         rows = []
         for p in policies + ([] if args.no_camera else ['csr (camera)']):
             vision = 'camera' if p.endswith('(camera)') else 'truth'

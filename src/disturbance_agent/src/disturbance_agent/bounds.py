@@ -317,15 +317,14 @@ def compartment_values(laws, accepts, price, horizon, tau, dt=2.0):
     # step depend on j alone, not on i: computed once for each offset a type has (one, without a self
     # test), not at every step (the loop below is the evaluation's bound; session 18: 44 ms a call
     # before, 2,700 calls per evaluation)
+    # A test comes at the next step only from the offset period - 1: the chance of passing it is
+    # needed there alone.
     tables = {}
     for t, (r, period) in law.items():
-        by_offset = []
-        for o in range(period):
-            jl = np.maximum(j - o, 0)
-            belief = r[j] / r[jl]
-            survive = r[jl1] / r[jl]                         # 1 - q: passes a test at the next step
-            by_offset.append((belief * dt, survive))
-        tables[t] = (period, by_offset)
+        up = [r[j] / r[np.maximum(j - o, 0)] * dt for o in range(period)]
+        jl = np.maximum(j - (period - 1), 0)
+        survive = r[jl1] / r[jl]                             # 1 - q: passes the test at the next step
+        tables[t] = (period, up, survive)
     # V at step i + 1 by age index (steps + 2 long, 0 past the last age), and a buffer to build V at i
     nxt = dict((t, np.zeros(steps + 2)) for t in law)
     buf = dict((t, np.zeros(steps + 2)) for t in law)
@@ -333,8 +332,8 @@ def compartment_values(laws, accepts, price, horizon, tau, dt=2.0):
     price = dict((t, np.broadcast_to(np.asarray(p, dtype=float), (steps + 1,))) for t, p in price.items())
     for i in range(steps, -1, -1):
         refill = w0[i + k_down]
-        for t, (period, by_offset) in tables.items():
-            up, survive = by_offset[i % period]
+        for t, (period, ups, survive) in tables.items():
+            up = ups[i % period]
             later = nxt[t][1:steps + 2]
             v = buf[t][:steps + 1]
             if i < steps:
