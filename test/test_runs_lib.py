@@ -12,7 +12,7 @@ import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'lib'))
 import socket  # noqa: E402
-from runs import TAG, ephemeral_ports, free_udp_port, sweep, tagged  # noqa: E402
+from runs import TAG, ephemeral_ports, free_port, free_udp_port, sweep, tagged  # noqa: E402
 
 # a parent that starts a child in a session of its own and exits at once, leaving the child behind
 LEAVE_ONE = "import os, subprocess, sys; subprocess.Popen([sys.executable, '-c', %r], preexec_fn=os.setsid)"
@@ -97,6 +97,27 @@ class TestFreeUdpPort(unittest.TestCase):
         # a port the kernel may hand to the next socket bound to port 0 is none of a run's
         low, _ = ephemeral_ports()
         self.assertTrue(all(10000 <= free_udp_port() < low for _ in range(200)))
+
+    def test_a_master_port_lies_below_the_ephemeral_range_and_is_not_one_listened_on(self):
+        # a master's port in the ephemeral range can be taken, between choosing it and roslaunch binding
+        # it, by another run's node's XML-RPC server (bound to port 0), which then answers as the master
+        low, _ = ephemeral_ports()
+        self.assertTrue(all(10000 <= free_port() < low for _ in range(200)))
+        listening = socket.socket()
+        listening.bind(('', 0 if low <= 10001 else random.randrange(10000, low)))
+        listening.listen(1)
+        taken = listening.getsockname()[1]
+
+        class TakenFirst(object):
+            def __init__(self):
+                self.left = [taken]
+
+            def randrange(self, low, high):
+                return self.left.pop(0) if self.left else random.randrange(low, high)
+        try:
+            self.assertNotEqual(free_port(TakenFirst()), taken, 'a port listened on given out')
+        finally:
+            listening.close()
 
 
 if __name__ == '__main__':

@@ -7,13 +7,13 @@ import socket
 import time
 
 
-def free_port():
-    """A TCP port nobody listens on now (for a roscore or roslaunch of one run's own)."""
-    s = socket.socket()
-    s.bind(('127.0.0.1', 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
+def free_port(rng=random):
+    """A TCP port nobody listens on now, below the kernel's ephemeral range, for a roscore or roslaunch
+    of one run's own. Below that range, because a port in it, free when chosen, can be handed to the
+    next socket bound to port 0 before the master binds it: another run's node, whose XML-RPC server
+    then answers in the master's place (session 19, busy, csr, seed 6: roslaunch failed on
+    'method "hasParam" is not supported', and the run's watcher waited on that node for good)."""
+    return _free_below_ephemeral(socket.SOCK_STREAM, 'TCP', rng)
 
 
 def ephemeral_ports(path='/proc/sys/net/ipv4/ip_local_port_range'):
@@ -33,19 +33,23 @@ def free_udp_port(rng=random):
     Below the ephemeral range, because a port in it, free when chosen, is handed to the next socket
     bound to port 0 (another run's LCM sender, say), and LCM's receiver then cannot bind it (session
     17, wearout, csr, seed 3: "bind: Address already in use", TLRPS heard no picture, 0 commands)."""
+    return _free_below_ephemeral(socket.SOCK_DGRAM, 'UDP', rng)
+
+
+def _free_below_ephemeral(kind, name, rng):
     low = 10000
     high = max(low + 1000, min(ephemeral_ports()[0], 65536))
     for _ in range(1000):
         port = rng.randrange(low, high)
-        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        s = socket.socket(socket.AF_INET, kind)
         try:
-            s.bind(('', port))   # no SO_REUSEADDR: a port LCM holds (with it) is not free
+            s.bind(('', port))   # no SO_REUSEADDR: a port held by anyone (LCM's, with it; TIME_WAIT) is not free
         except OSError:
             continue
         finally:
             s.close()
         return port
-    raise RuntimeError('no free UDP port in %d to %d' % (low, high - 1))
+    raise RuntimeError('no free %s port in %d to %d' % (name, low, high - 1))
 
 
 def seeds(text):
