@@ -62,7 +62,8 @@ class Watch(object):
         self.issued_at = {}      # command id -> when it was sent
         self.cycles = []         # /tlrps/cycle: each command's plant seconds against its bound
         self.answered = set()    # commands with a report, the run's end or after
-        self.spare_times = []    # when the spare supply brought a spare
+        self.spare_times = []    # when the spare supply brought a spare (put down, or refused: no room)
+        self.spares_refused = 0  # of them, those not put down
         self.recent_adds = []    # (t, TLRPS id, ground-truth id) of the Adds of the last REDETECT s
         self.seen_full = False   # a full update has come (the later ones restate what it said)
         self.truth_msg = None    # the latest /sim/objects
@@ -135,8 +136,13 @@ class Watch(object):
             self.events.append((t, 'failure', e.object))
         elif e.ok and e.action == 'break' and e.object not in self.hidden:
             self.events.append((t, 'failure', e.object))
-        if e.ok and e.action == 'spawn' and e.source == 'spares':
+        if e.action == 'spawn' and e.source == 'spares':
+            # every spare the supply brought, also one that found no room or the arm at its place: the
+            # bounds take these, the same for every policy of a seed (a policy that kept room would
+            # have had it)
             self.spare_times.append(t)
+            if not e.ok:
+                self.spares_refused += 1
         self.last_event = '%s %s' % (e.action, e.object)
 
     def on_cycle(self, c):
@@ -308,6 +314,19 @@ def belief_against_truth(belief, truth):
     return {'agree': agree, 'csr_only': csr_only, 'truth_only': truth_only}
 
 
+def is_master(uri):
+    """Whether a ROS master answers at uri. rosgraph's is_master_online asks getPid, which every node's
+    XML-RPC server answers too: a node of another run that took the port first looks like a master
+    (session 19: roslaunch then failed on 'method "hasParam" is not supported' and the watcher's
+    init_node waited on that node for good). getUri is the master's alone."""
+    import xmlrpc.client
+    try:
+        code, _, _ = xmlrpc.client.ServerProxy(uri).getUri('/' + WATCHER)
+        return code == 1
+    except Exception:   # a Fault (no such method), a refused connection, a timeout
+        return False
+
+
 def dead_node(log_path, seen):
     """The first 'process has died' that roslaunch wrote and the lines before it, or LCM's failure to
     bind the run's port, or None."""
@@ -431,7 +450,7 @@ def main():
         deadline = time.time() + 60
         while not rosgraph.is_master_online() and time.time() < deadline and proc.poll() is None:
             time.sleep(0.1)
-        if not rosgraph.is_master_online():
+        if not (rosgraph.is_master_online() and is_master(env['ROS_MASTER_URI']) and proc.poll() is None):
             # roslaunch refused the launch (a bad argument, a file it cannot parse) or no master came up:
             # say what roslaunch said, rather than wait for a master that will never be
             log.flush()
@@ -600,6 +619,7 @@ def main():
         'cycle': cycle,
         'failure_times': [t for t, kind, _ in watch.events if kind == 'failure' and t <= args.seconds],
         'spare_times': [t for t in watch.spare_times if t <= args.seconds],
+        'spares_refused': watch.spares_refused,
         'churn': {'delete_then_add': len(watch.churn), 'false_deletes': len(watch.false_deletes) + len(watch.churn),
                   'deletes_after_an_agent_moved_it': watch.after_move, 'rejected_unknown_object': unknown,
                   'cases': [dict(zip(('deleted_at', 'added_at', 'old', 'new', 'object', 'where'), c)) for c in watch.churn]},
