@@ -25,6 +25,13 @@ class TestPlantDisturbances(unittest.TestCase):
                 break
             time.sleep(0.1)
         scripted = [e for e in events if e.source == 'scripted']
+        # the spare supply came about once a second and found no room: each arrival is an event that
+        # says so, nothing was put down, and the agent went on to its scripted events
+        spares = [e for e in events if e.source == 'spares' and e.action == 'spawn']
+        self.assertGreater(len(spares), 3)
+        self.assertTrue(all(not e.ok and e.detail.startswith('no room: the staging area holds') for e in spares),
+                        [e.detail for e in spares if e.ok or not e.detail.startswith('no room')])
+        self.assertLess(spares[0].header.stamp, scripted[-1].header.stamp)
         self.assertEqual([e.action for e in scripted], ['spawn', 'move', 'remove', 'break'])
         self.assertTrue(all(e.ok for e in scripted), [e.detail for e in scripted])
         self.assertEqual(scripted[0].object, 'box-3')

@@ -14,11 +14,11 @@ scenario:
     - {type: cylinder, compartment: compartment-2-3}
     - {type: cylinder, x: 0.05, y: 0.195, theta: 0.0}
     - {type: triangle, x: 0.10, y: 0.195, theta: 15.0}
-  spare_supply:
-    rate: 0.0
+  spare_supply:               # a spare a second, and no room for one (the staging area holds a spare
+    rate: 1.0                 # already): each comes, is refused and said so, and the agent goes on
     types: {cylinder: 1.0}
     area: staging
-    max_spares: 0
+    max_spares: 1
   events:
     - {t: 1.0, action: add, type: box, x: 0.15, y: 0.245, theta: 0.0}
     - {t: 2.0, action: move, object: cylinder-3, x: 0.05, y: 0.245, theta: 10.0}

@@ -98,15 +98,41 @@ class TestExternalAgent(unittest.TestCase):
         agent = ExternalAgent(sc, seed=2)
         world = world_of(sc)
         spawned = []
+        refused = []
         for t in range(0, 600):
             for a in agent.due(float(t), world):
                 self.assertEqual((a.source, a.kind), ('spares', 'spawn'))
+                if a.refused:
+                    refused.append(a)
+                    continue
                 self.assertTrue(sc.workcell.areas['staging'].contains(a.x, a.y))
                 world.append(WorldObject('%s-x%d' % (a.type, len(spawned)), a.type, a.x, a.y))
                 spawned.append(a)
         in_area = [o for o in world if sc.workcell.areas['staging'].contains(o.x, o.y)]
         self.assertLessEqual(len(in_area), sc.max_spares)
         self.assertGreater(len(spawned), 0)
+        # once full, a spare that comes is an event that says so, and nothing is put anywhere
+        self.assertGreater(len(refused), 0)
+        self.assertTrue(all(a.refused.startswith('no room: the staging area holds') for a in refused), refused[0].refused)
+
+    def test_every_policy_of_a_seed_has_the_same_arrivals_whatever_the_area_holds(self):
+        # the bounds take each run's arrivals: a policy that let the staging area fill must not have
+        # fewer of them than one that kept it empty (session 19: busy's "bound" was 0.65 that way, and
+        # its runs reached 0.75 once the scrap area no longer held the arm up)
+        sc = default_scenario(spare_rate=0.1, events=False)
+        def arrivals(keep_empty):
+            agent = ExternalAgent(sc, seed=4)
+            world = world_of(sc)
+            out = []
+            for t in range(0, 600):
+                for a in agent.due(float(t), world):
+                    out.append((a.t, a.type))
+                    if not a.refused and not keep_empty:
+                        world.append(WorldObject('%s-x%d' % (a.type, len(out)), a.type, a.x, a.y))
+            return out
+        full, empty = arrivals(False), arrivals(True)
+        self.assertEqual(full, empty)
+        self.assertGreater(len(full), 30)
 
     def test_the_scrap_area_is_emptied_every_collect_scrap_seconds(self):
         sc = default_scenario(spare_rate=0.0, events=False)
@@ -134,7 +160,7 @@ class TestExternalAgent(unittest.TestCase):
         world = world_of(sc)                   # never updated: the snapshot is stale
         spots = []
         for t in (0.0, 1.0, 2.0, 3.0):
-            spots += [(a.x, a.y) for a in agent.due(t, world) if a.kind == 'spawn']
+            spots += [(a.x, a.y) for a in agent.due(t, world) if a.kind == 'spawn' and not a.refused]
         self.assertGreater(len(spots), 1)
         self.assertEqual(len(spots), len(set(spots)), spots)
         in_area = [o for o in world if sc.workcell.areas['staging'].contains(o.x, o.y)]

@@ -5,7 +5,8 @@ and the supply of new spares (no ROS). The node turns each Action into a /sim/ s
 - random: a Poisson process per action (rates per second from the scenario), seeded;
 - adversarial: when a command names an object, that object is moved away shortly after, as if a
   person took it from under the arm (the scenario's random_events.adversarial);
-- spares: Poisson arrivals of new spares into the scenario's area, while fewer than max_spares lie there;
+- spares: Poisson arrivals of new spares into the scenario's area, while fewer than max_spares lie there
+  (one that finds no room is an Action all the same, with `refused` saying why, not done);
   and, every collect_scrap s, whoever brings them takes away what lies in the scrap area (else, over
   hours, the scrap fills, failed components go into the staging area and no spare can come).
 """
@@ -16,7 +17,7 @@ import random
 class Action(object):
     """One external event: spawn a type at a pose, or move, remove or break an object."""
 
-    def __init__(self, t, source, kind, obj='', type_name='', x=0.0, y=0.0, theta=0.0):
+    def __init__(self, t, source, kind, obj='', type_name='', x=0.0, y=0.0, theta=0.0, refused=''):
         self.t = t
         self.source = source      # scripted | random | adversarial | spares
         self.kind = kind          # spawn | move | remove | break
@@ -25,6 +26,7 @@ class Action(object):
         self.x = x
         self.y = y
         self.theta = theta
+        self.refused = refused    # not done, and why (a spare that came and found no room): an event all the same
 
     def __repr__(self):
         what = self.type if self.kind == 'spawn' else self.object
@@ -144,6 +146,14 @@ class ExternalAgent(object):
             if len(in_area) + len(fresh) < self.scenario.max_spares and spot is not None and type_name:
                 out.append(Action(now, 'spares', 'spawn', type_name=type_name, x=spot[0], y=spot[1]))
                 self._take(spot, due_at)
+            elif type_name:
+                # it came all the same, and went back: the bounds count it (a policy that kept the area
+                # from filling would have had it), so every policy of a seed has the same arrivals
+                held = len(in_area) + len(fresh)
+                why = ('the %s area holds %d parts (max_spares %d)' % (self.scenario.spare_area, held,
+                                                                       self.scenario.max_spares)
+                       if held >= self.scenario.max_spares else 'no free place in the %s area' % self.scenario.spare_area)
+                out.append(Action(now, 'spares', 'spawn', type_name=type_name, refused='no room: ' + why))
         if self.next_collection is not None and self.next_collection <= now:
             while self.next_collection <= now:
                 self.next_collection += self.scenario.collect_scrap

@@ -31,8 +31,12 @@ class SimClient(object):
 
     @quiet_at_shutdown
     def do(self, action):
+        ok, detail = False, action.refused
         try:
-            if action.kind == 'spawn':
+            res = None
+            if action.refused:
+                pass
+            elif action.kind == 'spawn':
                 res = self.spawn(type=action.type, x=action.x, y=action.y, theta=action.theta)
                 action.object = res.id
             elif action.kind == 'move':
@@ -41,14 +45,16 @@ class SimClient(object):
                 res = self.remove(id=action.object)
             else:
                 res = self.brk(id=action.object)
-            ok, detail = res.ok, res.detail
+            if res is not None:
+                ok, detail = res.ok, res.detail
         except rospy.ServiceException as e:
             ok, detail = False, 'service call failed: %s' % e
         ev = SimEvent(source=action.source, action=action.kind, object=action.object, type=action.type,
                       x=action.x, y=action.y, theta=action.theta, ok=ok, detail=detail)
         ev.header.stamp = rospy.Time.now()
         self.events.publish(ev)
-        (rospy.loginfo if ok else rospy.logwarn)('%r: %s' % (action, detail))
+        # a spare that found no room is the supply's ordinary course, not a fault
+        (rospy.loginfo if ok or action.refused else rospy.logwarn)('%r: %s' % (action, detail))
         return ok
 
 
