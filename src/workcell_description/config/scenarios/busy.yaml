@@ -23,7 +23,9 @@ scenario:
     types: {cylinder: 0.4, box: 0.3, triangle: 0.3}
     area: staging
     max_spares: 8
-    collect_scrap: 300.0       # s between the emptying of the scrap area by whoever brings the spares
+    collect_scrap: 60.0        # s between the emptying of the scrap area by whoever brings the spares (a
+                               # spare comes every 20 s: at 300 s the six places of the scrap area, not the
+                               # arm, were the limit, the arm idle a third of the time)
   events: []
   random_events:
     rates: {add: 0.0, move: 0.0, remove: 0.0, break: 0.0}
