@@ -1,6 +1,6 @@
 %YAML:1.0
 ---
-trained_from: "train.csv: seed 1, 500 images of 8 components"
+trained_from: "train.csv: seed 1, 500 images of 8 components of component_types.yaml"
 features:
    - circularity
    - rectangularity

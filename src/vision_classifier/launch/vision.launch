@@ -4,7 +4,7 @@
        table -> camera (workcell_publisher, description.launch), and sends the workspace description on
        LCM VISION_WORKSPACE and /vision/workspace. -->
   <arg name="lcm_url" default=""/>   <!-- "" = LCM's default, udpm://239.255.76.67:7667?ttl=0 -->
-  <arg name="model_file" default="$(find vision_classifier)/data/model.yaml"/>
+  <arg name="model_file" default=""/>  <!-- "": the model trained on the scenario's types (data/model*.yaml) -->
   <arg name="scenario" default=""/>  <!-- given: its component types replace component_types -->
   <arg name="component_types" default="$(find workcell_description)/config/component_types.yaml"/>
   <node pkg="vision_classifier" type="classifier_node" name="classifier" output="screen" respawn="true" respawn_delay="1">

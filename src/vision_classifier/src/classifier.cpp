@@ -345,6 +345,23 @@ std::vector<ShapeDetection> Classifier::detect(const cv::Mat& image) const
   return out;
 }
 
+namespace
+{
+/** The length of a type's outline seen from above (m). */
+double outlineLength(const workcell_description::ComponentType& type)
+{
+  const auto pts = type.outline();
+  double len = 0.0;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+  {
+    const auto& a = pts[i];
+    const auto& b = pts[(i + 1) % pts.size()];
+    len += std::hypot(b.first - a.first, b.second - a.second);
+  }
+  return len;
+}
+}  // namespace
+
 std::vector<ShapeDetection> Classifier::detect(const cv::Mat& image, const CameraModel& cam,
                                                const workcell_description::ComponentTypes& types) const
 {
@@ -375,8 +392,11 @@ std::vector<ShapeDetection> Classifier::detect(const cv::Mat& image, const Camer
     }
     d.type = ty->name;
     const double mpp = cam.metresPerPixel(z);
-    const double ratio = d.area_px * mpp * mpp / ty->area();
-    if (std::abs(ratio - 1.0) > params_.size_tolerance)
+    // the blur and the threshold move the outline by up to about edge_px: on a small part (large.yaml's
+    // 9 mm wedge, 38 px) that alone takes a third of the area, on the default types (about 700 px) a tenth
+    const double expected_px = ty->area() / (mpp * mpp);
+    const double allowed_px = params_.size_tolerance * expected_px + params_.edge_px * outlineLength(*ty) / mpp;
+    if (std::abs(d.area_px - expected_px) > allowed_px)
     {
       d.type = "unknown";  // the right shape at the wrong size
       d.confidence = 0.0;

@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision_classifier/classifier.h"
+#include "vision_classifier/dataset.h"
 #include "vision_classifier/picture_memo.h"
 #include <workcell_lcm/ros.h>
 
@@ -26,7 +27,7 @@ using namespace vision_classifier;
 /** @brief Every parameter of classifier_node (private namespace), with its default. */
 struct ClassifierParams
 {
-  std::string model_file;
+  std::string model_file;  // "": the model of component_types_file's type set (modelFor)
   std::string component_types_file;
   std::string scenario_file;  // given: its component types replace component_types_file
   std::string table_frame = "table";
@@ -38,17 +39,20 @@ struct ClassifierParams
 ClassifierParams loadParams(const ros::NodeHandle& pnh)
 {
   ClassifierParams p;
-  pnh.param("model_file", p.model_file, ros::package::getPath("vision_classifier") + "/data/model.yaml");
+  pnh.param("model_file", p.model_file, p.model_file);
   pnh.param("component_types_file", p.component_types_file,
             ros::package::getPath("workcell_description") + "/config/component_types.yaml");
   pnh.param("scenario_file", p.scenario_file, p.scenario_file);
   workcell_description::useScenarioFiles(p.scenario_file, &p.component_types_file, nullptr);
+  if (p.model_file.empty())  // the model trained on these types (large.yaml's small parts: model_small.yaml)
+    p.model_file = modelFor(ros::package::getPath("vision_classifier") + "/data", p.component_types_file);
   pnh.param("table_frame", p.table_frame, p.table_frame);
   pnh.param("lcm_url", p.lcm_url, p.lcm_url);
   pnh.param("lcm_channel", p.lcm_channel, p.lcm_channel);
   pnh.param("threshold", p.detector.threshold, p.detector.threshold);
   pnh.param("min_area_px", p.detector.min_area_px, p.detector.min_area_px);
   pnh.param("size_tolerance", p.detector.size_tolerance, p.detector.size_tolerance);
+  pnh.param("edge_px", p.detector.edge_px, p.detector.edge_px);
   return p;
 }
 

@@ -157,4 +157,23 @@ std::vector<Sample> readCsv(const std::string& path)
   return out;
 }
 
+std::string typeSetSuffix(const std::string& types_file)
+{
+  std::string base = types_file.substr(types_file.find_last_of('/') + 1);
+  const std::string prefix = "component_types", ext = ".yaml";
+  if (base.size() >= ext.size() && base.compare(base.size() - ext.size(), ext.size(), ext) == 0)
+    base = base.substr(0, base.size() - ext.size());
+  if (base.compare(0, prefix.size(), prefix) == 0)
+    base = base.substr(prefix.size());
+  else
+    base = "_" + base;
+  return base;
+}
+
+std::string modelFor(const std::string& dir, const std::string& types_file)
+{
+  const std::string own = dir + "/model" + typeSetSuffix(types_file) + ".yaml";
+  return std::ifstream(own).good() ? own : dir + "/model.yaml";
+}
+
 }  // namespace vision_classifier

@@ -97,6 +97,51 @@ TEST(Classifier, EachClassAtManyPosesIsFoundWhereItIs)
   EXPECT_LT(ang_err[ang_err.size() * 95 / 100], 3.0);
 }
 
+TEST(Classifier, TheSmallPartsInTheBreadboardAreReadByTheShippedModel)
+{
+  // large.yaml's 10 x 10 breadboard: posts 8 to 9 mm across (8 or 9 pixels; a wedge's top face 38 px)
+  // in its sockets among its walls, read by the model classifier_node takes for those types
+  World w;
+  const std::string types_file = DESC + "/config/component_types_small.yaml";
+  const wd::ComponentTypes small = wd::loadComponentTypes(types_file);
+  const wd::Workcell board = wd::loadWorkcell(DESC + "/config/workcell_10x10.yaml", small);
+  const Renderer renderer(w.cam, board);
+  ASSERT_EQ(modelFor(DATA_DIR, types_file), std::string(DATA_DIR) + "/model_small.yaml");
+  const Classifier reader{ ShapeModel::load(modelFor(DATA_DIR, types_file)) };
+  std::mt19937 rng(79);  // not a training seed
+  std::uniform_real_distribution<double> ut(0.0, 360.0);
+  std::vector<std::string> names;
+  for (const auto& kv : small)
+    names.push_back(kv.first);
+  int total = 0, right = 0;
+  std::vector<double> pos_err;
+  for (int picture = 0; picture < 6; ++picture)
+  {
+    std::vector<RenderObject> objs;
+    std::vector<std::string> truth;
+    for (std::size_t k = picture % 2; k < board.compartments.size(); k += 2)   // every other socket: 50 a picture
+    {
+      const auto& c = board.compartments[k];
+      truth.push_back(names[rng() % names.size()]);
+      objs.push_back(objectOf(small.at(truth.back()), c.x, c.y, ut(rng)));
+    }
+    const auto dets = reader.detect(renderer.render(objs, {}, randomLook(rng), rng), w.cam, small);
+    for (std::size_t i = 0; i < objs.size(); ++i)
+    {
+      ++total;
+      const ShapeDetection* d = nearest(dets, objs[i].x, objs[i].y, 0.006);
+      if (d == nullptr || d->type != truth[i])
+        continue;
+      ++right;
+      pos_err.push_back(std::hypot(d->x - objs[i].x, d->y - objs[i].y));
+    }
+  }
+  EXPECT_GE(right, total * 97 / 100) << right << " of " << total;
+  ASSERT_FALSE(pos_err.empty());
+  std::sort(pos_err.begin(), pos_err.end());
+  EXPECT_LT(pos_err[pos_err.size() * 95 / 100], 0.002);
+}
+
 TEST(Classifier, TouchingObjectsAreSeparated)
 {
   World w;
@@ -298,17 +343,30 @@ TEST(DataSet, TheSameSeedGivesTheSameSamplesAndModel)
   }
   const auto c = generate(w.renderer, w.types, 6, 6, 5);
   EXPECT_FALSE(c.size() == a.size() && c[0].features.values == a[0].features.values) << "another seed differs";
-  // the committed data set and model are what train_classifier writes
-  const auto train = readCsv(DATA_DIR "/train.csv");
-  std::map<std::string, std::vector<Features>> by;
-  for (const auto& s : train)
-    by[s.label].push_back(s.features);
-  const ShapeModel fitted = ShapeModel::fit(by);
-  const ShapeModel& shipped = w.classifier.model();
-  ASSERT_EQ(fitted.classes, shipped.classes);
-  for (std::size_t c2 = 0; c2 < fitted.classes.size(); ++c2)
-    for (std::size_t j = 0; j < fitted.mean[c2].size(); ++j)
-      EXPECT_NEAR(fitted.mean[c2][j], shipped.mean[c2][j], 1e-6);
+  // the committed data sets and models are what train_classifier writes, one of each type set
+  for (const std::string suffix : { "", "_small" })
+  {
+    const auto train = readCsv(std::string(DATA_DIR) + "/train" + suffix + ".csv");
+    std::map<std::string, std::vector<Features>> by;
+    for (const auto& s : train)
+      by[s.label].push_back(s.features);
+    const ShapeModel fitted = ShapeModel::fit(by);
+    const ShapeModel shipped = ShapeModel::load(std::string(DATA_DIR) + "/model" + suffix + ".yaml");
+    ASSERT_EQ(fitted.classes, shipped.classes) << suffix;
+    for (std::size_t c2 = 0; c2 < fitted.classes.size(); ++c2)
+      for (std::size_t j = 0; j < fitted.mean[c2].size(); ++j)
+        EXPECT_NEAR(fitted.mean[c2][j], shipped.mean[c2][j], 1e-6) << suffix;
+  }
+}
+
+TEST(DataSet, EachTypeSetHasItsModelAndAnyOtherTheDefault)
+{
+  EXPECT_EQ(typeSetSuffix("/x/config/component_types.yaml"), "");
+  EXPECT_EQ(typeSetSuffix("/x/config/component_types_small.yaml"), "_small");
+  EXPECT_EQ(typeSetSuffix("parts.yaml"), "_parts");
+  EXPECT_EQ(modelFor(DATA_DIR, DESC + "/config/component_types.yaml"), std::string(DATA_DIR) + "/model.yaml");
+  // the wear-out types have the default shapes and sizes, and no model of their own
+  EXPECT_EQ(modelFor(DATA_DIR, DESC + "/config/component_types_wearout.yaml"), std::string(DATA_DIR) + "/model.yaml");
 }
 
 int main(int argc, char** argv)

@@ -61,8 +61,11 @@ struct ShapeModel
 struct DetectorParams
 {
   int threshold = 160;        // grey level of top faces; <= 0: Otsu, polarity from the picture's border
-  double min_area_px = 60.0;  // smaller blobs are noise
-  double size_tolerance = 0.3;  // with a calibration: a top face off its type's area by more is "unknown"
+  double min_area_px = 20.0;  // smaller blobs are noise (the smallest top face, large.yaml's 9 mm wedge, is
+                              // about 38 px at 1 m; at 60 px every part of the breadboard was dropped)
+  double size_tolerance = 0.3;  // with a calibration: a top face off its type's area by more (plus edge_px
+                                // along its outline) is "unknown"
+  double edge_px = 0.7;         // pixels the blur and the threshold may move an outline by
   bool split_touching = true;
 };
 
