@@ -120,5 +120,37 @@ class TestFreeUdpPort(unittest.TestCase):
             listening.close()
 
 
+
+class TestIsMaster(unittest.TestCase):
+
+    def test_a_node_that_answers_getpid_is_no_master_and_a_master_is(self):
+        # rosgraph.is_master_online asks getPid, which a node's XML-RPC server answers too
+        import threading
+        from xmlrpc.server import SimpleXMLRPCServer
+        import workcell_run
+        node = SimpleXMLRPCServer(('127.0.0.1', 0), logRequests=False)
+        node.register_function(lambda caller: [1, '', os.getpid()], 'getPid')
+        threading.Thread(target=node.serve_forever, daemon=True).start()
+        try:
+            uri = 'http://127.0.0.1:%d' % node.server_address[1]
+            self.assertFalse(workcell_run.is_master(uri))
+            self.assertFalse(workcell_run.is_master('http://127.0.0.1:%d' % free_port()))   # nobody there
+        finally:
+            node.shutdown()
+            node.server_close()
+        port = free_port()
+        master = subprocess.Popen(['rosmaster', '--core', '-p', str(port)], stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL)
+        try:
+            uri = 'http://127.0.0.1:%d' % port
+            deadline = time.time() + 20.0
+            while not workcell_run.is_master(uri) and time.time() < deadline:
+                time.sleep(0.1)
+            self.assertTrue(workcell_run.is_master(uri))
+        finally:
+            master.terminate()
+            master.wait(timeout=10)
+
+
 if __name__ == '__main__':
     unittest.main()
