@@ -1,20 +1,25 @@
 #include "tlrps_control/tlrps.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace tlrps_control
 {
-namespace
-{
-WorldModelParams withSymmetry(WorldModelParams p, const workcell_description::ComponentTypes& types)
+WorldModelParams worldModelParams(WorldModelParams p, const workcell_description::ComponentTypes& types,
+                                  const workcell_description::Workcell& workcell)
 {
   p.symmetry = symmetries(types);
   for (const auto& kv : types)
     p.radius[kv.first] = kv.second.footprint() / 2.0;
+  // a detection in the next compartment is not this object: on large.yaml's 19 mm pitch, a part that
+  // was not seen for a frame was else taken to have moved to a neighbour misread as its type, and CSR
+  // sent the arm to take it out of there
+  const double pitch = std::min(workcell.pitch_x, workcell.pitch_y);
+  if (pitch > 0.0)
+    p.gate = std::min(p.gate, 0.5 * pitch);
   return p;
 }
-}  // namespace
 
 Tlrps::Tlrps(const ArmModel& arm, const workcell_description::ComponentTypes& types,
              const workcell_description::Workcell& workcell, const TlrpsParams& params, const TlrpsLog& log)
@@ -23,7 +28,7 @@ Tlrps::Tlrps(const ArmModel& arm, const workcell_description::ComponentTypes& ty
   , workcell_(workcell)
   , params_(params)
   , log_(log)
-  , model_(withSymmetry(params.world_model, types_))
+  , model_(worldModelParams(params.world_model, types_, workcell_))
   , exec_(arm_, types_, workcell_, model_, params.executor)
 {
 }

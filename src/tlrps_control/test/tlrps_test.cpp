@@ -166,6 +166,17 @@ void sendAgainAndPutDown(Harness& h, TaskCommand c, std::size_t reports)
 }
 }  // namespace
 
+TEST(Tlrps, TheWorldModelGateIsAtMostHalfTheCompartmentPitch)
+{
+  workcell_geometry::test::Description d;
+  const WorldModelParams bin = worldModelParams(WorldModelParams(), d.types, d.wc);
+  EXPECT_DOUBLE_EQ(bin.gate, 0.03);   // the default bin's 6 cm pitch: the default gate
+  EXPECT_EQ(bin.symmetry.size(), d.types.size());
+  workcell_description::Workcell board = d.wc;
+  board.pitch_x = board.pitch_y = 0.019;   // large.yaml's breadboard
+  EXPECT_DOUBLE_EQ(worldModelParams(WorldModelParams(), d.types, board).gate, 0.0095);
+}
+
 TEST(Tlrps, TheFirstUpdateIsFullAndComesOnlyOnceTheArmIsHomeAndTheSceneWasSeen)
 {
   Harness h;

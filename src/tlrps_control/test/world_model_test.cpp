@@ -86,6 +86,25 @@ TEST(WorldModel, AnObjectMovedFarKeepsItsId)
   EXPECT_EQ(d[0].object, "box-2");
 }
 
+TEST(WorldModel, WithAGateOfHalfThePitchAPartUnseenForAFrameDoesNotJumpToAMisreadNeighbour)
+{
+  // large.yaml's breadboard, 19 mm pitch: a chip and a pin side by side; for a frame the chip is not
+  // seen and the pin is read as a chip
+  for (const double gate : { 0.03, 0.0095 })
+  {
+    WorldModelParams p;
+    p.gate = gate;
+    WorldModel wm(p);
+    const Detection chip{ "box", 0.200, 0.0, 0.0, 0.9 }, pin{ "cylinder", 0.219, 0.0, 0.0, 0.9 };
+    frames(wm, { chip, pin }, 3);
+    ASSERT_EQ(wm.objects().size(), 2u);
+    const auto c = wm.update({ { "box", 0.219, 0.0, 0.0, 0.9 } }, {});
+    const bool jumped = std::any_of(c.begin(), c.end(), [](const Change& x) { return x.kind == Change::MOVE; });
+    EXPECT_EQ(jumped, gate > 0.019) << "gate " << gate;   // the old gate moved the chip onto the pin
+    EXPECT_TRUE(frames(wm, { chip, pin }, 3).size() == (jumped ? 1u : 0u)) << "and back, or nothing at all";
+  }
+}
+
 TEST(WorldModel, TwoObjectsOfATypeKeepTheirIds)
 {
   WorldModel wm;

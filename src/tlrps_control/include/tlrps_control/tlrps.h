@@ -44,6 +44,12 @@ struct TlrpsParams
   WorldModelParams world_model;
 };
 
+/** @brief The world model's parameters for these types and this workcell: each type's symmetry and
+ *  radius, and the association gate at most half the compartment pitch (a detection in the next
+ *  compartment is not the object). */
+WorldModelParams worldModelParams(WorldModelParams p, const workcell_description::ComponentTypes& types,
+                                  const workcell_description::Workcell& workcell);
+
 /** @brief Where TLRPS's core says what it does: info and error lines (the node logs them). */
 struct TlrpsLog
 {
