@@ -42,6 +42,7 @@ std::vector<Sample> generate(const Renderer& renderer, const workcell_descriptio
                              unsigned seed, int images, int per_image);
 
 void writeCsv(const std::string& path, const std::vector<Sample>& samples);
+std::vector<Sample> readCsv(const std::string& path);
 
 /** @brief The suffix of a type set's files: "" for component_types.yaml (model.yaml, train.csv),
  *  "_small" for component_types_small.yaml (model_small.yaml, train_small.csv), and so on. */
@@ -51,6 +52,5 @@ std::string typeSetSuffix(const std::string& types_file);
  *  type set), else `dir`/model.yaml (the default types: busy.yaml's and wearout.yaml's have their
  *  shapes and sizes). */
 std::string modelFor(const std::string& dir, const std::string& types_file);
-std::vector<Sample> readCsv(const std::string& path);
 
 }  // namespace vision_classifier
