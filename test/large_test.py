@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """large.yaml end to end: the 10 x 10 breadboard of small parts reaches every node of the run (the
-plant, truth_vision, TLRPS, CSR, the agents); TLRPS and CSR know its 100 compartments and the parts;
-CSR repairs failed compartments on it (the fingers close high up the slim parts, above the 5 mm
-sockets); every command has one report, none REJECTED, and no component is lost track of."""
+plant, truth_vision, or the camera and the classifier in large_camera.test, TLRPS, CSR, the agents);
+TLRPS and CSR know its 100 compartments and the parts; CSR repairs failed compartments on it (the
+fingers close high up the slim parts, above the 5 mm sockets); every command has one report, none
+REJECTED, and no component is lost track of."""
 import time
 import unittest
 
