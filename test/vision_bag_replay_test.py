@@ -5,8 +5,8 @@ within 3 mm, for every component the camera named in the recording, and nothing 
 import math
 import os
 import signal
-import socket
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
@@ -15,15 +15,10 @@ import rosbag
 import rospy
 import rostest
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'lib'))
+from runs import free_port  # noqa: E402  (below the ephemeral range: session 19's hung run)
+
 TOPICS = ['/vision/workspace', '/workcell/health', '/joint_states', '/arm/status', '/clock']
-
-
-def free_port():
-    s = socket.socket()
-    s.bind(('127.0.0.1', 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
 
 
 class TestVisionBagReplay(unittest.TestCase):

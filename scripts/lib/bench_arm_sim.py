@@ -3,17 +3,15 @@
 scenario, the arm kept moving between two poses; plant seconds per wall second, and the /clock rate."""
 import json
 import os
-import socket
 import subprocess
 import sys
 import time
 
+from runs import free_port
+
 
 def main(out):
-    s = socket.socket()
-    s.bind(('127.0.0.1', 0))
-    port = s.getsockname()[1]
-    s.close()
+    port = free_port()
     os.environ['ROS_MASTER_URI'] = 'http://127.0.0.1:%d' % port
     procs = [subprocess.Popen(['roscore', '-p', str(port)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
     try:

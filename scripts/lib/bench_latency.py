@@ -3,22 +3,20 @@
 same run, between two processes, under a master of its own."""
 import os
 import signal
-import socket
 import subprocess
 import sys
 import time
+
+from runs import free_port, free_udp_port
 
 
 def main():
     out = sys.argv[1]
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     exe = os.path.join(root, 'devel', 'lib', 'vision_classifier', 'latency_bench')
-    s = socket.socket()
-    s.bind(('127.0.0.1', 0))
-    port = s.getsockname()[1]
-    s.close()
+    port = free_port()
     env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-    url = 'udpm://239.255.76.67:%d?ttl=0' % (7800 + port % 100)
+    url = 'udpm://239.255.76.67:%d?ttl=0' % free_udp_port()
     master = subprocess.Popen(['roscore', '-p', str(port)], env=env, stdout=subprocess.DEVNULL,
                               stderr=subprocess.DEVNULL)
     try:

@@ -143,13 +143,13 @@ class ExternalAgent(object):
             # the same type under every policy (a policy that keeps more spares in stock does not
             # shift the types of all later ones)
             type_name = self._pick_type() if self.scenario.spare_types else None
-            if len(in_area) + len(fresh) < self.scenario.max_spares and spot is not None and type_name:
+            held = len(in_area) + len(fresh)
+            if held < self.scenario.max_spares and spot is not None and type_name:
                 out.append(Action(now, 'spares', 'spawn', type_name=type_name, x=spot[0], y=spot[1]))
                 self._take(spot, due_at)
             elif type_name:
                 # it came all the same, and went back: the bounds count it (a policy that kept the area
                 # from filling would have had it), so every policy of a seed has the same arrivals
-                held = len(in_area) + len(fresh)
                 why = ('the %s area holds %d parts (max_spares %d)' % (self.scenario.spare_area, held,
                                                                        self.scenario.max_spares)
                        if held >= self.scenario.max_spares else 'no free place in the %s area' % self.scenario.spare_area)

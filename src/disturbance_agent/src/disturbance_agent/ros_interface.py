@@ -31,24 +31,21 @@ class SimClient(object):
 
     @quiet_at_shutdown
     def do(self, action):
-        ok, detail = False, action.refused
-        try:
-            res = None
-            if action.refused:
-                pass
-            elif action.kind == 'spawn':
-                res = self.spawn(type=action.type, x=action.x, y=action.y, theta=action.theta)
-                action.object = res.id
-            elif action.kind == 'move':
-                res = self.move(id=action.object, x=action.x, y=action.y, theta=action.theta)
-            elif action.kind == 'remove':
-                res = self.remove(id=action.object)
-            else:
-                res = self.brk(id=action.object)
-            if res is not None:
+        ok, detail = False, action.refused   # a refused action is not done, only said
+        if not action.refused:
+            try:
+                if action.kind == 'spawn':
+                    res = self.spawn(type=action.type, x=action.x, y=action.y, theta=action.theta)
+                    action.object = res.id
+                elif action.kind == 'move':
+                    res = self.move(id=action.object, x=action.x, y=action.y, theta=action.theta)
+                elif action.kind == 'remove':
+                    res = self.remove(id=action.object)
+                else:
+                    res = self.brk(id=action.object)
                 ok, detail = res.ok, res.detail
-        except rospy.ServiceException as e:
-            ok, detail = False, 'service call failed: %s' % e
+            except rospy.ServiceException as e:
+                ok, detail = False, 'service call failed: %s' % e
         ev = SimEvent(source=action.source, action=action.kind, object=action.object, type=action.type,
                       x=action.x, y=action.y, theta=action.theta, ok=ok, detail=detail)
         ev.header.stamp = rospy.Time.now()
