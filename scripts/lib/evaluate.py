@@ -157,6 +157,21 @@ def scenario_bounds(f, horizon, cycle, runs, spare_price):
             b['flow, this horizon, each run\'s own lives and spares'] = sum(per_run) / len(per_run)
     b['repairman chain'] = bounds.repairman(n, mttf, sigma, cycle, horizon, working0=f['installed'],
                                             stock0=f['stock'], max_stock=max(f['max_spares'], f['stock']))
+    # the one arm as the server of every repair (exponential lifetimes only: a routine swap gains
+    # nothing there, so repairs are all the arm has to do): at the least time any run's TLRPS took for
+    # each command a bound; at the mean times a model of the arm's queue, no bound
+    exponential = all(law[1] == 'exponential' for law in f['all_laws'].values())
+    least = [r['command_seconds_least'] for r in runs if (r.get('command_seconds_least') or {}).get('put-in')
+             and r['command_seconds_least'].get('put-at')]
+    if exponential and least:
+        longest = max(law[0] for law in f['all_laws'].values())
+        d_in = min(x['put-in'] for x in least)
+        d_out = min(x['put-at'] for x in least)
+        b['arm queue (lives of %.0f s, installs %.1f s, deinstalls %.1f s: the least measured)' % (longest, d_in, d_out)] = \
+            bounds.arm_queue(n, longest, d_in, d_out, horizon, working0=f['installed'], empty0=n - f['installed'])
+        b['arm queue at the mean command times (%.1f s each; a model, no bound)' % (cycle / 2.0)] = \
+            bounds.arm_queue(n, f['mttf'], cycle / 2.0, cycle / 2.0, horizon, working0=f['installed'],
+                             empty0=n - f['installed'])
     if f['weibull_shape'] and f['weibull_shape'] > 1.0:
         t0, a = bounds.age_replacement(n, mttf, f['weibull_shape'], sigma, cycle, cycle + 5.0 + f['self_test'] / 2.0)
         b['age replacement, long run (t0 %s)' % ('never' if t0 == float('inf') else '%.0f s' % t0)] = a
@@ -192,6 +207,7 @@ def scenario_bounds(f, horizon, cycle, runs, spare_price):
     # watches the self-tests can beat it, so it is a bound only where no spare-price figure is
     price = [v for k, v in b.items() if k.startswith('spare price')]
     age = price or [v for k, v in b.items() if k.startswith('age replacement, this')]
+    age += [v for k, v in b.items() if k.startswith('arm queue (')]
     for r in runs:
         own = [v for v in (r.get('_flow_bound'), r.get('_oracle')) if v is not None] + age
         if own:
@@ -410,7 +426,7 @@ def main():
                                                    sc['cycle']))
         for name, v in sc['bounds'].items():
             print('  %-44s %.3f' % (('bound: ' + name) if name != 'BOUND' else
-                                    'BOUND (each run: the least of its flow, its oracle and the spare-price figure; mean)', v))
+                                    'BOUND (each run: the least of its flow, its oracle, the spare-price figure and the arm queue; mean)', v))
         print('  %-16s %5s %-15s %6s %7s %7s %7s %7s %7s %7s %7s  %s' % (
             'policy', 'runs', 'availability', 'of own', 'fail', 'repair', 'routine', 'MTTR s', 'spares', 'wasted',
             'cmd/h', 'exceptions per run'))

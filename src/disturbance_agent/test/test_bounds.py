@@ -94,6 +94,76 @@ class TestRepairman(unittest.TestCase):
             self.assertLessEqual(exact, flow, (n, mttf, sigma, tau))
 
 
+def simulated_arm_queue(n, mttf, d_in, d_out, horizon, working0, empty0, runs, seed):
+    """An event-driven simulation of the same model (one arm, the empty compartments first, then the
+    failed ones in the order they failed), independent of the grid: its mean and standard error."""
+    rng = np.random.RandomState(seed)
+    out = []
+    for _ in range(runs):
+        t, w, up = 0.0, working0, 0.0
+        empty, failed = empty0, n - working0 - empty0
+        done_at = None          # when the job the arm is on ends
+        while True:
+            if done_at is None:
+                if empty:
+                    empty, done_at = empty - 1, t + d_in
+                elif failed:
+                    failed, done_at = failed - 1, t + d_in + d_out
+            fail_at = t + rng.exponential(mttf / w) if w else float('inf')
+            nxt = min(fail_at, done_at if done_at is not None else float('inf'), horizon)
+            up += w * (nxt - t)
+            t = nxt
+            if t >= horizon:
+                break
+            if t == fail_at:
+                w, failed = w - 1, failed + 1
+            else:
+                w, done_at = w + 1, None
+        out.append(up / (n * horizon))
+    return float(np.mean(out)), float(np.std(out) / math.sqrt(runs))
+
+
+class TestArmQueue(unittest.TestCase):
+
+    def test_nothing_is_repaired_within_a_horizon_shorter_than_an_install(self):
+        # 2 compartments, one working, one empty, over 4 s with an install of 5 s: only the working
+        # one counts, up (1 - e^(-T / mttf)) mttf of the 2 T
+        got = bounds.arm_queue(2, 100.0, 5.0, 3.0, 4.0, working0=1, empty0=1, dt=0.1)
+        # (the grid counts each step as it starts, erring up by less than a step's failures)
+        self.assertAlmostEqual(got, (1 - math.exp(-4.0 / 100.0)) * 100.0 / 8.0, delta=0.001)
+
+    def test_the_long_run_of_one_compartment(self):
+        # up a life, down a deinstall and an install: mttf / (mttf + d_out + d_in)
+        got = bounds.arm_queue(1, 240.0, 10.0, 10.0, 40000.0, working0=1, dt=1.0)
+        self.assertAlmostEqual(got, 240.0 / 260.0, delta=0.002)
+
+    def test_it_agrees_with_a_simulation_of_the_same_queue(self):
+        for n, w0, e0, mttf, d_in, d_out, horizon in ((4, 3, 1, 100.0, 6.0, 4.0, 600.0),
+                                                      (9, 7, 2, 240.0, 8.0, 9.0, 1800.0)):
+            mean, se = simulated_arm_queue(n, mttf, d_in, d_out, horizon, w0, e0, runs=3000, seed=n)
+            got = bounds.arm_queue(n, mttf, d_in, d_out, horizon, working0=w0, empty0=e0, dt=0.05)
+            self.assertLess(abs(got - mean), 4 * se + 0.002, (n, got, mean, se))
+
+    def test_a_slower_arm_keeps_fewer_working(self):
+        figures = [bounds.arm_queue(9, 240.0, d, d, 1800.0, working0=7, empty0=2) for d in (4.0, 8.0, 12.0)]
+        self.assertGreater(figures[0], figures[1])
+        self.assertGreater(figures[1], figures[2])
+        self.assertLess(figures[0], 1.0)
+
+    def test_it_never_exceeds_the_flow_bound_with_spares_at_hand(self):
+        for n, mttf, d in ((9, 240.0, 10.0), (4, 100.0, 15.0)):
+            flow = bounds.flow_bound(n, mttf, 10.0, 2 * d, horizon=1800.0, working0=n, stock0=0)
+            self.assertLessEqual(bounds.arm_queue(n, mttf, d, d, 1800.0, working0=n), flow + 1e-9)
+
+    def test_bad_input_is_named(self):
+        with self.assertRaises(ValueError) as cm:
+            bounds.arm_queue(3, 100.0, 5.0, 5.0, 100.0, working0=3, empty0=1)
+        self.assertIn('3 working and 1 empty of 3', str(cm.exception))
+        with self.assertRaises(ValueError) as cm:
+            bounds.arm_queue(3, 100.0, 0.1, 5.0, 100.0, working0=3)
+        self.assertIn('finer than an install', str(cm.exception))
+
+
 class TestAgeReplacement(unittest.TestCase):
 
     def test_replacing_a_wearing_component_early_pays_when_a_failure_costs_more(self):

@@ -44,6 +44,19 @@ replace cycle. No ROS here.
                    E[up - sum_t p_t spares of t used] for that compartment alone
                    (compartment_values: dynamic programming over time and age, hidden failures
                    included) + sum_t p_t E[spares of t there are]; the least over p found.
+  arm_queue        the arm as the only server, for exponential lifetimes (the machine-interference
+                   model with constant service: Gross and Harris, ch. 2.7 and 5, "finite-source
+                   queues"): every compartment down is a job for the one arm, a failed one a
+                   deinstall and an install (d_out + d_in s), an empty one an install (d_in s). For
+                   exponential lifetimes a routine swap of a working component gains nothing, so
+                   the jobs are all there is; with every job of its least size the rule that serves
+                   the job with the least work left (SRPT: the empty ones first, then in the order
+                   of failure, none interrupted) keeps the fewest down at every moment for any
+                   failure times (Schrage 1968), and a working compartment fails no sooner for
+                   having been repaired sooner (memoryless). Detection is instant and spares
+                   unlimited. With d_in and d_out the least each kind of command ever took, no
+                   scheduler beats it. Its expectation over [0, T] from the initial state is
+                   solved on a time grid (the compartment up the step after its install ends).
   oracle           from a run's own failure and spare-arrival times: each failed or empty
                    compartment is refilled the instant a spare is in stock (no arm time, no
                    detection delay).
@@ -252,6 +265,62 @@ def age_replacement_horizon(mttf, distribution, k, tau_planned, tau_failed, hori
         if u > best + 1e-6:
             best_t0, best = t0, u
     return best_t0, best / horizon
+
+
+def arm_queue(n, mttf, d_in, d_out, horizon, working0, empty0=None, dt=0.2):
+    """The expected time-average fraction of n compartments working over [0, horizon] when one arm
+    repairs them, each failed one taking d_out + d_in s of the arm, each empty one d_in s, served by
+    least work left (the empty ones first, then in failure order), lifetimes exponential of mean
+    mttf, spares unlimited, detection instant: from working0 working and empty0 empty at 0."""
+    empty0 = n - working0 if empty0 is None else empty0
+    if working0 + empty0 > n or working0 < 0 or empty0 < 0:
+        raise ValueError('arm_queue: %d working and %d empty of %d compartments' % (working0, empty0, n))
+    if d_in <= 0 or d_out < 0 or dt <= 0 or dt > d_in:
+        raise ValueError('arm_queue: d_in %g s, d_out %g s with dt %g s: the grid must be finer than an install'
+                         % (d_in, d_out, dt))
+    failed0 = n - working0 - empty0
+    # service in whole steps, rounded down (a bound errs towards more up-time)
+    ri, rf = max(1, int(d_in / dt)), max(1, int((d_in + d_out) / dt))
+    R = rf + 1
+    # p[e, f, r]: e empty compartments and f failed ones waiting, r steps left of the job the arm is
+    # on (0: idle); the compartment it works on is down
+    p = np.zeros((empty0 + 1, n + 1, R))
+    if empty0 > 0:
+        p[empty0 - 1, failed0, ri] = 1.0
+    elif failed0 > 0:
+        p[0, failed0 - 1, rf] = 1.0
+    else:
+        p[0, 0, 0] = 1.0
+    e_ix = np.arange(empty0 + 1)[:, None, None]
+    f_ix = np.arange(n + 1)[None, :, None]
+    busy = (np.arange(R) > 0)[None, None, :]
+    work = np.maximum(n - e_ix - f_ix - busy, 0) * np.ones((empty0 + 1, n + 1, R))
+    valid = (e_ix + f_ix + busy) <= n
+    q = 1.0 - math.exp(-dt / mttf)
+    # failures in a step: binomial over the working, as many as carry any mass
+    ks = [0]
+    while ks[-1] < n and math.comb(n, ks[-1] + 1) * q ** (ks[-1] + 1) > 1e-15:
+        ks.append(ks[-1] + 1)
+    coef = [np.where((work >= k) & valid,
+                     np.vectorize(lambda w, k=k: math.comb(int(w), k) if w >= k else 0)(work) * q ** k *
+                     (1.0 - q) ** np.maximum(work - k, 0), 0.0) for k in ks]
+    steps = int(round(horizon / dt))
+    up = 0.0
+    for _ in range(steps):
+        up += float((p * work).sum()) * dt
+        new = p * coef[0]
+        for k in ks[1:]:
+            new[:, k:, :] += (p * coef[k])[:, :-k, :]
+        # the arm works a step; a job done frees it for the next: an empty compartment, else a failed one
+        nxt = np.zeros_like(new)
+        nxt[:, :, 1:R - 1] = new[:, :, 2:R]
+        free = new[:, :, 0] + new[:, :, 1]
+        if empty0 > 0:
+            nxt[:-1, :, ri] += free[1:, :]
+        nxt[0, :-1, rf] += free[0, 1:]
+        nxt[0, 0, 0] += free[0, 0]
+        p = nxt
+    return up / (n * horizon)
 
 
 def oracle(n, horizon, failures, arrivals, initially_working, stock0, max_stock=None):
