@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """scripts/lib/evaluate.py's bounds of a scenario from its runs (no ROS): busy, whose lifetimes are all
-exponential, is bounded by the arm's queue at the least time any run took for a deinstall and an
-install; wear-out, whose routine swaps pay, has no such row; runs without the least times (those of
+exponential, is bounded by the arm's queue at the least motion bound of any run's deinstalls and
+installs; wear-out, whose routine swaps pay, has no such row; runs without the least times (those of
 an older result.json) give none either."""
 import os
 import sys
@@ -22,7 +22,7 @@ def fake_run(seed, least, mean=(9.0, 10.5)):
          'command_seconds': {'put-in': mean[0], 'put-at': mean[1]},
          'failure_times': [], 'spare_times': [20.0 * i for i in range(1, 90)]}
     if least is not None:
-        r['command_seconds_least'] = {'put-in': least[0], 'put-at': least[1]}
+        r['command_bound_least'] = {'put-in': least[0], 'put-at': least[1]}
     return r
 
 

@@ -158,16 +158,16 @@ def scenario_bounds(f, horizon, cycle, runs, spare_price):
     b['repairman chain'] = bounds.repairman(n, mttf, sigma, cycle, horizon, working0=f['installed'],
                                             stock0=f['stock'], max_stock=max(f['max_spares'], f['stock']))
     # the one arm as the server of every repair (exponential lifetimes only: a routine swap gains
-    # nothing there, so repairs are all the arm has to do): at the least time any run's TLRPS took for
-    # each command a bound; at the mean times a model of the arm's queue, no bound
+    # nothing there, so repairs are all the arm has to do): at the least motion bound of any run's
+    # commands of each kind a bound; at the mean times a model of the arm's queue, no bound
     exponential = all(law[1] == 'exponential' for law in f['all_laws'].values())
-    least = [r['command_seconds_least'] for r in runs if (r.get('command_seconds_least') or {}).get('put-in')
-             and r['command_seconds_least'].get('put-at')]
+    least = [r['command_bound_least'] for r in runs if (r.get('command_bound_least') or {}).get('put-in')
+             and r['command_bound_least'].get('put-at')]
     if exponential and least:
         longest = max(law[0] for law in f['all_laws'].values())
         d_in = min(x['put-in'] for x in least)
         d_out = min(x['put-at'] for x in least)
-        b['arm queue (lives of %.0f s, installs %.1f s, deinstalls %.1f s: the least measured)' % (longest, d_in, d_out)] = \
+        b['arm queue (lives of %.0f s, installs %.1f s, deinstalls %.1f s: the least motion bounds)' % (longest, d_in, d_out)] = \
             bounds.arm_queue(n, longest, d_in, d_out, horizon, working0=f['installed'], empty0=n - f['installed'])
         b['arm queue at the mean command times (%.1f s each; a model, no bound)' % (cycle / 2.0)] = \
             bounds.arm_queue(n, f['mttf'], cycle / 2.0, cycle / 2.0, horizon, working0=f['installed'],

@@ -600,14 +600,17 @@ def main():
             took[VERBS.get(c.verb, str(c.verb))].append(r.header.stamp.to_sec() - watch.issued_at[r.command_id])
     # the arm's cycle time against the bound of the motions TLRPS chose (issue #12), DONE commands
     done = [c for c in watch.cycles if c.outcome == 0 and c.bound > 0.0]
-    # the quickest DONE command of each verb by TLRPS's own clock (acceptance to report): the arm's
-    # least time for a deinstall and an install, for the arm-queue bound
+    # the least lower bound (the URDF's velocity limits along the motions TLRPS chose) of a DONE
+    # command of each verb that moved the arm: a floor for a deinstall and an install, for the
+    # arm-queue bound. Not the least measured time: far faster than real time a node's clock is the
+    # last /clock it took (36 runs of busy: one put-in measured 2.7 s, the next quickest 4.3, the
+    # median 7.7)
     least = {}
     for c in done:
         cmd = watch.commands.get(c.command_id)
         if cmd is not None:
             verb = VERBS.get(cmd.verb, str(cmd.verb))
-            least[verb] = round(min(least.get(verb, c.seconds), c.seconds), 2)
+            least[verb] = round(min(least.get(verb, c.bound), c.bound), 2)
     cycle = {'commands': len(done),
              'mean_ratio': round(sum(c.seconds / c.bound for c in done) / len(done), 3) if done else None,
              'mean_seconds': round(sum(c.seconds for c in done) / len(done), 2) if done else None,
@@ -624,7 +627,7 @@ def main():
         'reports': dict(by_outcome),
         'exceptions': dict((k, v) for k, v in by_outcome.items() if k != 'DONE'),
         'command_seconds': dict((k, round(sum(v) / len(v), 2)) for k, v in took.items() if v),
-        'command_seconds_least': least,
+        'command_bound_least': least,
         'cycle': cycle,
         'failure_times': [t for t, kind, _ in watch.events if kind == 'failure' and t <= args.seconds],
         'spare_times': [t for t in watch.spare_times if t <= args.seconds],

@@ -366,7 +366,7 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
     place_x_ = cmd.x;
     place_y_ = cmd.y;
   }
-  syncWorld();
+  syncWorld(true);
   Eigen::Isometry3d in_hand = in_hand_;
   double width = held_width_, prefer = place_.ok ? place_.opening_deg : 90.0;
   pick_ = HandPose();
@@ -481,12 +481,13 @@ std::vector<ArmState> Executor::withFinger(std::vector<ArmState> path, double fi
   return path;
 }
 
-void Executor::syncWorld()
+void Executor::syncWorld(bool refined)
 {
-  if (synced_revision_ == model_.revision())
+  if (synced_revision_ == model_.revision() && (!refined || synced_refined_ == model_.refined()))
     return;
   world_.sync(model_);
   synced_revision_ = model_.revision();
+  synced_refined_ = model_.refined();
 }
 
 std::string Executor::blockerOf(const Contact& c) const

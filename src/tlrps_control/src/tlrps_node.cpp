@@ -133,6 +133,7 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   read("add_frames", w.add_frames, w.add_frames);
   read("delete_frames", w.delete_frames, w.delete_frames);
   read("stack_frames", w.stack_frames, w.stack_frames);
+  read("refine_frames", w.refine_frames, w.refine_frames);
   read("min_confidence", w.min_confidence, w.min_confidence);
   std::vector<std::string> names;
   ros::param::getParamNames(names);

@@ -17,6 +17,12 @@ double angleDiff(double a, double b, double period)
   double d = std::fmod(std::abs(a - b), period);
   return d > period / 2.0 ? period - d : d;
 }
+
+/** @brief The turn from b to a, signed, the least of those that give the same outline. */
+double signedAngleDiff(double a, double b, double period)
+{
+  return period <= 0.0 ? 0.0 : std::remainder(a - b, period);
+}
 }  // namespace
 
 WorldModel::WorldModel(const WorldModelParams& params) : params_(params)
@@ -96,7 +102,26 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
       o.x = dets[i].x;
       o.y = dets[i].y;
       o.theta = dets[i].theta;
+      o.samples = 1;
       changes.push_back(Change{ Change::MOVE, id, "", o.x, o.y, o.theta });
+    }
+    else if (params_.refine_frames > 1)
+    {
+      // at rest: the mean of its detections (a running mean, then a moving one over refine_frames), unless
+      // the arm hides any of it (a partly hidden object is seen off its centre)
+      const auto r = params_.radius.find(o.type);
+      if (hidden(o.x, o.y, occluders, (r == params_.radius.end() ? 0.0 : r->second) + params_.move_threshold) ||
+          (add_occluders && hidden(o.x, o.y, *add_occluders, (r == params_.radius.end() ? 0.0 : r->second) +
+                                                                 params_.move_threshold)))
+        continue;
+      o.samples = std::min(o.samples + 1, params_.refine_frames);
+      ++refined_;
+      const double w = 1.0 / o.samples;
+      o.x += w * (dets[i].x - o.x);
+      o.y += w * (dets[i].y - o.y);
+      const double per = period(o.type);
+      if (per > 0.0)
+        o.theta = std::fmod(std::fmod(o.theta + w * signedAngleDiff(dets[i].theta, o.theta, per), per) + per, per);
     }
   }
 
@@ -204,6 +229,7 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
         o.y = d.y;
         o.theta = d.theta;
         o.missed = 0;
+        o.samples = 1;
         o.under = base;
         matched_objects.insert(moved);
         changes.push_back(Change{ Change::MOVE, moved, "", o.x, o.y, o.theta });
@@ -350,6 +376,7 @@ Change WorldModel::placed(const std::string& id, double x, double y, double thet
   it->second.y = y;
   it->second.theta = theta;
   it->second.missed = 0;
+  it->second.samples = 1;
   if (compartment_at_)
   {
     const std::string c = compartment_at_(x, y);

@@ -600,6 +600,31 @@ TEST(Tlrps, ATriangleInItsTightCompartmentIsTakenOrRefusedBeforeAnyMotionNeverAF
   }
 }
 
+// busy, predictive, seed 2 (session 20): the initial triangle of compartment-2-1 added 1 to 1.5 mm off by
+// truth_vision's noise; its grasp across 90 degrees came down on it, and every other "would touch bin"
+// for the rest of the run (24 UNREACHABLE_OBJECT), the model keeping the pose it was added with. Now
+// its pose is the mean of its detections: added 1.5 mm off, later seen where it is, it is taken.
+TEST(Tlrps, ATriangleAddedOffByANoisyFirstLookIsTakenOnceItIsSeenWhereItIs)
+{
+  Harness h;
+  h.offset_y = 0.0015;
+  const auto* cpt = h.d.wc.compartment("compartment-2-1");
+  h.plant.addObject("triangle", cpt->x, cpt->y, 0.0);
+  h.run(20.0);
+  ASSERT_EQ(h.tlrps->model().objects().size(), 1u);
+  EXPECT_NEAR(h.tlrps->model().objects().begin()->second.y, cpt->y + 0.0015, 0.0001) << "added where it was seen";
+  h.offset_y = 0.0;  // then seen where it is: 100 pictures, the mean of the latest 30
+  h.run(10.0);
+  EXPECT_NEAR(h.tlrps->model().objects().begin()->second.y, cpt->y, 0.0002);
+  TaskCommand c = putAt(1, h.tlrps->model().objects().begin()->first, 0.051, -0.245);
+  TaskReport r;
+  ASSERT_FALSE(h.tlrps->command(c, true, h.t, &r)) << r.detail;
+  for (int k = 0; k < 600 && h.reports.empty(); ++k)
+    h.run(0.1);
+  ASSERT_EQ(h.reports.size(), 1u);
+  EXPECT_EQ(h.reports[0].outcome, TaskReport::DONE) << h.reports[0].detail;
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -135,6 +135,50 @@ TEST(WorldModel, ATurnBySymmetryIsNoMove)
   EXPECT_EQ(c.size(), 2u);
 }
 
+TEST(WorldModel, AnObjectAtRestIsWhereItsDetectionsAverageWithoutAChange)
+{
+  WorldModelParams p;
+  p.symmetry = { { "triangle", 120.0 } };
+  WorldModel wm(p);
+  // added from frames 1.5 mm off in y (noise), then seen around where it is: y 0.2000 +- 0.5 mm,
+  // and its angle around 0 degrees, which a 120-degree outline reads as 119.5 or 0.5
+  frames(wm, { { "triangle", 0.18, 0.2015, 0.5, 1.0 } }, 3);
+  ASSERT_EQ(wm.objects().size(), 1u);
+  const auto revision = wm.revision();
+  std::vector<Change> all;
+  for (int k = 0; k < 60; ++k)
+  {
+    const double s = k % 2 ? 1.0 : -1.0;
+    auto c = wm.update({ { "triangle", 0.18, 0.2 + s * 0.0005, s > 0 ? 0.5 : 119.5, 1.0 } }, {});
+    all.insert(all.end(), c.begin(), c.end());
+  }
+  EXPECT_TRUE(all.empty()) << "nothing to report: it did not move";
+  EXPECT_EQ(wm.revision(), revision);
+  const WorldObject& o = wm.objects().begin()->second;
+  EXPECT_NEAR(o.y, 0.2, 0.0002);
+  EXPECT_NEAR(o.x, 0.18, 1e-9);
+  EXPECT_LT(std::min(o.theta, 120.0 - o.theta), 1.0) << o.theta << ": the mean across the wrap, not 60";
+  // a real move is still a Move, to the detection
+  const auto c = wm.update({ { "triangle", 0.18, 0.21, 0.5, 1.0 } }, {});
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, Change::MOVE);
+  EXPECT_DOUBLE_EQ(wm.objects().begin()->second.y, 0.21);
+}
+
+TEST(WorldModel, AnObjectUnderTheArmOrWithRefiningOffKeepsItsPose)
+{
+  for (bool arm : { true, false })
+  {
+    WorldModelParams p;
+    p.refine_frames = arm ? 30 : 0;
+    WorldModel wm(p);
+    frames(wm, { { "box", 0.10, 0.2015, 0.0, 1.0 } }, 3);
+    const std::vector<Occluder> over{ Occluder{ 0.10, 0.20, 0.03 } };
+    frames(wm, { { "box", 0.10, 0.2, 0.0, 1.0 } }, 20, arm ? over : std::vector<Occluder>{});
+    EXPECT_DOUBLE_EQ(wm.objects().begin()->second.y, 0.2015) << (arm ? "seen off its centre under the arm" : "off");
+  }
+}
+
 TEST(WorldModel, UnseenObjectsAreDeletedButNotWhenHiddenUnderTheArmOrHeld)
 {
   WorldModel wm;

@@ -304,7 +304,9 @@ private:
   void follow(const ArmState& at);
   bool pieceFree(std::size_t k, const ArmState* from, Contact* c);
   std::string blockerOf(const Contact& c) const;
-  void syncWorld();
+  /** @brief The collision world to the world model, if it changed (refined: also if only the means of
+   *  detections moved poses, as before planning a command). */
+  void syncWorld(bool refined = false);
   void fail(const ArmFeedback& fb, TaskReport::Outcome outcome, const std::string& blocker, const std::string& detail,
             std::vector<ArmCommand>* out, bool stop);
   std::vector<ArmState> withFinger(std::vector<ArmState> path, double finger) const;
@@ -359,6 +361,7 @@ private:
                                 // deadline then runs from when it was seen to start, not from when it went
                                 // (far faster than real time, the message's transport is seconds of plant time)
   unsigned long synced_revision_ = ~0ul;
+  unsigned long synced_refined_ = ~0ul;
   unsigned long checked_revision_ = ~0ul;
   std::string grasped_;        // object the fingers may touch in this motion (the one being grasped)
   long rechecks_ = 0;

@@ -5,6 +5,9 @@
 // Detections are associated with known objects of the same type, nearest first within a gate; an
 // associated object that moved more than the Move threshold yields a Move. A detection nobody
 // explains becomes an object (a new id, <type>-<k>, never reused) after add_frames consecutive frames;
+// between Moves the pose of an object at rest is the mean of its latest refine_frames detections, not
+// the one it was added with (a detection's noise would stay in it for as long as it lies there), and
+// nothing is reported for it: the detections are refined only while none of the object is under the arm;
 // an object nobody sees is deleted after delete_frames frames, unless it is held or hidden (any of its
 // outline under the arm, in any pose the arm had from a little before the picture was taken until it
 // arrived); nothing is added where the arm is (partly hidden, or carried in the hand). A detection of
@@ -63,6 +66,8 @@ struct WorldObject
   bool held = false;
   std::string under;    // the object it was seen put on (a stack, see WorldModelParams::stack_frames); "" none
   int covered = 0;      // consecutive frames in which only another type was seen right on it
+  int samples = 1;      // detections its pose is the mean of since it was added or last moved (at most
+                        // WorldModelParams::refine_frames)
 };
 
 /** @brief Parameters of the world model, with their defaults. */
@@ -72,6 +77,12 @@ struct WorldModelParams
   double move_threshold = 0.004; // m: smaller displacements are measurement noise, not a Move
   double move_threshold_deg = 5.0;
   int add_frames = 3;            // consecutive frames before a new object is added
+  // an object's pose between Moves: the running mean of up to this many of its latest detections, each
+  // within the Move thresholds and taken with none of the object under the arm (0: the detection it
+  // was added or moved with, kept). A triangle in its tight compartment (3 mm a side for the fingers)
+  // added 1.2 mm off by truth_vision's noise (0.5 mm) was refused "would touch bin" for the rest of a
+  // run (busy, predictive, seed 2, session 20: 24 UNREACHABLE_OBJECT, the compartment down from 306 s)
+  int refine_frames = 30;
   int delete_frames = 8;         // consecutive frames unseen before an object is deleted (an "unknown" blob
                                  // where it is counts as seen)
   double min_confidence = 0.5;   // detections below are ignored ("unknown" always is)
@@ -146,6 +157,13 @@ public:
     return revision_;
   }
 
+  /** @brief Increases whenever the mean of an object's detections moves its pose (refine_frames): no
+   *  change to report, and no revision, but a new command is planned with it. */
+  unsigned long refined() const
+  {
+    return refined_;
+  }
+
   /** @brief What a restarted TLRPS needs to keep its ids: the objects and the id counters per type. */
   struct Saved
   {
@@ -198,6 +216,7 @@ private:
   std::map<std::string, std::string> just_installed_;  // compartment -> what the arm put in, until it operates  // compartment -> its component, not yet a Fail
   CompartmentAt compartment_at_;
   unsigned long revision_ = 0;
+  unsigned long refined_ = 0;
   std::vector<std::string> newly_missed_;
 };
 
