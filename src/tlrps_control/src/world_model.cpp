@@ -84,6 +84,30 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     }
   }
   std::sort(pairs.begin(), pairs.end());
+  // where the arm may hide anything in this picture: the box round its discs, then the discs (squared
+  // distances: an object at rest is tested in every picture, and the discs are the arm's poses over
+  // the picture's span, hundreds of them)
+  double ox0 = 1e9, ox1 = -1e9, oy0 = 1e9, oy1 = -1e9, orad = 0.0;
+  for (const auto& oc : occluders)
+  {
+    ox0 = std::min(ox0, oc.x);
+    ox1 = std::max(ox1, oc.x);
+    oy0 = std::min(oy0, oc.y);
+    oy1 = std::max(oy1, oc.y);
+    orad = std::max(orad, oc.radius);
+  }
+  const auto underArm = [&](double x, double y, double margin) {
+    const double m = orad + margin;
+    if (occluders.empty() || x < ox0 - m || x > ox1 + m || y < oy0 - m || y > oy1 + m)
+      return false;
+    for (const auto& oc : occluders)
+    {
+      const double r = oc.radius + margin, dx = x - oc.x, dy = y - oc.y;
+      if (dx * dx + dy * dy <= r * r)
+        return true;
+    }
+    return false;
+  };
   std::set<std::string> matched_objects;
   std::vector<bool> used(dets.size(), false);
   std::vector<Change> changes;
@@ -110,9 +134,7 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
       // at rest: the mean of its detections (a running mean, then a moving one over refine_frames), unless
       // the arm hides any of it (a partly hidden object is seen off its centre)
       const auto r = params_.radius.find(o.type);
-      if (hidden(o.x, o.y, occluders, (r == params_.radius.end() ? 0.0 : r->second) + params_.move_threshold) ||
-          (add_occluders && hidden(o.x, o.y, *add_occluders, (r == params_.radius.end() ? 0.0 : r->second) +
-                                                                 params_.move_threshold)))
+      if (underArm(o.x, o.y, (r == params_.radius.end() ? 0.0 : r->second) + params_.move_threshold))
         continue;
       o.samples = std::min(o.samples + 1, params_.refine_frames);
       ++refined_;
