@@ -46,11 +46,15 @@ class TestReplay(unittest.TestCase):
         self.assertEqual(code, 0, text[-2000:])
         self.assertIn('replay: IDENTICAL: the world at the end of the bag', text)
 
+        # to a tenth of a micrometre: the world model's pose of an object at rest is the mean of its
+        # detections, the same frames in both (until session 20 it kept the detection it was added or
+        # last moved with, and the recorded TLRPS, which carried out the commands, differed by
+        # detection noise: a replay then passed at 5 mm and failed at 1e-7 m; the unit tests of
+        # compare_worlds keep the DIFFERENT verdict's first difference)
         code, text = run([os.path.join(LIB, 'replay.py'), bag, '--vision', '--rate', '5', '--tolerance', '1e-7'],
                          timeout=300)
-        self.assertEqual(code, 1, text[-2000:])
-        self.assertIn('replay: DIFFERENT', text)
-        self.assertIn('the first difference: the recorded', text)
+        self.assertEqual(code, 0, text[-2000:])
+        self.assertIn('replay: IDENTICAL: the world at the end of the bag', text)
 
         code, text = run([os.path.join(LIB, 'replay.py'), os.path.join(out, 'no.bag')], timeout=60)
         self.assertEqual(code, 2, text)
