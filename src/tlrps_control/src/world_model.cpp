@@ -31,9 +31,13 @@ WorldModel::WorldModel(const WorldModelParams& params) : params_(params)
 
 bool WorldModel::hidden(double x, double y, const std::vector<Occluder>& occ, double margin)
 {
+  // squared distances: it is asked for every object at rest in every picture, against every disc
   for (const auto& o : occ)
-    if (std::hypot(x - o.x, y - o.y) <= o.radius + margin)
+  {
+    const double r = o.radius + margin, dx = x - o.x, dy = y - o.y;
+    if (dx * dx + dy * dy <= r * r)
       return true;
+  }
   return false;
 }
 
@@ -84,9 +88,8 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     }
   }
   std::sort(pairs.begin(), pairs.end());
-  // where the arm may hide anything in this picture: the box round its discs, then the discs (squared
-  // distances: an object at rest is tested in every picture, and the discs are the arm's poses over
-  // the picture's span, hundreds of them)
+  // where the arm may hide anything in this picture: the box round its discs first (the discs are the
+  // arm's poses over the picture's span, hundreds of them, and an object at rest is asked every time)
   double ox0 = 1e9, ox1 = -1e9, oy0 = 1e9, oy1 = -1e9, orad = 0.0;
   for (const auto& oc : occluders)
   {
@@ -98,15 +101,8 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
   }
   const auto underArm = [&](double x, double y, double margin) {
     const double m = orad + margin;
-    if (occluders.empty() || x < ox0 - m || x > ox1 + m || y < oy0 - m || y > oy1 + m)
-      return false;
-    for (const auto& oc : occluders)
-    {
-      const double r = oc.radius + margin, dx = x - oc.x, dy = y - oc.y;
-      if (dx * dx + dy * dy <= r * r)
-        return true;
-    }
-    return false;
+    return !occluders.empty() && x >= ox0 - m && x <= ox1 + m && y >= oy0 - m && y <= oy1 + m &&
+           hidden(x, y, occluders, margin);
   };
   std::set<std::string> matched_objects;
   std::vector<bool> used(dets.size(), false);
