@@ -37,10 +37,10 @@ def move(obj, x, y, theta=0.0):
 class Harness(object):
     """A reasoner and a log of what it said."""
 
-    def __init__(self, policy='csr', **kw):
+    def __init__(self, policy='csr', types=None, **kw):
         self.lines = []
         self.errors = []
-        self.csr = Reasoner(TYPES, WORKCELL, Params(policy=policy, **kw), loginfo=self.lines.append,
+        self.csr = Reasoner(types or TYPES, WORKCELL, Params(policy=policy, **kw), loginfo=self.lines.append,
                             logwarn=self.lines.append, logerr=self.errors.append)
         self.t = 0.0
 
@@ -329,6 +329,101 @@ class TestFailures(unittest.TestCase):
         h2.initial(cylinders=())
         h2.update(5.0, [add('triangle-9', 0.15, 0.21)])
         self.assertAlmostEqual(pol.arrivals_expected(h2.csr, 'triangle'), pol.lookahead / pol.rate_window, places=6)
+
+    def test_predictive_gives_a_compartment_of_several_types_the_one_with_most_to_spare(self):
+        # busy's types (all exponential: no routine-replace holds a spare). compartment-2-2 takes every
+        # type; its triangle fails with the oldest spare a box and two cylinders behind it. The boxes'
+        # compartments claim about as much as the cylinders', so the two cylinders are the more to
+        # spare: predictive reserves one and keeps the box for compartments that take only boxes; the
+        # paper's order, the oldest (reactive: csr's routine replacements hold spares of their own).
+        # With the stock the other way round, the box.
+        busy = config.load_component_types(os.path.join(CONFIG, 'component_types_busy.yaml'))
+        for plenty, few in (('cylinder', 'box'), ('box', 'cylinder')):
+            reserved = {}
+            for policy in ('predictive', 'reactive'):
+                h = Harness(policy=policy, types=busy)
+                spots = h.csr.staging.spots   # on three of its six places: room for more
+                h.initial(extra=[add('%s-7' % few, *spots[0])])
+                h.update(1.0, [add('%s-8' % plenty, *spots[1]), add('%s-9' % plenty, *spots[2])])
+                cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-2-2')])
+                self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'triangle-2'))
+                reserved[policy] = h.cpt('compartment-2-2').reserved
+                self.assertEqual(h.errors, [])
+            self.assertEqual(reserved['predictive'], '%s-8' % plenty, reserved)
+            self.assertEqual(reserved['reactive'], '%s-7' % few, reserved)
+        # the spares expected to arrive count: two boxes to one cylinder, the box; once cylinders have
+        # been arriving one a minute (a person took them away), the cylinder
+        h = Harness(policy='predictive', types=busy)
+        h.initial(extra=[add('cylinder-7', 0.05, 0.21), add('box-7', 0.10, 0.21), add('box-8', 0.15, 0.21)])
+        pol, cpt = h.csr.policy, h.cpt('compartment-2-2')
+        spares = [h.comp('cylinder-7'), h.comp('box-7')]
+        self.assertEqual(pol.choose_spare(h.csr, cpt, spares).id, 'box-7')
+        for k in range(10):
+            h.update(60.0 * (k + 1), [add('cylinder-%d' % (20 + k), 0.20, 0.21)])
+            h.update(60.0 * (k + 1) + 1.0, [m.Change(m.DELETE, 'cylinder-%d' % (20 + k), '', 0.0, 0.0, 0.0)])
+        self.assertEqual(h.csr.arrivals, {'cylinder': 10})
+        self.assertEqual(pol.choose_spare(h.csr, cpt, spares).id, 'cylinder-7')
+        self.assertEqual(h.errors, [])
+
+    def test_predictive_stows_a_spare_of_the_most_plentiful_type_when_the_staging_area_is_full(self):
+        # busy's types; the six places of the staging area hold three cylinders, two boxes and a
+        # triangle, and nothing is to be done: predictive moves a cylinder (the most in stock; of them
+        # the newest) to the store, so that the next delivery finds room; csr leaves them be. Once there
+        # the cylinder is a spare like any other; with room in the staging area, nothing more is stowed.
+        busy = config.load_component_types(os.path.join(CONFIG, 'component_types_busy.yaml'))
+        store = WORKCELL.areas['store']
+        for policy in ('predictive', 'csr'):
+            h = Harness(policy=policy, types=busy)
+            spots = h.csr.staging.spots
+            self.assertEqual(len(spots), 6)
+            names = ['cylinder-7', 'box-7', 'cylinder-8', 'triangle-7', 'box-8', 'cylinder-9']
+            cmd = h.initial(extra=[add(n, x, y) for n, (x, y) in zip(names, spots)])
+            if policy == 'csr':
+                self.assertIsNone(cmd, 'csr keeps no store')
+                continue
+            self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-9'))
+            self.assertTrue(store.contains(cmd.x, cmd.y), (cmd.x, cmd.y))
+            self.assertIsNone(h.report(12.0, cmd), 'a free place in the staging area now: nothing more')
+            self.assertEqual(h.comp('cylinder-9').status, 'new')
+            # compartment-2-3 (cylinders only) fails: the oldest cylinder is reserved, then the stowed one
+            cmd = h.update(20.0, [m.Change(m.FAIL, 'compartment-2-3')])
+            self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-2'))
+            self.assertEqual(h.cpt('compartment-2-3').reserved, 'cylinder-7')
+            h.csr.components['cylinder-7'].present = False   # (as if a person took the other two)
+            h.csr.components['cylinder-8'].present = False
+            for c in ('cylinder-7', 'cylinder-8'):
+                h.csr._reindex(h.comp(c))
+            self.assertEqual(h.csr._free_spare(h.cpt('compartment-1-1')).id, 'cylinder-9')
+            self.assertEqual(h.errors, [])
+
+    def test_a_place_of_the_store_tlrps_cannot_reach_is_not_tried_again(self):
+        # first tried with a store behind the arm, out of its base joint's limits: CSR sent the same
+        # spot again and again, for the UNREACHABLE_LOCATION marked it in the staging and scrap areas only
+        busy = config.load_component_types(os.path.join(CONFIG, 'component_types_busy.yaml'))
+        h = Harness(policy='predictive', types=busy)
+        names = ['cylinder-%d' % (7 + i) for i in range(6)]
+        cmd = h.initial(extra=[add(n, x, y) for n, (x, y) in zip(names, h.csr.staging.spots)])
+        tried = []
+        t = 1.0
+        while cmd is not None and len(tried) < 10:
+            self.assertEqual(cmd.verb, m.PUT_AT)
+            tried.append((cmd.x, cmd.y))
+            cmd = h.report(t, cmd, m.UNREACHABLE_LOCATION, x=cmd.x, y=cmd.y)
+            t += 1.0
+        self.assertEqual(sorted(tried), sorted(h.csr.store.spots), 'each place of the store once')
+        self.assertTrue(any('the store has no free place' in line for line in h.lines), h.lines[-5:])
+        self.assertEqual(h.comp('cylinder-12').status, 'new')
+        self.assertEqual(h.errors, [])
+
+    def test_stowing_stops_when_the_store_is_full(self):
+        busy = config.load_component_types(os.path.join(CONFIG, 'component_types_busy.yaml'))
+        h = Harness(policy='predictive', types=busy)
+        names = ['cylinder-%d' % (7 + i) for i in range(6)]
+        junk = ['box-%d' % (20 + i) for i in range(len(h.csr.store.spots))]
+        cmd = h.initial(extra=[add(n, x, y) for n, (x, y) in zip(names, h.csr.staging.spots)]
+                        + [add(n, x, y) for n, (x, y) in zip(junk, h.csr.store.spots)])
+        self.assertIsNone(cmd, 'the store full: nothing to stow')
+        self.assertIsNone(h.tick(5.0))
 
     def test_unknown_policy_is_refused(self):
         with self.assertRaises(ValueError):

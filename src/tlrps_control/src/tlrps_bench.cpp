@@ -81,9 +81,12 @@ int main(int argc, char** argv)
   std::vector<std::pair<double, double>> places;
   for (const auto& c : sc.workcell.compartments)
     places.emplace_back(c.x, c.y);
-  for (const auto& kv : sc.workcell.areas)
+  for (const char* name : { "scrap", "staging" })   // (not the optional store: the same queries as before it)
+  {
+    const auto& area = sc.workcell.areas.at(name);
     for (double fx : { -0.3, 0.0, 0.3 })
-      places.emplace_back(kv.second.x + fx * kv.second.size_x, kv.second.y);
+      places.emplace_back(area.x + fx * area.size_x, area.y);
+  }
   std::uniform_int_distribution<std::size_t> pick(0, places.size() - 1);
   std::vector<double> plan_ms;
   int planned = 0, direct = 0, queries = 0;

@@ -28,6 +28,11 @@ table: {x_min: -0.20, x_max: 0.50, y_min: -0.40, y_max: 0.40}
 areas:
   staging: {x: 0.10, y: 0.22, size: [0.16, 0.10]}
   scrap: {x: 0.10, y: -0.22, size: [0.16, 0.10]}
+  # optional: where CSR may keep spares so that the staging area has room for the next delivery
+  # (policies that stow, predictive; whoever brings spares puts them only into the staging area)
+  # (between the bin and the staging area: the base turns through +-90 degrees only, so no place
+  # behind the arm will do; two places)
+  store: {x: 0.24, y: 0.125, size: [0.12, 0.05]}
 
 # The arm on the table: its base (the base_link origin) and the radial band, measured from the base
 # axis, in which it can grasp from above (derived from the URDF link lengths: the wrist must stay

@@ -18,6 +18,7 @@ namespace
 {
 const std::vector<std::string> ACTIONS = { "add", "move", "remove", "break" };
 const std::vector<std::string> AREA_NAMES = { "staging", "scrap" };
+const std::vector<std::string> OPTIONAL_AREA_NAMES = { "store" };  // CSR's place for spares (none: it keeps none)
 const std::regex TYPE_NAME("^[a-z][a-z0-9_]*$");
 const std::regex COMPARTMENT_ID("^compartment-([0-9]+)-([0-9]+)$");
 const std::regex OBJECT_ID("^([a-z][a-z0-9_]*)-([1-9][0-9]*)$");
@@ -629,11 +630,15 @@ Workcell loadWorkcell(const std::string& path, const ComponentTypes& types)
   r.mapping(areas, "areas");
   for (const auto& name : AREA_NAMES)
     wc.areas[name] = readArea(r, r.child(areas, name, "areas"), "areas." + name, name);
+  for (const auto& name : OPTIONAL_AREA_NAMES)
+    if (areas[name])
+      wc.areas[name] = readArea(r, r.child(areas, name, "areas"), "areas." + name, name);
   const Area bin_box{ "bin", wc.x, wc.y, 2 * (std::abs(c) * bhx + std::abs(s) * bhy),
                       2 * (std::abs(s) * bhx + std::abs(c) * bhy) };
-  for (const auto& name : AREA_NAMES)
+  for (const auto& kv : wc.areas)
   {
-    const Area& area = wc.areas[name];
+    const std::string& name = kv.first;
+    const Area& area = kv.second;
     const std::string nkey = "areas." + name;
     auto corners = area.corners();
     for (const auto& p : corners)
@@ -648,6 +653,11 @@ Workcell loadWorkcell(const std::string& path, const ComponentTypes& types)
   }
   if (overlaps(wc.areas["staging"], wc.areas["scrap"]))
     r.fail("areas.scrap", "overlaps the staging area");
+  const auto store = wc.areas.find("store");
+  if (store != wc.areas.end())
+    for (const auto& other : AREA_NAMES)
+      if (overlaps(store->second, wc.areas[other]))
+        r.fail("areas.store", "overlaps the " + other + " area");
   return wc;
 }
 

@@ -56,7 +56,7 @@ class TestFrames(unittest.TestCase):
         boxes = frames.workcell_boxes(self.wc)
         walls = [b for b in boxes if b.ns == 'bin_walls']
         self.assertEqual(len(walls), (self.wc.rows + 1) + (self.wc.cols + 1))
-        self.assertEqual(sorted(b.ns for b in boxes if b.ns.startswith('area_')), ['area_scrap', 'area_staging'])
+        self.assertEqual(sorted(b.ns for b in boxes if b.ns.startswith('area_')), ['area_scrap', 'area_staging', 'area_store'])
         floor = [b for b in boxes if b.ns == 'bin_floor'][0]
         self.assertAlmostEqual(floor.size[0], 0.18)
 

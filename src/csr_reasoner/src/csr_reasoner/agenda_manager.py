@@ -174,14 +174,18 @@ class AgendaManager(object):
                 self._advertise(comp)
 
     def _free_spare(self, cpt):
-        best = None
+        """A free spare the compartment accepts: the oldest of each accepted type is a candidate, and
+        the policy picks among them (the oldest of all unless it knows better), or None."""
+        candidates = []
         for t in cpt.accepts:
             pool = self.spares.get(t)
             if pool:
-                cid = min(pool, key=pool.get)
-                if best is None or pool[cid] < self.components[best].seq:
-                    best = cid
-        return self.components[best] if best else None
+                candidates.append(self.components[min(pool, key=pool.get)])
+        if not candidates:
+            return None
+        if len(candidates) == 1:
+            return candidates[0]
+        return self.policy.choose_spare(self, cpt, sorted(candidates, key=lambda c: c.seq))
 
     def _find_resource(self, task):
         """A task that needs a spare takes a free one, or usurps one from a less important task."""

@@ -119,9 +119,10 @@ class TlrpsExceptions(object):
                     name, task.compartment, wait))
             else:
                 spots = self.scrap if task.kind == ag.DEINSTALL_COMPONENT and comp.failed else self.staging
-                if not (self.scrap.mark_unusable(report.x, report.y, 0.005)
-                        or self.staging.mark_unusable(report.x, report.y, 0.005)):
-                    spots.mark_unusable(task.x, task.y, 0.005)
+                areas = [a for a in (self.scrap, self.staging, self.store) if a is not None]
+                if not any(a.mark_unusable(report.x, report.y, 0.005) for a in areas):
+                    if not any(a.mark_unusable(task.x, task.y, 0.005) for a in areas):
+                        spots.mark_unusable(task.x, task.y, 0.005)
                 self.info('%s: (%.3f, %.3f) is not used again; %r will choose another spot' % (
                     name, report.x, report.y, task))
                 self.agenda.set_status(task, ag.EXECUTABLE)

@@ -7,7 +7,9 @@
   fifo      no priorities and no usurping: tasks in the order they arose (a naive robot).
   predictive  beyond the paper, as csr but it projects forward (section 4): a routine-replace only for
             a type that wears out, at the age-replacement interval that pays, and only when the spares
-            in stock and expected to arrive still cover the failures expected soon.
+            in stock and expected to arrive still cover the failures expected soon; a compartment
+            that accepts several types takes the type with the most to spare; with nothing else to
+            do, a spare goes from a full staging area to the store, so that deliveries find room.
 
 A new policy is a subclass here and an entry in POLICIES. No ROS here.
 """
@@ -23,6 +25,7 @@ class Policy(object):
     priorities = True        # tasks keep their priorities (False: every task is normal)
     usurps = True            # a task without a spare may usurp a less important task's
     routine_replace = True   # an installed component is replaced before it wears out
+    stows = False            # with nothing else to do, spares go from a full staging area to the store
 
     def agenda_key(self, task):
         """The agenda's order (paper 3.2.2): status, priority, resources (more constrained first), time."""
@@ -36,6 +39,12 @@ class Policy(object):
     def spend_spare(self, reasoner, task):
         """Whether the routine deinstall `task` may go now and spend its reserved spare."""
         return True
+
+    def choose_spare(self, reasoner, cpt, candidates):
+        """Which spare a compartment that accepts several types gets: `candidates` holds the oldest
+        free spare of each type it accepts, oldest first. The paper leaves the choice open; the
+        oldest."""
+        return candidates[0]
 
     def priority(self, priority):
         """The priority a new task gets when it asks for `priority`."""
@@ -83,6 +92,7 @@ class Predictive(Policy):
     goes to a repair, not to a working component."""
 
     name = 'predictive'
+    stows = True           # the spare supply's next delivery needs a free place (Reasoner._stow)
     failure_delay = 60.0   # s more a failure costs than a planned replacement: detection, a busy arm, a spare
                            # to wait for (demo runs: mean time to repair 25 to 140 s against a 30 s cycle)
     replace_cycle = 30.0   # s the arm takes to deinstall and install
@@ -104,6 +114,39 @@ class Predictive(Policy):
     def routine_due(self, now, comp_type):
         t0 = self.interval(comp_type)
         return None if t0 is None else now + t0
+
+    def choose_spare(self, reasoner, cpt, candidates):
+        """A compartment that accepts several types takes the one with the most to spare: the spares
+        of the type in stock and expected to arrive within the lookahead, less what the other
+        compartments that accept it are expected to claim in that time (one that is down and has no
+        spare claims one; a working one, its component's chance of failing; a compartment that
+        accepts k types claims a k-th of that from each). Spending the plentiful type keeps the scarce
+        one for the compartments that take nothing else, and the staging area from filling with the
+        plentiful one while the spares of a scarce type find no room (busy: 22 to 35 of 94 spares a
+        run). Ties go to the oldest."""
+        def surplus(spare):
+            stock = len(reasoner.spares.get(spare.type, ()))   # the free spares of the type
+            claims = 0.0
+            for other in reasoner.compartments.values():
+                if other.id == cpt.id or spare.type not in other.accepts:
+                    continue
+                inside = reasoner.components.get(other.component) if other.component else None
+                if inside is None or inside.failed:
+                    claim = 0.0 if other.reserved else 1.0
+                elif inside.install_time is not None:
+                    claim = failure_probability(reasoner.types[inside.type], reasoner.now - inside.install_time,
+                                                self.lookahead)
+                else:
+                    claim = 0.0
+                claims += claim / len(other.accepts)
+            return stock + self.arrivals_expected(reasoner, spare.type) - claims
+        best = candidates[0]
+        best_surplus = surplus(best)
+        for spare in candidates[1:]:
+            s = surplus(spare)
+            if s > best_surplus + 1e-9:
+                best, best_surplus = spare, s
+        return best
 
     def spend_spare(self, reasoner, task):
         comp = reasoner.components.get(task.component)

@@ -115,7 +115,9 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         self.revision = 0             # grows whenever the belief or the agenda may have changed
         self.staging = Spots(workcell.areas['staging'], clearance, clearance / 2.0)
         self.scrap = Spots(workcell.areas['scrap'], clearance, clearance / 2.0)
-        for spots in (self.staging, self.scrap):
+        store = workcell.areas.get('store')
+        self.store = Spots(store, clearance, clearance / 2.0) if store is not None else None   # (_stow)
+        for spots in [a for a in (self.staging, self.scrap, self.store) if a is not None]:
             self.occupancy.vacated.append(lambda x, y, s=spots: s.vacated(x, y, clearance))
 
     # ------------------------------------------------------------------ the control loop
@@ -153,7 +155,7 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         if self.hold_until is not None and self.now < self.hold_until:
             return None               # every command collides: one a retry_period
         while True:
-            task = self._next_executable() or self._tidy()
+            task = self._next_executable() or self._tidy() or self._stow()
             if task is None:
                 return None
             self.revision += 1
@@ -201,6 +203,32 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
                 comp.id, 'failed' if comp.failed else 'worn'))
             return task
         return None
+
+    def _stow(self):
+        """Nothing else to do, and the staging area has no free place: a policy that stows (predictive)
+        moves a free spare of the type with the most spares in stock (its newest) from there to the store (the
+        workcell's optional area for spares), so that the next delivery finds room instead of going
+        back. busy: the staging area's six places full, 22 to 35 of 94 spares a run went back and
+        compartments waited for a type none of the six was. Each spare is tried twice at most."""
+        if self.store is None or not self.policy.stows:
+            return None
+        def clear(x, y):
+            return self.occupancy.clear_of(x, y, self.clearance)
+        if self.staging.free(clear) is not None:
+            return None
+        area = self.staging.area
+        candidates = [c for c in self.components.values()
+                      if c.available and c.stow_tries < 2 and area.contains(c.x, c.y)]
+        if not candidates or self.store.free(clear) is None:
+            return None
+        # of the type most in stock, the newest: the oldest are offered first, from where they lie
+        comp = max(candidates, key=lambda c: (len(self.spares.get(c.type, ())), c.seq))
+        comp.stow_tries += 1
+        task = self._move_out(comp, ag.NORMAL)
+        task.to_store = True
+        self.info('the staging area is full: %s (%d %s spares free) to the store' % (
+            comp.id, len(self.spares.get(comp.type, ())), comp.type))
+        return task
 
     def _next_for_held(self, held):
         """TLRPS takes no command on another object while its hand holds one (paper 2.2.1): only a task
@@ -280,10 +308,16 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         comp = self.components[task.component]
         if task.kind in (ag.DEINSTALL_COMPONENT, ag.MOVE_COMPONENT):
             to_scrap = getattr(task, 'to_scrap', False)
+            to_store = getattr(task, 'to_store', False) and self.store is not None
             spots = self.scrap if (task.kind == ag.DEINSTALL_COMPONENT or comp.failed or to_scrap) else self.staging
+            if to_store:
+                spots = self.store
             def is_clear(x, y):
                 return self.occupancy.clear_of(x, y, self.clearance, ignore=comp.id)
             spot = spots.free(is_clear)
+            if spot is None and to_store:
+                self._drop(task, 'the store has no free place', retry=False)
+                return None
             if spot is None and not to_scrap:
                 other = self.staging if spots is self.scrap else self.scrap
                 spot = other.free(is_clear)

@@ -141,7 +141,7 @@ struct Workcell
   double depth = 0.0;
   std::vector<Compartment> compartments;  // row-major
   Area table;
-  std::map<std::string, Area> areas;  // staging, scrap
+  std::map<std::string, Area> areas;  // staging, scrap, and store if given
   double base_x = 0.0;
   double base_y = 0.0;
   double base_theta = 0.0;

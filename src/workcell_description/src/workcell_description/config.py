@@ -32,6 +32,7 @@ SHAPES = tuple(s.value for s in Shape)
 DISTRIBUTIONS = ('exponential', 'weibull')
 ACTIONS = ('add', 'move', 'remove', 'break')
 AREAS = ('staging', 'scrap')
+OPTIONAL_AREAS = ('store',)   # where CSR may keep spares out of the way of deliveries (none: it keeps none)
 TYPE_NAME = re.compile(r'^[a-z][a-z0-9_]*$')
 COMPARTMENT_ID = re.compile(r'^compartment-([0-9]+)-([0-9]+)$')
 OBJECT_ID = re.compile(r'^([a-z][a-z0-9_]*)-([1-9][0-9]*)$')
@@ -474,7 +475,11 @@ def load_workcell(path, types):
     for name in AREAS:
         node, nkey = r.child(areas, name, akey)
         wc.areas[name] = _area(r, node, nkey)
-    for name in AREAS:
+    for name in OPTIONAL_AREAS:
+        if name in areas:
+            node, nkey = r.child(areas, name, akey)
+            wc.areas[name] = _area(r, node, nkey)
+    for name in [n for n in AREAS + OPTIONAL_AREAS if n in wc.areas]:
         area, nkey = wc.areas[name], '%s.%s' % (akey, name)
         if not all(wc.on_table(x, y) for x, y in area.corners()):
             r.fail(nkey, 'off the table')
@@ -487,6 +492,10 @@ def load_workcell(path, types):
             r.fail(nkey, 'overlaps the bin')
     if _overlaps(wc.areas['staging'], wc.areas['scrap']):
         r.fail(akey + '.scrap', 'overlaps the staging area')
+    if 'store' in wc.areas:
+        for other in AREAS:
+            if _overlaps(wc.areas['store'], wc.areas[other]):
+                r.fail(akey + '.store', 'overlaps the %s area' % other)
     return wc
 
 

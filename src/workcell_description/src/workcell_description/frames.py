@@ -72,7 +72,7 @@ def workcell_boxes(workcell):
     for j in range(workcell.rows + 1):
         v = -length_y / 2.0 + j * workcell.pitch_y
         boxes.append(Box('bin_walls', 'workcell', (0.0, v, depth / 2.0), (length_x + wall_x, wall_y, depth), grey))
-    colours = {'staging': (0.2, 0.7, 0.3, 0.5), 'scrap': (0.8, 0.2, 0.2, 0.5)}
+    colours = {'staging': (0.2, 0.7, 0.3, 0.5), 'scrap': (0.8, 0.2, 0.2, 0.5), 'store': (0.2, 0.4, 0.8, 0.5)}
     for name, area in sorted(workcell.areas.items()):
         boxes.append(Box('area_' + name, 'table', (area.x, area.y, 0.0005), (area.size_x, area.size_y, 0.001),
                          colours.get(name, (0.5, 0.5, 0.5, 0.5))))

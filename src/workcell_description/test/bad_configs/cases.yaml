@@ -62,6 +62,10 @@ cases:
     kind: workcell
     key: "areas.staging"
     problem: "overlaps the bin"
+  - file: workcell_store_overlaps_staging.yaml
+    kind: workcell
+    key: "areas.store"
+    problem: "overlaps the staging area"
   - file: workcell_missing_pitch.yaml
     kind: workcell
     key: "workcell.pitch"
