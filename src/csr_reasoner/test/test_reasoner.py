@@ -34,6 +34,11 @@ def move(obj, x, y, theta=0.0):
     return m.Change(m.MOVE, obj, '', x, y, theta)
 
 
+def policies_module():
+    from csr_reasoner import policies
+    return policies
+
+
 class Harness(object):
     """A reasoner and a log of what it said."""
 
@@ -414,6 +419,42 @@ class TestFailures(unittest.TestCase):
         self.assertTrue(any('the store has no free place' in line for line in h.lines), h.lines[-5:])
         self.assertEqual(h.comp('cylinder-12').status, 'new')
         self.assertEqual(h.errors, [])
+
+    def test_predictive_discards_a_surplus_spare_to_make_room_for_a_missing_type(self):
+        # busy's types; the staging area and the store hold eight cylinders; compartment-2-1 (triangles
+        # only) fails. Once its triangle is out it waits for a triangle, and none can come, for there is
+        # no room: predictive puts the newest cylinder in the staging area into the scrap area, and it is
+        # no spare any more; csr leaves the cylinders be and waits
+        busy = config.load_component_types(os.path.join(CONFIG, 'component_types_busy.yaml'))
+        for policy in ('predictive', 'csr'):
+            h = Harness(policy=policy, types=busy)
+            staged = ['cylinder-%d' % (7 + i) for i in range(6)]
+            stored = ['cylinder-13', 'cylinder-14']
+            cmd = h.initial(extra=[add(n, x, y) for n, (x, y) in zip(staged, h.csr.staging.spots)]
+                            + [add(n, x, y) for n, (x, y) in zip(stored, h.csr.store.spots)])
+            self.assertIsNone(cmd, 'nothing waits: every spare is kept')
+            cmd = h.update(10.0, [m.Change(m.FAIL, 'compartment-2-1')])
+            self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'triangle-1'))
+            cmd = h.report(20.0, cmd)
+            if policy == 'csr':
+                self.assertIsNone(cmd)
+                continue
+            self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-12'))
+            self.assertTrue(WORKCELL.areas['scrap'].contains(cmd.x, cmd.y))
+            self.assertIsNone(h.report(30.0, cmd), 'the staging area has room now: nothing more')
+            self.assertFalse(h.comp('cylinder-12').usable)
+            self.assertNotIn('cylinder-12', h.csr.spares['cylinder'])
+            self.assertTrue(any('to make room' in line for line in h.lines))
+            # a triangle delivered into the room goes to compartment-2-1
+            cmd = h.update(40.0, [add('triangle-9', *h.csr.staging.spots[5])])
+            self.assertEqual((cmd.verb, cmd.object, cmd.compartment), (m.PUT_IN, 'triangle-9', 'compartment-2-1'))
+            self.assertEqual(h.errors, [])
+        # a type with one free spare is no surplus, whatever arrives
+        pol = policies_module().policy('predictive')
+        h = Harness(policy='predictive', types=busy)
+        h.initial(extra=[add('cylinder-7', *h.csr.staging.spots[0]), add('box-7', *h.csr.staging.spots[1])])
+        self.assertIsNone(pol.surplus_spare(h.csr, [h.comp('cylinder-7'), h.comp('box-7')],
+                                            [h.cpt('compartment-2-1')]))
 
     def test_stowing_stops_when_the_store_is_full(self):
         busy = config.load_component_types(os.path.join(CONFIG, 'component_types_busy.yaml'))

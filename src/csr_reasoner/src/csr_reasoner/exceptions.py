@@ -170,6 +170,8 @@ class TlrpsExceptions(object):
             comp.location = TABLE
             if task.kind == ag.DEINSTALL_COMPONENT:
                 comp.worn = not comp.failed
+            if getattr(task, 'discard', False):
+                comp.discarded = True   # a surplus spare put into the scrap area to make room (_make_room)
             if comp.failed:
                 comp.status = FAILED
             else:

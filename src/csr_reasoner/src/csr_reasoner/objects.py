@@ -36,12 +36,13 @@ class Component(object):
         self.seq = 0                  # arrival order: spares are offered oldest first
         self.tidy_tries = 0           # moves from the staging area to the scrap area tried (Reasoner._tidy)
         self.stow_tries = 0           # moves from the staging area to the store tried (Reasoner._stow)
+        self.discarded = False        # a surplus spare CSR put into the scrap area to make room (Reasoner._make_room)
 
     @property
     def usable(self):
-        """Can be installed: a new component on the table, not held, refused, failed or worn."""
+        """Can be installed: a new component on the table, not held, refused, failed, worn or discarded."""
         return (self.present and self.status == NEW and self.location == TABLE and not self.refused
-                and not self.failed and not self.worn)
+                and not self.failed and not self.worn and not self.discarded)
 
     @property
     def available(self):

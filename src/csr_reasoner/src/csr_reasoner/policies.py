@@ -46,6 +46,12 @@ class Policy(object):
         oldest."""
         return candidates[0]
 
+    def surplus_spare(self, reasoner, candidates, waiting):
+        """A spare among `candidates` (free, in a full staging area) to discard so that a delivery finds
+        room for the compartments `waiting` (down, no spare of a type they take is free), or None: keep
+        every spare."""
+        return None
+
     def priority(self, priority):
         """The priority a new task gets when it asks for `priority`."""
         return priority if self.priorities else ag.NORMAL
@@ -124,27 +130,43 @@ class Predictive(Policy):
         one for the compartments that take nothing else, and the staging area from filling with the
         plentiful one while the spares of a scarce type find no room (busy: 22 to 35 of 94 spares a
         run). Ties go to the oldest."""
-        def surplus(spare):
-            stock = len(reasoner.spares.get(spare.type, ()))   # the free spares of the type
-            claims = 0.0
-            for other in reasoner.compartments.values():
-                if other.id == cpt.id or spare.type not in other.accepts:
-                    continue
-                inside = reasoner.components.get(other.component) if other.component else None
-                if inside is None or inside.failed:
-                    claim = 0.0 if other.reserved else 1.0
-                elif inside.install_time is not None:
-                    claim = failure_probability(reasoner.types[inside.type], reasoner.now - inside.install_time,
-                                                self.lookahead)
-                else:
-                    claim = 0.0
-                claims += claim / len(other.accepts)
-            return stock + self.arrivals_expected(reasoner, spare.type) - claims
         best = candidates[0]
-        best_surplus = surplus(best)
+        best_surplus = self._surplus(reasoner, cpt, best.type)
         for spare in candidates[1:]:
-            s = surplus(spare)
+            s = self._surplus(reasoner, cpt, spare.type)
             if s > best_surplus + 1e-9:
+                best, best_surplus = spare, s
+        return best
+
+    def _surplus(self, reasoner, cpt, type_name):
+        """The free spares of the type and those expected within the lookahead, less what the
+        compartments that accept it (but cpt) are expected to claim in that time."""
+        stock = len(reasoner.spares.get(type_name, ()))
+        claims = 0.0
+        for other in reasoner.compartments.values():
+            if (cpt is not None and other.id == cpt.id) or type_name not in other.accepts:
+                continue
+            inside = reasoner.components.get(other.component) if other.component else None
+            if inside is None or inside.failed:
+                claim = 0.0 if other.reserved else 1.0
+            elif inside.install_time is not None:
+                claim = failure_probability(reasoner.types[inside.type], reasoner.now - inside.install_time,
+                                            self.lookahead)
+            else:
+                claim = 0.0
+            claims += claim / len(other.accepts)
+        return stock + self.arrivals_expected(reasoner, type_name) - claims
+
+    def surplus_spare(self, reasoner, candidates, waiting):
+        """The newest spare of the type with the most to spare (choose_spare's measure), if that type
+        keeps at least one more free spare and still has one to spare after it: a spare of a type
+        that is arriving anyway is worth less than the room for a type that is missing."""
+        best, best_surplus = None, None
+        for spare in sorted(candidates, key=lambda c: -c.seq):
+            if len(reasoner.spares.get(spare.type, ())) < 2:
+                continue
+            s = self._surplus(reasoner, None, spare.type)
+            if s >= 2.0 and (best is None or s > best_surplus + 1e-9):
                 best, best_surplus = spare, s
         return best
 

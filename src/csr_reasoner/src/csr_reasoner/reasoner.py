@@ -210,7 +210,7 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         workcell's optional area for spares), so that the next delivery finds room instead of going
         back. busy: the staging area's six places full, 22 to 35 of 94 spares a run went back and
         compartments waited for a type none of the six was. Each spare is tried twice at most."""
-        if self.store is None or not self.policy.stows:
+        if not self.policy.stows:
             return None
         def clear(x, y):
             return self.occupancy.clear_of(x, y, self.clearance)
@@ -219,8 +219,10 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         area = self.staging.area
         candidates = [c for c in self.components.values()
                       if c.available and c.stow_tries < 2 and area.contains(c.x, c.y)]
-        if not candidates or self.store.free(clear) is None:
+        if not candidates:
             return None
+        if self.store is None or self.store.free(clear) is None:
+            return self._make_room(candidates)
         # of the type most in stock, the newest: the oldest are offered first, from where they lie
         comp = max(candidates, key=lambda c: (len(self.spares.get(c.type, ())), c.seq))
         comp.stow_tries += 1
@@ -228,6 +230,34 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
         task.to_store = True
         self.info('the staging area is full: %s (%d %s spares free) to the store' % (
             comp.id, len(self.spares.get(comp.type, ())), comp.type))
+        return task
+
+    def _make_room(self, candidates):
+        """The staging area full, the store full too (or none), and a compartment down with no spare
+        waits for a type of which no spare is free: the policy may name a spare lying in the staging
+        area that is surplus (Policy.surplus_spare); it goes to the scrap area, discarded, and the next
+        delivery finds room. busy: with the staging area full, deliveries of the type a compartment
+        waits for went back while six spares of other types lay there."""
+        def holds_one(cpt):
+            task = self.agenda.get(cpt.task) if cpt.task else None
+            return cpt.reserved or (task is not None and task.new_component)
+        waiting = [cpt for cpt in self.compartments.values()
+                   if not holds_one(cpt) and not (cpt.component and not self.components[cpt.component].failed)
+                   and not any(self.spares.get(t) for t in cpt.accepts)]
+        if not waiting:
+            return None
+        comp = self.policy.surplus_spare(self, candidates, waiting)
+        if comp is None:
+            return None
+        if self.scrap.free(lambda x, y: self.occupancy.clear_of(x, y, self.clearance, ignore=comp.id)) is None:
+            return None
+        comp.stow_tries += 1
+        task = self._move_out(comp, ag.NORMAL)
+        task.to_scrap = True
+        task.discard = True   # once it lies there (Exceptions, DONE): a move that fails keeps the spare
+        self.info('the staging area is full and %s waits for %s, of which no spare is free: %s (%d %s spares '
+                  'free) to the scrap area, to make room' % (waiting[0].id, ' or '.join(waiting[0].accepts), comp.id,
+                                                            len(self.spares.get(comp.type, ())), comp.type))
         return task
 
     def _next_for_held(self, held):
