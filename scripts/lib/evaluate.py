@@ -403,7 +403,9 @@ def main():
             for key in ('availability', 'failures', 'repairs', 'routine_replacements', 'mean_time_to_repair',
                         'spares_used'):
                 row[key] = mean_ci([r['metrics'][key] for r in ok])
-            row['spares_wasted'] = mean_ci([r['metrics']['routine_replacements'] for r in ok])
+            # wasted: replaced before failure, or scrapped unused (metrics before session 21 have no count)
+            row['spares_wasted'] = mean_ci([r['metrics']['routine_replacements'] + r['metrics'].get('spares_discarded', 0.0)
+                                            for r in ok])
             row['commands_per_hour'] = mean_ci([r['commands'] * 3600.0 / args.seconds for r in ok])
             exc = collections.Counter()
             for r in ok:

@@ -33,6 +33,30 @@ class TestMetrics(unittest.TestCase):
         self.assertAlmostEqual(s['mean_time_to_repair'], 7.0)
         self.assertEqual(s['routine_replacements'], 0)
 
+    def test_a_new_part_taken_away_from_the_scrap_area_is_a_spare_discarded(self):
+        class Scrap(object):
+            def contains(self, x, y):
+                return y < -0.1
+        m = Metrics(C, scrap=Scrap())
+        start = [T('a', 'x', 'c1'), T('b', 'x', 'c2')]
+        m.observe(0.0, start + [T('s1', 'x', x=0.1, y=0.2), T('s2', 'x', x=0.1, y=0.2), T('s3', 'x', x=0.1, y=0.2)])
+        # s1 is carried to the scrap area (held on the way); a's failure takes it out to the scrap area too
+        m.observe(5.0, start + [T('s1', 'x', x=0.1, y=0.2, held=True), T('s2', 'x', x=0.1, y=0.2),
+                                T('s3', 'x', x=0.1, y=0.2)])
+        m.observe(8.0, [T('a', 'x', '', failed=True, x=0.1, y=-0.2), T('b', 'x', 'c2'),
+                        T('s1', 'x', x=0.1, y=-0.2), T('s2', 'x', x=0.1, y=0.2), T('s3', 'x', 'c1')])
+        self.assertEqual(m.summary()['spares_discarded'], 0)
+        # whoever brings spares takes what lies in the scrap area; a person takes s2 from the staging area
+        m.observe(20.0, [T('b', 'x', 'c2'), T('s3', 'x', 'c1')])
+        s = m.summary()
+        self.assertEqual(s['spares_discarded'], 1, 's1 only: a failed, s2 not in the scrap area, s3 installed')
+        self.assertEqual(s['spares_used'], 1)
+        # without the area, none is counted
+        m2 = Metrics(C)
+        m2.observe(0.0, [T('s1', 'x', x=0.1, y=-0.2)])
+        m2.observe(1.0, [])
+        self.assertEqual(m2.summary()['spares_discarded'], 0)
+
     def test_a_hidden_failure_is_down_from_when_it_happened_not_when_it_shows(self):
         m = Metrics(C)
         m.observe(0.0, [T('a', 'x', 'c1'), T('b', 'x', 'c2')])

@@ -10,3 +10,4 @@ float64 mean_time_to_repair    # s from a failure to the compartment operating a
 uint32 spares_used             # components installed that were not installed at the start
 uint32 lost_track              # objects of the ground truth that CSR's belief does not account for
 uint32 operating              # compartments holding an operating, accepted component now
+uint32 spares_discarded       # new working parts, never installed, taken away from the scrap area (session 21)

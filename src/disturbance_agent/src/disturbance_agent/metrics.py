@@ -1,6 +1,7 @@
 """Ground-truth metrics of the mission (no ROS): availability, failures, repairs, routine
-replacements, the time from a failure to the compartment operating again, spares used, and the
-objects that CSR's belief does not account for.
+replacements, the time from a failure to the compartment operating again, spares used, spares
+discarded (never installed, working, taken away from the scrap area), and the objects that CSR's
+belief does not account for.
 
 A compartment is up when it holds an installed (so accepted), operating component. Availability is
 the time-average of the fraction of compartments up, each interval weighted by its length. A hidden
@@ -12,7 +13,7 @@ import os
 import math
 
 FIELDS = ('elapsed', 'availability', 'failures', 'repairs', 'routine_replacements', 'mean_time_to_repair',
-          'spares_used', 'lost_track', 'operating')
+          'spares_used', 'lost_track', 'operating', 'spares_discarded')
 
 
 class TruthObject(object):
@@ -50,8 +51,11 @@ class Metrics(object):
     has a row per `every` s of ROS time: streamed to csv_path as it goes when given (memory stays flat
     over hours), else kept for write_csv()."""
 
-    def __init__(self, compartment_ids, match_distance=0.02, csv_path=None, every=1.0):
+    def __init__(self, compartment_ids, match_distance=0.02, csv_path=None, every=1.0, scrap=None):
         self.compartments = list(compartment_ids)
+        self.scrap = scrap          # the scrap area (contains(x, y)): a new part taken from it was discarded
+        self.spares_discarded = 0
+        self._unused = {}           # id -> (x, y) of the working parts on the table never installed
         self.every = every
         self.csv_path = csv_path
         self._csv = None            # (file, writer) while streaming
@@ -119,6 +123,8 @@ class Metrics(object):
             for c in self.compartments:
                 self._transition(c, self.state[c], new[c], now)
             self.state = new
+        if self.scrap is not None:
+            self._count_discarded(objects)
         if belief is not None:
             self.lost = lost_track(objects, belief, self.match_distance)
         row = self.summary()
@@ -126,6 +132,19 @@ class Metrics(object):
         if row['elapsed'] >= self._next_row:
             self._emit(row)
             self._next_row = row['elapsed'] + self.every
+
+    def _count_discarded(self, objects):
+        unused = {}
+        for o in objects:
+            if not o.compartment and not o.failed and not o.held and o.id not in self.ever_installed:
+                unused[o.id] = (o.x, o.y)
+            elif o.held and o.id in self._unused and o.id not in self.ever_installed and not o.failed:
+                unused[o.id] = self._unused[o.id]   # in the hand: where it lay last
+        present = set(o.id for o in objects)
+        for oid, (x, y) in self._unused.items():
+            if oid not in present and self.scrap.contains(x, y):
+                self.spares_discarded += 1
+        self._unused = unused
 
     def _emit(self, row):
         self._latest_out = row is self._latest
@@ -175,6 +194,7 @@ class Metrics(object):
             'spares_used': self.spares_used,
             'lost_track': self.lost,
             'operating': int(round(self._fraction_up() * len(self.compartments))) if self.state else 0,
+            'spares_discarded': self.spares_discarded,
         }
 
     def write_csv(self, path):

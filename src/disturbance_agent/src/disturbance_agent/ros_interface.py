@@ -194,7 +194,7 @@ def workcell_metrics_main():
     except config.ConfigError as e:
         rospy.logfatal('workcell_metrics: %s', e)
         raise SystemExit(1)
-    metrics = Metrics([c.id for c in workcell.compartments], csv_path=csv_file)
+    metrics = Metrics([c.id for c in workcell.compartments], csv_path=csv_file, scrap=workcell.areas['scrap'])
     lock = threading.Lock()
     belief = {'components': None}
 
