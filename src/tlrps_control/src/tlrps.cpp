@@ -31,6 +31,12 @@ Tlrps::Tlrps(const ArmModel& arm, const workcell_description::ComponentTypes& ty
   , model_(worldModelParams(params.world_model, types_, workcell_))
   , exec_(arm_, types_, workcell_, model_, params.executor)
 {
+  const auto scrap = workcell_.areas.find("scrap");
+  if (scrap != workcell_.areas.end())
+  {
+    const workcell_description::Area area = scrap->second;
+    model_.setTakenAway([area](double x, double y) { return area.contains(x, y); });
+  }
 }
 
 void Tlrps::frame(const workcell_lcm::Workspace& ws)

@@ -230,12 +230,13 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     {
       // an object of this type that is missing (not seen for a frame or more, neither hidden nor held)
       // while this one appears elsewhere: the same one, moved (a person put it elsewhere), not a new
-      // one. (A new id would make a failed part moved out of the scrap area a fresh spare to CSR.)
+      // one. (A new id would make a failed part moved out of the scrap area a fresh spare to CSR.) But
+      // not one missing from where parts are taken away (setTakenAway): it was taken.
       std::string moved;
       int longest = 0;
       for (const auto& kv : objects_)
         if (kv.second.type == d.type && !kv.second.held && kv.second.missed > longest &&
-            !matched_objects.count(kv.first))
+            !matched_objects.count(kv.first) && !(taken_away_ && taken_away_(kv.second.x, kv.second.y)))
         {
           moved = kv.first;
           longest = kv.second.missed;

@@ -86,6 +86,32 @@ TEST(WorldModel, AnObjectMovedFarKeepsItsId)
   EXPECT_EQ(d[0].object, "box-2");
 }
 
+TEST(WorldModel, AnObjectMissingFromWhereTheyAreTakenAwayWasTakenNotMoved)
+{
+  // the same as above, but the box lay in the scrap area, which whoever brings spares empties: a box
+  // then seen elsewhere is a new one (busy: a spare delivered as the failed box was collected became
+  // that failed box to CSR, which put it into the scrap area), and the failed one is deleted
+  WorldModelParams p;
+  WorldModel wm(p);
+  wm.setTakenAway([](double, double y) { return y < -0.17; });
+  frames(wm, { { "box", 0.10, -0.245, 0.0, 0.9 }, { "cylinder", 0.2, 0.2, 0.0, 0.9 } }, 3);
+  const auto c = frames(wm, { { "box", 0.15, 0.20, 30.0, 0.9 }, { "cylinder", 0.2, 0.2, 0.0, 0.9 } }, p.delete_frames + 2);
+  std::vector<std::string> kinds;
+  for (const auto& x : c)
+    kinds.push_back(std::to_string(x.kind) + " " + x.object);
+  ASSERT_EQ(c.size(), 2u) << ::testing::PrintToString(kinds);
+  EXPECT_EQ(c[0].kind, Change::ADD);
+  EXPECT_EQ(c[0].object, "box-2");
+  EXPECT_EQ(c[1].kind, Change::DELETE);
+  EXPECT_EQ(c[1].object, "box-1");
+  // elsewhere a missing object is still one moved
+  frames(wm, { { "box", 0.15, 0.20, 30.0, 0.9 }, { "cylinder", 0.2, 0.2, 0.0, 0.9 } }, 3);
+  const auto m = frames(wm, { { "box", 0.15, 0.20, 30.0, 0.9 }, { "cylinder", 0.05, 0.25, 0.0, 0.9 } }, p.add_frames + 1);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].kind, Change::MOVE);
+  EXPECT_EQ(m[0].object, "cylinder-1");
+}
+
 TEST(WorldModel, WithAGateOfHalfThePitchAPartUnseenForAFrameDoesNotJumpToAMisreadNeighbour)
 {
   // large.yaml's breadboard, 19 mm pitch: a chip and a pin side by side; for a frame the chip is not

@@ -145,6 +145,16 @@ public:
   std::vector<Change> full(double workcell_x, double workcell_y, double workcell_theta,
                            const CompartmentAt& compartment_at = nullptr) const;
 
+  /** @brief Where parts are taken away (the scrap area, which whoever brings spares empties): an object
+   *  missing from there was taken, not moved, and a new one of its type seen elsewhere is new (busy: a
+   *  spare delivered as the failed part of its type was collected became that failed part, and CSR
+   *  put it into the scrap area). None given: an object missing anywhere may have been moved. */
+  using TakenAway = std::function<bool(double x, double y)>;
+  void setTakenAway(const TakenAway& taken_away)
+  {
+    taken_away_ = taken_away;
+  }
+
   /** @brief The executor tells the world model what the arm holds ("" for nothing). */
   void setHeld(const std::string& id);
   /** @brief The executor put the held object down at a known pose: the Move that tells the others
@@ -215,6 +225,7 @@ private:
   std::map<std::string, Suspect> suspects_;
   std::map<std::string, std::string> just_installed_;  // compartment -> what the arm put in, until it operates  // compartment -> its component, not yet a Fail
   CompartmentAt compartment_at_;
+  TakenAway taken_away_;
   unsigned long revision_ = 0;
   unsigned long refined_ = 0;
   std::vector<std::string> newly_missed_;
