@@ -118,11 +118,11 @@ class TlrpsExceptions(object):
                 self._drop(task, '%s: %s cannot be reached; no install into it for %.0f s' % (
                     name, task.compartment, wait))
             else:
-                spots = self.scrap if task.kind == ag.DEINSTALL_COMPONENT and comp.failed else self.staging
+                # the spot TLRPS names, or else the one CSR sent, in whichever area holds it
                 areas = [a for a in (self.scrap, self.staging, self.store) if a is not None]
-                if not any(a.mark_unusable(report.x, report.y, 0.005) for a in areas):
-                    if not any(a.mark_unusable(task.x, task.y, 0.005) for a in areas):
-                        spots.mark_unusable(task.x, task.y, 0.005)
+                for x, y in ((report.x, report.y), (task.x, task.y)):
+                    if any(a.mark_unusable(x, y, 0.005) for a in areas):
+                        break
                 self.info('%s: (%.3f, %.3f) is not used again; %r will choose another spot' % (
                     name, report.x, report.y, task))
                 self.agenda.set_status(task, ag.EXECUTABLE)

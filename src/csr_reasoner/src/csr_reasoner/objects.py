@@ -35,7 +35,7 @@ class Component(object):
         self.before_held = NEW        # its status before the arm took it
         self.seq = 0                  # arrival order: spares are offered oldest first
         self.tidy_tries = 0           # moves from the staging area to the scrap area tried (Reasoner._tidy)
-        self.stow_tries = 0           # moves from the staging area to the store tried (Reasoner._stow)
+        self.room_tries = 0           # moves out of a full staging area tried (Reasoner._stow, _make_room)
         self.discarded = False        # a surplus spare CSR put into the scrap area to make room (Reasoner._make_room)
 
     @property

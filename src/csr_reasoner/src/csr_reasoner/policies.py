@@ -9,7 +9,8 @@
             a type that wears out, at the age-replacement interval that pays, and only when the spares
             in stock and expected to arrive still cover the failures expected soon; a compartment
             that accepts several types takes the type with the most to spare; with nothing else to
-            do, a spare goes from a full staging area to the store, so that deliveries find room.
+            do, a spare goes from a full staging area to the store, so that deliveries find room, or,
+            the store full too and a compartment waiting for a missing type, a surplus one is scrapped.
 
 A new policy is a subclass here and an entry in POLICIES. No ROS here.
 """

@@ -218,14 +218,14 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
             return None
         area = self.staging.area
         candidates = [c for c in self.components.values()
-                      if c.available and c.stow_tries < 2 and area.contains(c.x, c.y)]
+                      if c.available and c.room_tries < 2 and area.contains(c.x, c.y)]
         if not candidates:
             return None
         if self.store is None or self.store.free(clear) is None:
             return self._make_room(candidates)
         # of the type most in stock, the newest: the oldest are offered first, from where they lie
         comp = max(candidates, key=lambda c: (len(self.spares.get(c.type, ())), c.seq))
-        comp.stow_tries += 1
+        comp.room_tries += 1
         task = self._move_out(comp, ag.NORMAL)
         task.to_store = True
         self.info('the staging area is full: %s (%d %s spares free) to the store' % (
@@ -251,7 +251,7 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
             return None
         if self.scrap.free(lambda x, y: self.occupancy.clear_of(x, y, self.clearance, ignore=comp.id)) is None:
             return None
-        comp.stow_tries += 1
+        comp.room_tries += 1
         task = self._move_out(comp, ag.NORMAL)
         task.to_scrap = True
         task.discard = True   # once it lies there (Exceptions, DONE): a move that fails keeps the spare
