@@ -319,15 +319,15 @@ INSTANTIATE_TEST_SUITE_P(Delays, Shadow,
 
 // A person puts a box on the spare cylinder (seed 2 of the default scenario at 100 x: box-4 at 600 s,
 // 10 mm off the cylinder's axis, turned 45 degrees). The camera, from above, sees one blob it cannot
-// name: the world model keeps the cylinder (something is there) and knows nothing of the box. The
-// cylinder's put-in stops at contact with the box: a COLLISION, and TLRPS marks the spot as an
-// obstacle the camera does not see. The next put-in of it is refused before any motion (it cannot be
-// reached where it is) and the arm never runs into the box again. Once the box is taken away the
-// mark lasts its unseen_life, then the cylinder goes in.
-TEST(Stack, APartPutOnASpareIsRunIntoOnceThenAvoided)
+// name: the world model keeps the cylinder (something is there) and knows nothing of the box. Until
+// session 22 the cylinder's put-in ran into the box once (a COLLISION, and an unseen obstacle marked
+// there), or, when a finger met the box on the way across, again and again. Now the cylinder, seen
+// only as that blob in blob_frames pictures, is obscured: its put-in is refused before any motion
+// (UNREACHABLE_OBJECT) and the arm never touches the box. Once the box is taken away and the
+// cylinder is seen by name again, it goes in.
+TEST(Stack, APartPutOnASpareIsNotReachedFor)
 {
-  const double life = 40.0;   // (600 s in the node: shorter here, to keep the test short)
-  Loop loop(Delays{ 0.5, 1.0 }, life);
+  Loop loop(Delays{ 0.5, 1.0 });
   while (loop.updates.empty() && loop.t < 60.0)
     loop.run(1.0);
   ASSERT_FALSE(loop.updates.empty()) << "no full update in 60 s";
@@ -341,20 +341,16 @@ TEST(Stack, APartPutOnASpareIsRunIntoOnceThenAvoided)
   loop.run(10.0);
   ASSERT_EQ(loop.idOf(cyl), cyl_id) << "the cylinder is kept (a blob is there)";
 
-  TaskReport r = loop.command(TaskCommand::PUT_IN, cyl, "compartment-3-2");
-  EXPECT_EQ(r.outcome, TaskReport::COLLISION) << r.detail;
-  EXPECT_NE(r.detail.find("unseen-1"), std::string::npos) << r.detail;
-  EXPECT_EQ(loop.tlrps->executor().world().unseenCount(), 1u) << r.detail;
-  EXPECT_TRUE(loop.plant.held().empty()) << "nothing in the hand";
-  loop.run(5.0);
   const auto trajectories = loop.trajectories;
-  r = loop.command(TaskCommand::PUT_IN, cyl, "compartment-3-2");
+  TaskReport r = loop.command(TaskCommand::PUT_IN, cyl, "compartment-3-2");
   EXPECT_EQ(r.outcome, TaskReport::UNREACHABLE_OBJECT) << r.detail;
+  EXPECT_NE(r.detail.find("blob"), std::string::npos) << r.detail;
   EXPECT_EQ(loop.trajectories, trajectories) << "no motion";
+  EXPECT_EQ(loop.tlrps->executor().world().unseenCount(), 0u) << "nothing run into, nothing marked";
 
-  // the person takes the box away; once the mark has lapsed, the cylinder goes in
+  // the person takes the box away; the cylinder, seen again, goes in
   loop.plant.removeObject("box-4");
-  loop.run(life + 1.0);
+  loop.run(3.0);
   r = loop.command(TaskCommand::PUT_IN, cyl, "compartment-3-2");
   EXPECT_EQ(r.outcome, TaskReport::DONE) << r.detail;
   if (::testing::Test::HasFailure())

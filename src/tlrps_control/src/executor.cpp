@@ -374,6 +374,14 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
   {
     // the grasp and the release are chosen together: a grasp is taken only if the object can be
     // released where it is to go with it (a shallow compartment wants a grasp high up the object)
+    if (model_.obscured(cmd_.object))
+    {
+      *report = result(TaskReport::UNREACHABLE_OBJECT,
+                       cmd_.object + ": the camera has seen only a blob it cannot name where it is in the last " +
+                           std::to_string(model_.params().blob_frames) +
+                           " pictures or more: something lies on or against it; not reached for until it is seen again");
+      return true;
+    }
     HandPose first_place;
     const std::vector<double> avoid = avoidFor(cmd_.object, now);
     pick_ = pick_place_.pick(cmd_.object, type_, [&](const HandPose& grasp) {
@@ -1139,14 +1147,63 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
       }
       const std::string what = blocker.empty() ? fb.stopped_by : blocker;
       std::string mark;
+      // nothing the world model has is there: mark the spot. Going down with the finger tips leading,
+      // under the tool, up to where the hand stopped (its top a little below the grasp point: the hand
+      // where it stopped is not inside it). Otherwise only where the controller says a finger met it
+      // (an arm link elsewhere may have met it anywhere along the arm): round that finger, up to a
+      // little below the finger tips, which reached it. (Default, seed 2, 130 x: a box a person put on
+      // a spare, seen by the camera as one blob it could not name; the fingers met the box's top on
+      // their way across to the spare, unmarked, and three more put-ins of it ran into it again.)
+      const Eigen::Vector3d tool = ik_.tool(fb.state).translation();
+      bool spot = false;
+      double mx = 0.0, my = 0.0, top = 0.0;
       if (blocker.empty() && params_.unseen_life > 0.0 && fingersLeading())
       {
-        // nothing the world model has is there: mark the spot, up to where the hand stopped
-        const Eigen::Vector3d tool = ik_.tool(fb.state).translation();
-        // (its top a little below the grasp point: the hand where it stopped is not inside it)
-        const double top = tool.z() - 0.005;
-        const std::string id =
-            world_.markUnseen(tool.x(), tool.y(), params_.unseen_radius, top, now + params_.unseen_life);
+        spot = true;
+        mx = tool.x();
+        my = tool.y();
+        top = tool.z() - 0.005;
+      }
+      else if (blocker.empty() && params_.unseen_life > 0.0 && fb.stopped_link.find("finger") != std::string::npos)
+      {
+        // the finger's pad: as far from its root as the tool from the roots' midpoint
+        const auto finger = [&](const ArmState& s, Eigen::Vector3d* pad) {
+          const auto poses = world_.scene().linkPoses(s);
+          const auto f = poses.find(fb.stopped_link), l = poses.find("finger_left_link"),
+                     r = poses.find("finger_right_link");
+          if (f == poses.end() || l == poses.end() || r == poses.end())
+            return false;
+          *pad = f->second.translation() + ik_.tool(s).translation() -
+                 0.5 * (l->second.translation() + r->second.translation());
+          return true;
+        };
+        Eigen::Vector3d pad;
+        if (finger(fb.state, &pad))
+        {
+          spot = true;
+          mx = pad.x();
+          my = pad.y();
+          top = world_.scene().lowest(fb.state, "finger") - 0.005;
+          // what it met lies ahead of it: the mark's centre goes that way, the finger at its edge (round
+          // the finger itself it took in a spare in the next place, which could not be lifted out)
+          Eigen::Vector3d ahead;
+          if (piece_ < pieces_.size() && finger(pieces_[piece_][1], &ahead))
+          {
+            {
+              const Eigen::Vector2d d = (ahead - pad).head<2>();
+              if (d.norm() > 1e-4)
+              {
+                const Eigen::Vector2d c = Eigen::Vector2d(mx, my) + d.normalized() * std::max(0.0, params_.unseen_radius - 0.005);
+                mx = c.x();
+                my = c.y();
+              }
+            }
+          }
+        }
+      }
+      if (spot)
+      {
+        const std::string id = world_.markUnseen(mx, my, params_.unseen_radius, top, now + params_.unseen_life);
         Contact home;
         if (!world_.valid(home_, &home) && home.object == id)
         {
@@ -1156,12 +1213,13 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
           mark = "; not marked as an unseen obstacle: " + home.link + " would touch it at the home pose";
         }
         else
-          mark = "; " + at(tool.x(), tool.y()) + " up to " + num(top) + " m is " + id +
+          mark = "; " + at(mx, my) + " up to " + num(top) + " m is " + id +
                  ", an obstacle the camera does not see, for " + num(params_.unseen_life) + " s";
       }
       fail(fb, TaskReport::COLLISION, blocker,
            cmd_.object + ": the arm stopped at contact with " + what + " (the controller names it " +
-               fb.stopped_by + ")" + mark,
+               fb.stopped_by + (fb.stopped_link.empty() ? "" : ", met by " + fb.stopped_link) + "; the tool at " +
+               at(tool.x(), tool.y()) + ", " + num(tool.z()) + " m)" + mark,
            out, false);
     }
     else if (err <= params_.goal_tolerance)

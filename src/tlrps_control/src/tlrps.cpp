@@ -218,11 +218,12 @@ bool Tlrps::joints(const std::vector<std::string>& names, const std::vector<doub
 }
 
 void Tlrps::status(bool moving, bool force_switch, const std::string& stopped_by, std::uint32_t trajectories,
-                   std::uint32_t gripper_commands)
+                   std::uint32_t gripper_commands, const std::string& stopped_link)
 {
   feedback_.moving = moving;
   feedback_.force_switch = force_switch;
   feedback_.stopped_by = stopped_by;
+  feedback_.stopped_link = stopped_by.empty() ? "" : stopped_link;
   feedback_.trajectories = trajectories;
   feedback_.gripper_commands = gripper_commands;
   have_status_ = true;

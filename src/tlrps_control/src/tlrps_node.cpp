@@ -6,6 +6,7 @@
 #include <ros/package.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
+#include <std_msgs/Empty.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <trajectory_msgs/JointTrajectory.h>
@@ -133,6 +134,7 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   read("add_frames", w.add_frames, w.add_frames);
   read("delete_frames", w.delete_frames, w.delete_frames);
   read("stack_frames", w.stack_frames, w.stack_frames);
+  read("blob_frames", w.blob_frames, w.blob_frames);
   read("refine_frames", w.refine_frames, w.refine_frames);
   read("min_confidence", w.min_confidence, w.min_confidence);
   std::vector<std::string> names;
@@ -239,6 +241,7 @@ public:
     cycle_pub_ = nh.advertise<workcell_msgs::CycleTime>("tlrps/cycle", 10);
     traj_pub_ = nh.advertise<trajectory_msgs::JointTrajectory>("arm/trajectory", 10);
     gripper_pub_ = nh.advertise<std_msgs::Float64>("arm/gripper", 10);
+    idle_pub_ = nh.advertise<std_msgs::Empty>("arm/idle", 10);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("tlrps/markers", 2);
     // who commands TLRPS, latched: CSR issues nothing while a user is in control
     control_pub_ = nh.advertise<std_msgs::String>("tlrps/control", 1, true);
@@ -315,7 +318,8 @@ private:
   void onStatus(const workcell_msgs::ArmStatus& msg)
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    tlrps_.status(msg.moving, msg.force_switch, msg.stopped_by, msg.trajectories, msg.gripper_commands);
+    tlrps_.status(msg.moving, msg.force_switch, msg.stopped_by, msg.trajectories, msg.gripper_commands,
+                  msg.stopped_link);
     // a motion or the gripper ended (or began): the executor goes on at once rather than at its next
     // tick, so the arm does not stand still for a tick between steps (far faster than real time a tick
     // is a large part of a second of plant time)
@@ -471,7 +475,13 @@ private:
     if (u.seq > 0)
       update_pub_.publish(toMsg(u));
     if (ended)
+    {
       report(r);
+      // the arm commands nothing more until the next task: a simulated plant in lockstep (arm_sim)
+      // need not wait its whole limit at real time for a motion that does not come
+      if (!tlrps_.executor().busy())
+        idle_pub_.publish(std_msgs::Empty());
+    }
     writeState(now);
     if (tlrps_.frames() == 0)
       ROS_WARN_THROTTLE(10.0, "tlrps: no workspace description yet on %s",
@@ -516,7 +526,7 @@ private:
   bool kick_ = false;  // the next joint state after a status change runs a step of the executor
   Tlrps tlrps_;
   unsigned long malformed_ = 0;
-  ros::Publisher update_pub_, report_pub_, cycle_pub_, traj_pub_, gripper_pub_, marker_pub_, control_pub_;
+  ros::Publisher update_pub_, report_pub_, cycle_pub_, traj_pub_, gripper_pub_, idle_pub_, marker_pub_, control_pub_;
   ros::Subscriber command_sub_, health_sub_, joints_sub_, status_sub_, vision_sub_;
   ros::ServiceServer control_srv_;
   ros::Timer timer_, marker_timer_;

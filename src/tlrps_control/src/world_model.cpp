@@ -47,6 +47,12 @@ double WorldModel::period(const std::string& type) const
   return it == params_.symmetry.end() ? 360.0 : it->second;
 }
 
+bool WorldModel::obscured(const std::string& id) const
+{
+  const auto it = objects_.find(id);
+  return params_.blob_frames > 0 && it != objects_.end() && it->second.blob >= params_.blob_frames;
+}
+
 bool WorldModel::carries(const std::string& id) const
 {
   for (const auto& kv : objects_)
@@ -157,6 +163,10 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
                                (d.type != o.type && std::hypot(d.x - o.x, d.y - o.y) < params_.min_separation)));
     if (glimpsed)
       o.missed = 0;
+    bool blob = false;  // a blob the classifier could not name, where it is
+    for (const auto& d : all)
+      blob = blob || (std::isfinite(d.x) && std::isfinite(d.y) && (d.type == "unknown" || d.confidence < params_.min_confidence) &&
+                      std::hypot(d.x - o.x, d.y - o.y) <= params_.gate);
     // only another type seen right on it (and not it): a misread, or a part put on top of it
     bool other_on = false;
     for (const auto& d : dets)
@@ -168,9 +178,13 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     const auto r = params_.radius.find(o.type);
     // the object may be up to move_threshold from where the model has it (smaller displacements are
     // not a Move): hidden if the arm hides any of it there
-    const bool missing =
-        !glimpsed && !matched_objects.count(it->first) && !o.held &&
+    const bool in_view =
         !hidden(o.x, o.y, occluders, (r == params_.radius.end() ? 0.0 : r->second) + params_.move_threshold);
+    const bool missing = !glimpsed && !matched_objects.count(it->first) && !o.held && in_view;
+    if (matched_objects.count(it->first) || o.held || (in_view && !blob))
+      o.blob = 0;
+    else if (in_view)
+      ++o.blob;  // (under the arm: neither, as it was)
     if (missing && ++o.missed == 1)
       newly_missed_.push_back(it->first);
     if (missing && o.missed >= params_.delete_frames)

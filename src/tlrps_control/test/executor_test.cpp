@@ -66,6 +66,7 @@ struct Cell
     fb.moving = plant.moving() || plant.fingersMoving();
     fb.force_switch = plant.forceSwitch();
     fb.stopped_by = plant.stoppedBy().object;
+    fb.stopped_link = plant.stoppedBy().link;
     fb.trajectories = trajectories;
     for (const auto& k : counts)
       if (k.first <= t - status_lag + 1e-9)
@@ -649,6 +650,81 @@ TEST(Executor, AStopAcrossTheWayMarksNoUnseenObstacleRoundTheTool)
   EXPECT_EQ(r.detail.find("unseen-"), std::string::npos) << r.detail;
   EXPECT_EQ(c.exec->world().unseenCount(), 0u) << r.detail;
   EXPECT_EQ(c.exec->held(), "");
+}
+
+TEST(Executor, AFingerMeetingAPartTheWorldModelLacksOnTheWayMarksItsSpot)
+{
+  // default, seed 2, 130 x: a person put a box on a spare cylinder, and the camera saw the two as one
+  // blob it could not name. On the way across to the cylinder a finger met the box's top, not going
+  // straight down (no mark round the tool), and three more put-ins of the cylinder ran into it. Here
+  // the camera is blind, and two boxes stacked appear ahead of the hand as it goes across, low, to
+  // the cylinder: the spot ahead of the finger that met them is an obstacle the camera does not see,
+  // and the next put-in of the cylinder is refused before any motion
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  const std::string id = c.seen(p);
+  ASSERT_FALSE(id.empty());
+  c.camera = false;
+  std::vector<std::string> stack;
+  Eigen::Vector3d before(0.0, 0.0, 1.0);
+  const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-2-2", 0, 0, 60.0, [&] {
+    const Eigen::Vector3d tool = c.plant.linkPoses(c.plant.arm()).at("tool_link").translation();
+    const Eigen::Vector3d v = tool - before;
+    before = tool;
+    const Eigen::Vector2d to = Eigen::Vector2d(0.10, 0.20) - tool.head<2>();
+    // across, low, on the way to the cylinder, not yet over it
+    if (!stack.empty() || !c.plant.held().empty() || c.toolZ() > 0.1 || to.norm() < 0.05 ||
+        v.head<2>().norm() < 1e-5 || std::abs(v.z()) > v.head<2>().norm() ||
+        std::hypot(c.plant.objects().at(p).position.x() - 0.10, c.plant.objects().at(p).position.y() - 0.20) > 0.002)
+      return;
+    const Eigen::Vector2d at = tool.head<2>() + v.head<2>().normalized() * 0.035;
+    try
+    {
+      const std::string a = c.plant.addObject("box", at.x(), at.y(), 0.0);
+      stack = { a, c.plant.addObject("box", at.x(), at.y(), 0.0) };
+    }
+    catch (const std::exception&)
+    {
+      // where the arm is (a finger there): a step later
+    }
+  });
+  ASSERT_EQ(stack.size(), 2u) << "the script never ran: " << r.detail;
+  EXPECT_GT(c.plant.objects().at(stack[1]).position.z(), 0.05) << "stacked";
+  EXPECT_EQ(r.outcome, TaskReport::COLLISION) << r.detail;
+  EXPECT_NE(r.detail.find("met by finger"), std::string::npos) << r.detail;
+  EXPECT_NE(r.detail.find("unseen-"), std::string::npos) << r.detail;
+  EXPECT_EQ(c.exec->world().unseenCount(), 1u) << r.detail;
+  EXPECT_LT(c.fromHome(), 0.01) << r.detail;
+  const std::uint32_t sent = c.trajectories;
+  const TaskReport again = c.command(TaskCommand::PUT_IN, id, "compartment-2-2");
+  EXPECT_EQ(again.outcome, TaskReport::UNREACHABLE_OBJECT) << again.detail;
+  EXPECT_EQ(c.trajectories, sent) << "refused before any motion: " << again.detail;
+  EXPECT_EQ(c.plant.objects().size(), 3u) << "nothing lost";
+}
+
+TEST(Executor, AnObjectTheCameraSeesOnlyAsAnUnnamedBlobIsNotReachedFor)
+{
+  // a box a person put on a spare cylinder is, from above, one blob the classifier cannot name
+  // (WorldModel::obscured): the put-in of the cylinder is refused before any motion, and once the
+  // cylinder is seen by name again it goes in
+  Cell c;
+  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  const std::string id = c.seen(p);
+  ASSERT_FALSE(id.empty());
+  c.camera = false;
+  for (int k = 0; k < c.model.params().blob_frames; ++k)
+    c.model.update({ Detection{ "unknown", 0.106, 0.205, 0.0, 1.0 } }, c.exec->occluders(c.plant.arm()));
+  ASSERT_TRUE(c.model.obscured(id));
+  const std::uint32_t sent = c.trajectories;
+  TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1");
+  EXPECT_EQ(r.outcome, TaskReport::UNREACHABLE_OBJECT) << r.detail;
+  EXPECT_NE(r.detail.find("blob"), std::string::npos) << r.detail;
+  EXPECT_EQ(c.trajectories, sent) << "no motion";
+  c.camera = true;
+  c.run(1.0);
+  EXPECT_FALSE(c.model.obscured(id));
+  r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1");
+  EXPECT_EQ(r.outcome, TaskReport::DONE) << r.detail;
 }
 
 TEST(Executor, AContactTheWorldModelDidNotKnowIsACollisionToo)

@@ -271,6 +271,41 @@ TEST(WorldModel, AnUnknownBlobWhereAnObjectIsKeepsItAlive)
   EXPECT_EQ(gone[0].kind, Change::DELETE);
 }
 
+// a box a person put on a spare cylinder, off its axis: from above one blob the classifier cannot name
+TEST(WorldModel, AnObjectSeenOnlyAsAnUnnamedBlobForBlobFramesIsObscuredUntilSeenAgain)
+{
+  WorldModel m;
+  const int n = WorldModelParams().blob_frames;
+  ASSERT_GT(n, 1);
+  frames(m, { Detection{ "cylinder", 0.05, 0.245, 0.0 } }, 3);
+  ASSERT_NE(m.find("cylinder-1"), nullptr);
+  EXPECT_FALSE(m.obscured("cylinder-1"));
+  const Detection blob{ "unknown", 0.056, 0.25, 0.0, 1.0 };
+  // a frame or two (a misread): not yet; the arm hiding it: neither counted nor reset
+  frames(m, { blob }, n - 1);
+  EXPECT_FALSE(m.obscured("cylinder-1"));
+  frames(m, { blob }, 3, { Occluder{ 0.05, 0.245, 0.05 } });
+  EXPECT_FALSE(m.obscured("cylinder-1"));
+  frames(m, { blob }, 1);
+  EXPECT_TRUE(m.obscured("cylinder-1")) << "n frames of the blob in view";
+  ASSERT_NE(m.find("cylinder-1"), nullptr) << "kept: something is there";
+  // the part on it taken away: the cylinder is seen by name again, at once not obscured
+  frames(m, { Detection{ "cylinder", 0.05, 0.245, 0.0 } }, 1);
+  EXPECT_FALSE(m.obscured("cylinder-1"));
+  // a blob one frame, the cylinder the next: the count starts again
+  for (int k = 0; k < 2 * n; ++k)
+    m.update({ k % 2 ? Detection{ "cylinder", 0.05, 0.245, 0.0 } : blob }, {});
+  EXPECT_FALSE(m.obscured("cylinder-1"));
+  EXPECT_FALSE(m.obscured("no-such-object"));
+  // off: never
+  WorldModelParams off;
+  off.blob_frames = 0;
+  WorldModel o(off);
+  frames(o, { Detection{ "cylinder", 0.05, 0.245, 0.0 } }, 3);
+  frames(o, { blob }, 3 * n);
+  EXPECT_FALSE(o.obscured("cylinder-1"));
+}
+
 TEST(WorldModel, AnObjectMisreadAsAnotherTypeIsNoNewObject)
 {
   WorldModel m;

@@ -3,6 +3,7 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
+#include <std_msgs/Empty.h>
 #include <std_msgs/Float64.h>
 #include <trajectory_msgs/JointTrajectory.h>
 #include <workcell_msgs/ArmStatus.h>
@@ -62,6 +63,10 @@ struct ArmSimParams
   // milliseconds times the real-time factor (at 100 x a 3 ms round trip was 0.3 s of plant time, and
   // on a busy machine twice that): the plant's figures do not depend on the machine's load.
   double lockstep = 0.1;
+  // after arm/idle (the controller commands nothing more until its next task), the real-time pace
+  // lasts this many wall seconds at most: enough for a next task sent at once (CSR answers a report in
+  // 1 to 3 ms through ROS, p99), and a task that does not come costs this, not the whole ~lockstep
+  double lockstep_idle = 0.02;
   // the plant's state, written at every change and every state_period s of wall time, from which a
   // respawned arm_sim of the same launch (the same /run_id and files) carries on ("": none kept)
   std::string state_file;
@@ -87,6 +92,7 @@ ArmSimParams loadParams(const ros::NodeHandle& pnh)
   pnh.param("wait_for", p.wait_for, p.wait_for);
   pnh.param("wait_timeout", p.wait_timeout, p.wait_timeout);
   pnh.param("lockstep", p.lockstep, p.lockstep);
+  pnh.param("lockstep_idle", p.lockstep_idle, p.lockstep_idle);
   const char* ros_home = std::getenv("ROS_HOME");
   const char* home = std::getenv("HOME");
   p.state_file = (ros_home ? std::string(ros_home) : std::string(home ? home : ".") + "/.ros") + "/arm_sim_state";
@@ -115,6 +121,7 @@ public:
       clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     traj_sub_ = nh.subscribe("arm/trajectory", 10, &ArmSim::onTrajectory, this);
     gripper_sub_ = nh.subscribe("arm/gripper", 10, &ArmSim::onGripper, this);
+    idle_sub_ = nh.subscribe("arm/idle", 10, &ArmSim::onIdle, this);
     services_.push_back(nh.advertiseService("sim/spawn", &ArmSim::onSpawn, this));
     services_.push_back(nh.advertiseService("sim/move", &ArmSim::onMove, this));
     services_.push_back(nh.advertiseService("sim/remove", &ArmSim::onRemove, this));
@@ -217,7 +224,19 @@ public:
       {
         const ros::WallTime due = wall_start + ros::WallDuration((t - plant_start) / factor);
         const ros::WallTime now = ros::WallTime::now();
-        if (due > now)
+        if (due > now && lockstep_.active())
+        {
+          // at real time, waiting for the controller: its command ends the wait when it comes, not at
+          // the end of the step (5 ms of wall time), so the plant goes on at full pace at once; other
+          // callbacks (its own /clock among them) are served and the wait goes on
+          ros::WallTime w = now;
+          while (w < due && lockstep_.awaiting(w.toSec()) && ros::ok())
+          {
+            ros::getGlobalCallbackQueue()->callAvailable(due - w);
+            w = ros::WallTime::now();
+          }
+        }
+        else if (due > now)
           (due - now).sleep();
         else if ((now - due).toSec() > 1.0)
         {
@@ -229,9 +248,11 @@ public:
     }
     if (lockstep_.waits() > 0)
       std::fprintf(stderr, "arm_sim: the arm came to rest %lu times, %lu of them answered by the controller within "
-                   "~lockstep (%.3f s); the plant went at real time for %.1f s of its %.1f s (%.1f s of wall time)\n",
+                   "~lockstep (%.3f s), %lu cut to ~lockstep_idle (%.3f s) by arm/idle; the plant went at real "
+                   "time for %.1f s of its %.1f s (%.1f s of wall time)\n",
                    static_cast<unsigned long>(lockstep_.waits()), static_cast<unsigned long>(lockstep_.answered()),
-                   params_.lockstep, lockstep_.plantSeconds(), plant_->time(), lockstep_.wallSeconds());
+                   params_.lockstep, static_cast<unsigned long>(lockstep_.idles()), params_.lockstep_idle,
+                   lockstep_.plantSeconds(), plant_->time(), lockstep_.wallSeconds());
   }
 
   /** @brief Carry on from the state file if the last arm_sim of this launch left one (a respawn). */
@@ -327,6 +348,12 @@ private:
   ros::Time stamp() const
   {
     return own_clock_ ? ros::Time(start_offset_ + plant_->time()) : ros::Time::now();
+  }
+
+  /** @brief The controller commands nothing more until its next task: the lockstep ends soon. */
+  void onIdle(const std_msgs::Empty&)
+  {
+    lockstep_.idle(ros::WallTime::now().toSec(), params_.lockstep_idle);
   }
 
   void onTrajectory(const trajectory_msgs::JointTrajectory& msg)
@@ -538,7 +565,7 @@ private:
   ros::WallTime last_display_;
   std::vector<std::string> names_;
   ros::Publisher joints_pub_, display_pub_, status_pub_, health_pub_, objects_pub_, clock_pub_;
-  ros::Subscriber traj_sub_, gripper_sub_;
+  ros::Subscriber idle_sub_, traj_sub_, gripper_sub_;
   std::vector<ros::ServiceServer> services_;
   std::vector<std::pair<std::string, bool>> last_health_;
   workcell_msgs::ArmStatus last_status_;

@@ -457,3 +457,37 @@ TEST(Lockstep, RealTimeFromRestUntilTheNextCommandOrTheLimit)
   EXPECT_FALSE(off.step(1.0, 1.0, true, false));
   EXPECT_DOUBLE_EQ(off.factor(100.0), 100.0);
 }
+
+// arm/idle: the controller commands nothing more until its next task; the real-time pace is cut short
+TEST(Lockstep, IdleCutsTheRealTimePaceToTheIdleLimit)
+{
+  Lockstep l(0.1);
+  EXPECT_TRUE(l.step(10.0, 100.0, true, false));      // at rest: real time, until 10.1
+  l.idle(10.005, 0.02);                               // until 10.025 now
+  EXPECT_EQ(l.idles(), 1u);
+  EXPECT_FALSE(l.step(10.02, 100.02, false, false));
+  EXPECT_DOUBLE_EQ(l.factor(100.0), 1.0);             // a task sent at once still meets real time
+  EXPECT_TRUE(l.step(10.03, 100.03, false, false));   // none came: full pace after 25 ms, not 100
+  EXPECT_DOUBLE_EQ(l.factor(100.0), 100.0);
+  EXPECT_EQ(l.answered(), 0u);
+  // an idle while moving, or later than the cut, changes nothing
+  EXPECT_FALSE(l.step(11.0, 200.0, false, true));
+  l.idle(11.0, 0.02);
+  EXPECT_TRUE(l.step(11.5, 250.0, true, false));      // rest: the whole limit, the idle was before it
+  EXPECT_FALSE(l.step(11.55, 250.05, false, false));
+  l.idle(11.59, 0.02);                                // less than the cut left: unchanged
+  EXPECT_EQ(l.idles(), 1u);
+  EXPECT_FALSE(l.step(11.599, 250.099, false, false));
+  EXPECT_TRUE(l.step(11.61, 250.11, false, false));
+}
+
+TEST(Lockstep, AwaitingUntilTheCommandOrTheLimit)
+{
+  Lockstep l(0.1);
+  EXPECT_FALSE(l.awaiting(10.0));
+  l.step(10.0, 100.0, true, false);
+  EXPECT_TRUE(l.awaiting(10.05));
+  EXPECT_FALSE(l.awaiting(10.1));
+  l.commanded();
+  EXPECT_FALSE(l.awaiting(10.05));
+}

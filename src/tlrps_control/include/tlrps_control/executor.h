@@ -102,6 +102,7 @@ struct ArmFeedback
   bool moving = false;          // a trajectory or the fingers are moving
   bool force_switch = false;    // the fingers closed on an object
   std::string stopped_by;       // the last trajectory stopped at contact (what the controller says it hit)
+  std::string stopped_link;     // and the link (or held object) that made the contact, if it says ("": not)
   std::uint32_t trajectories = 0;     // trajectories the arm has received so far
   std::uint32_t gripper_commands = 0; // gripper commands the arm has received so far
   double wall = -1.0;  // wall-clock s when this feedback is used (< 0: unknown, the plant's clock stands in)

@@ -89,9 +89,10 @@ public:
    *  arm had from a little before it was taken until now hiding the table, not only the latest pose. */
   bool joints(const std::vector<std::string>& names, const std::vector<double>& positions, std::string* why,
               double stamp = -1.0);
-  /** @brief The arm's status (moving, force switch, stop, command counts). */
+  /** @brief The arm's status (moving, force switch, stop and the link that made the contact, command
+   *  counts). */
   void status(bool moving, bool force_switch, const std::string& stopped_by, std::uint32_t trajectories,
-              std::uint32_t gripper_commands);
+              std::uint32_t gripper_commands, const std::string& stopped_link = "");
 
   /** @brief A task-level command. arm_connected: the arm subscribes to what TLRPS sends. True when it
    *  ended at once (report filled), false when under way. wall: the wall-clock time (s; < 0 unknown),

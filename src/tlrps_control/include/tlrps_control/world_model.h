@@ -66,6 +66,8 @@ struct WorldObject
   bool held = false;
   std::string under;    // the object it was seen put on (a stack, see WorldModelParams::stack_frames); "" none
   int covered = 0;      // consecutive frames in which only another type was seen right on it
+  int blob = 0;         // consecutive frames in which only a blob the camera could not name was seen where
+                        // it is, none of it under the arm (see WorldModelParams::blob_frames)
   int samples = 1;      // detections its pose is the mean of since it was added or last moved (at most
                         // WorldModelParams::refine_frames)
 };
@@ -94,6 +96,13 @@ struct WorldModelParams
   // this many consecutive frames (a misread lasts a frame or two), that is a new object resting on it:
   // it is added (WorldObject::under), the one below kept, hidden, until the top one is taken off
   int stack_frames = 20;
+  // a known object seen, none of it under the arm, only as a blob the camera cannot name (an "unknown"
+  // detection within gate) in this many consecutive frames: something it cannot name lies on or against
+  // it (a box a person put on a spare cylinder is one blob from above; default, seed 2, 100 and 130 x:
+  // every put-in of the spare ran into the box). It is kept (obscured()), and TLRPS does not reach for
+  // it (UNREACHABLE_OBJECT) until it is seen by name again. A misread, or the arm's edge on it, lasts a
+  // frame or two (0: off)
+  int blob_frames = 5;
   // per type: degrees after which its outline repeats (box 180, triangle 120, cylinder 0 = any);
   // a type not listed repeats only after a full turn
   std::map<std::string, double> symmetry;
@@ -198,6 +207,13 @@ public:
     return objects_;
   }
   const WorldObject* find(const std::string& id) const;
+  /** @brief Whether object id has been seen only as a blob the camera cannot name in the last
+   *  blob_frames frames (something on or against it; WorldModelParams::blob_frames). */
+  bool obscured(const std::string& id) const;
+  const WorldModelParams& params() const
+  {
+    return params_;
+  }
   /** @brief Whether an object (not in the hand) rests on id. */
   bool carries(const std::string& id) const;
 

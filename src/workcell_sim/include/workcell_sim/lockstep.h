@@ -3,6 +3,7 @@
 // in seconds; the node feeds it once per step and paces the plant at factor().
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 namespace workcell_sim
@@ -51,6 +52,19 @@ public:
     until_ = 0.0;
   }
 
+  /** @brief The controller says it commands nothing more until its next task (arm/idle): what is left
+   *  of the real-time pace is cut to `idle_limit` wall seconds from `wall`, long enough for the task
+   *  to come at once (its sender's milliseconds are still the plant's), short enough that a task that
+   *  does not come costs idle_limit, not the whole limit. */
+  void idle(double wall, double idle_limit)
+  {
+    if (until_ > wall + idle_limit)
+    {
+      until_ = wall + std::max(0.0, idle_limit);
+      ++idles_;
+    }
+  }
+
   /** @brief The pace for a plant asked to run at real_time_factor (0 or less: unpaced): real time while
    *  active, but a plant asked to run slower than real time is never made faster. */
   double factor(double real_time_factor) const
@@ -62,6 +76,12 @@ public:
   {
     return active_;
   }
+  /** @brief Whether, at wall time `wall`, the real-time pace still waits for the controller (no
+   *  command since the rest, the limit not reached): a node may wait for its command until then. */
+  bool awaiting(double wall) const
+  {
+    return wall < until_;
+  }
   std::uint64_t waits() const
   {
     return waits_;
@@ -69,6 +89,11 @@ public:
   std::uint64_t answered() const
   {
     return answered_;
+  }
+  /** @brief Rests whose real-time pace arm/idle cut short. */
+  std::uint64_t idles() const
+  {
+    return idles_;
   }
   double plantSeconds() const
   {
@@ -85,7 +110,7 @@ private:
   bool active_ = false;
   bool answered_now_ = false;
   double from_plant_ = 0.0, from_wall_ = 0.0;
-  std::uint64_t waits_ = 0, answered_ = 0;
+  std::uint64_t waits_ = 0, answered_ = 0, idles_ = 0;
   double plant_ = 0.0, wall_ = 0.0;
 };
 }  // namespace workcell_sim
