@@ -3,7 +3,7 @@
 seconds, the real nodes (workcell_run.py, as scripts/demo runs them), one run at a time so that each has
 the machine to itself. For each seed: at 10 x with the camera (the reference), at 100 x with the
 camera and the classifier without arm_sim's lockstep and at 130 x with it, and at 300 x with
-truth_vision without it and 400 x with it (CASES). Each row gives the real-time factor the
+truth_vision without it and 480 x with it (CASES). Each row gives the real-time factor the
 plant's clock reached, the exceptions TLRPS reported (FAILED_GRASP, COLLISION, REJECTED), commands
 done, availability and the mean plant seconds of a put-in; the goals beside them.
 
@@ -24,7 +24,7 @@ SCENARIO = os.path.join(ROOT, 'src', 'workcell_description', 'config', 'scenario
 # between motions are multiplied by it (the clock's goal met, the cycle's not); with it those
 # milliseconds cost real time, and 130 x asked is about 100 x reached (workcell_sim's README, Lockstep).
 CASES = [('camera', 10.0, 0.1, None), ('camera', 100.0, 0.0, 100.0), ('camera', 130.0, 0.1, 100.0),
-         ('truth', 300.0, 0.0, 300.0), ('truth', 400.0, 0.1, 300.0)]
+         ('truth', 300.0, 0.0, 300.0), ('truth', 480.0, 0.1, 300.0)]
 
 
 def run(vision, speed, lockstep, seed, seconds, out):

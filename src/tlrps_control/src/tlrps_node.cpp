@@ -23,6 +23,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <workcell_lcm/codec.h>
 #include <workcell_lcm/ros.h>
+#include <workcell_lcm/udpm_reader.h>
 
 #include "markers.h"
 #include "tlrps_control/tlrps.h"
@@ -53,6 +54,10 @@ struct TlrpsNodeParams
   std::string vision = "lcm";                 // lcm: LCM channel; ros: /vision/workspace
   std::string lcm_url;                        // "" = LCM's default (udpm://239.255.76.67:7667?ttl=0)
   std::string lcm_channel = "VISION_WORKSPACE";
+  // who reads LCM: "direct" (workcell_lcm::UdpmReader, one thread on the multicast socket: one thread
+  // wake-up a message, where liblcm 1.3's udpm has two), or "liblcm"; a URL that is not udpm:// is
+  // always liblcm's
+  std::string lcm_reader = "direct";
   double rate = 100.0;                        // Hz of the executor's loop (ROS time)
   double marker_rate = 5.0;                   // Hz; 0 = no markers
   std::string csr_node = "csr";               // the one node whose commands may say source "csr" ("": any)
@@ -80,6 +85,7 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   read("vision", p.vision, p.vision);
   read("lcm_url", p.lcm_url, p.lcm_url);
   read("lcm_channel", p.lcm_channel, p.lcm_channel);
+  read("lcm_reader", p.lcm_reader, p.lcm_reader);
   read("rate", p.rate, p.rate);
   read("marker_rate", p.marker_rate, p.marker_rate);
   read("csr_node", p.csr_node, p.csr_node);
@@ -227,6 +233,8 @@ public:
   {
     if (p.vision != "lcm" && p.vision != "ros")
       throw std::runtime_error("vision must be lcm or ros, not '" + p.vision + "'");
+    if (p.lcm_reader != "direct" && p.lcm_reader != "liblcm")
+      throw std::runtime_error("lcm_reader must be direct or liblcm, not '" + p.lcm_reader + "'");
     if (!(p.rate > 0.0))
       throw std::runtime_error("rate must be positive");
     update_pub_ = nh.advertise<workcell_msgs::WorldUpdate>(
@@ -255,14 +263,32 @@ public:
       vision_sub_ = nh.subscribe("vision/workspace", 10, &TlrpsNode::onVisionRos, this);
     else
     {
-      lcm_ = std::make_unique<lcm::LCM>(p.lcm_url);
-      if (!lcm_->good())
-        throw std::runtime_error("LCM could not start on '" + p.lcm_url + "'");
-      lcm_->subscribe(p.lcm_channel, &TlrpsNode::onVisionLcm, this);
-      lcm_thread_ = std::thread([this] {
-        while (running_)
-          lcm_->handleTimeout(100);
-      });
+      workcell_lcm::UdpmAddress udpm;
+      std::string not_udpm;
+      if (p.lcm_reader == "direct" && workcell_lcm::parseUdpmUrl(p.lcm_url, &udpm, &not_udpm))
+      {
+        const std::string channel = p.lcm_channel;
+        reader_ = std::make_unique<workcell_lcm::UdpmReader>(
+            udpm, [this, channel](const std::string& c, const std::uint8_t* data, std::size_t size) {
+              if (c == channel)
+                onVisionBytes(data, size, c);
+            });
+        if (!reader_->ok())
+          throw std::runtime_error("LCM could not start on '" + p.lcm_url + "': " + reader_->why());
+      }
+      else
+      {
+        if (p.lcm_reader == "direct")
+          ROS_INFO("tlrps: %s; liblcm reads it", not_udpm.c_str());
+        lcm_ = std::make_unique<lcm::LCM>(p.lcm_url);
+        if (!lcm_->good())
+          throw std::runtime_error("LCM could not start on '" + p.lcm_url + "'");
+        lcm_->subscribe(p.lcm_channel, &TlrpsNode::onVisionLcm, this);
+        lcm_thread_ = std::thread([this] {
+          while (running_)
+            lcm_->handleTimeout(100);
+        });
+      }
     }
     timer_ = nh.createTimer(ros::Duration(1.0 / p.rate), &TlrpsNode::onTimer, this);
     if (p.marker_rate > 0.0)
@@ -274,6 +300,8 @@ public:
   ~TlrpsNode()
   {
     running_ = false;
+    if (reader_)
+      reader_->stop();
     if (lcm_thread_.joinable())
       lcm_thread_.join();
   }
@@ -281,9 +309,14 @@ public:
 private:
   void onVisionLcm(const lcm::ReceiveBuffer* rb, const std::string& channel)
   {
+    onVisionBytes(rb->data, rb->data_size, channel);
+  }
+
+  void onVisionBytes(const void* data, std::size_t size, const std::string& channel)
+  {
     workcell_lcm::Workspace ws;
     std::string why;
-    if (!workcell_lcm::decodeWorkspace(rb->data, rb->data_size, &ws, &why))
+    if (!workcell_lcm::decodeWorkspace(data, size, &ws, &why))
     {
       ++malformed_;
       ROS_ERROR_THROTTLE(5.0, "tlrps: dropped a packet on LCM %s (%lu so far): %s", channel.c_str(),
@@ -531,6 +564,7 @@ private:
   ros::ServiceServer control_srv_;
   ros::Timer timer_, marker_timer_;
   std::unique_ptr<lcm::LCM> lcm_;
+  std::unique_ptr<workcell_lcm::UdpmReader> reader_;
   std::thread lcm_thread_;
   std::atomic<bool> running_{ true };
 };

@@ -1,19 +1,23 @@
 // latency_bench: one-way latency of the same workspace description (30 detections) on LCM and on ROS,
 // in the same run. One process sends at `rate` Hz, every other message on LCM and the others on ROS;
 // the other process receives both and measures now minus the send time (wall clock, one machine).
+// LCM is received as tlrps_node receives it: by workcell_lcm::UdpmReader (--lcm-reader direct, the
+// default), or by liblcm's udpm (--lcm-reader liblcm: its own thread, then a pipe to ours).
 //   latency_bench send [--count N] [--rate HZ] [--lcm-url URL]
-//   latency_bench receive [--count N] [--lcm-url URL] [--json OUT.json]
+//   latency_bench receive [--count N] [--lcm-url URL] [--lcm-reader direct|liblcm] [--json OUT.json]
 #include <ros/ros.h>
 #include <workcell_msgs/WorkspaceDescription.h>
 
 #include <lcm/lcm-cpp.hpp>
 
 #include <workcell_lcm/ros.h>
+#include <workcell_lcm/udpm_reader.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -44,7 +48,7 @@ int main(int argc, char** argv)
   const std::string mode = argv[1];
   int count = 2000;
   double rate = 200.0;
-  std::string url, json;
+  std::string url, json, reader = "direct";
   for (int i = 2; i + 1 < argc; i += 2)
   {
     const std::string a = argv[i];
@@ -56,6 +60,13 @@ int main(int argc, char** argv)
       url = argv[i + 1];
     else if (a == "--json")
       json = argv[i + 1];
+    else if (a == "--lcm-reader")
+      reader = argv[i + 1];
+  }
+  if (reader != "direct" && reader != "liblcm")
+  {
+    std::fprintf(stderr, "latency_bench: --lcm-reader must be direct or liblcm, not '%s'\n", reader.c_str());
+    return 2;
   }
   ros::NodeHandle nh;
   lcm::LCM lc(url);
@@ -118,12 +129,44 @@ int main(int argc, char** argv)
       v->push_back(now - static_cast<double>(w.sent_utime));
     }
   } h{ &m, &lcm_us };
-  lc.subscribe("BENCH_WORKSPACE", &H::on, &h);
   std::atomic<bool> run{ true };
-  std::thread t([&] {
-    while (run)
-      lc.handleTimeout(20);
-  });
+  std::thread t;
+  std::unique_ptr<workcell_lcm::UdpmReader> direct;
+  workcell_lcm::UdpmAddress address;
+  std::string why;
+  if (reader == "direct")
+  {
+    if (!workcell_lcm::parseUdpmUrl(url, &address, &why))
+    {
+      std::fprintf(stderr, "latency_bench: %s\n", why.c_str());
+      return 2;
+    }
+    direct = std::make_unique<workcell_lcm::UdpmReader>(
+        address, [&](const std::string& channel, const std::uint8_t* data, std::size_t size) {
+          if (channel != "BENCH_WORKSPACE")
+            return;
+          const double now = wallUs();
+          workcell_lcm::Workspace w;
+          std::string bad;
+          if (!workcell_lcm::decodeWorkspace(data, size, &w, &bad))
+            return;
+          std::lock_guard<std::mutex> g(m);
+          lcm_us.push_back(now - static_cast<double>(w.sent_utime));
+        });
+    if (!direct->ok())
+    {
+      std::fprintf(stderr, "latency_bench: %s\n", direct->why().c_str());
+      return 1;
+    }
+  }
+  else
+  {
+    lc.subscribe("BENCH_WORKSPACE", &H::on, &h);
+    t = std::thread([&] {
+      while (run)
+        lc.handleTimeout(20);
+    });
+  }
   ros::AsyncSpinner spinner(1);
   spinner.start();
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(10.0 + count / 100.0);
@@ -137,18 +180,22 @@ int main(int argc, char** argv)
     ros::WallDuration(0.05).sleep();
   }
   run = false;
-  t.join();
+  if (t.joinable())
+    t.join();
+  if (direct)
+    direct->stop();
   spinner.stop();
   std::lock_guard<std::mutex> g(m);
   std::printf("%-36s %10s %10s %8s\n", "one-way latency, 30 detections", "p50 us", "p99 us", "received");
-  std::printf("%-36s %10.1f %10.1f %8zu\n", "LCM (udpm, loopback)", pct(lcm_us, 0.5), pct(lcm_us, 0.99), lcm_us.size());
+  std::printf("%-36s %10.1f %10.1f %8zu\n", reader == "direct" ? "LCM (udpm, loopback; UdpmReader)" : "LCM (udpm, loopback; liblcm)",
+              pct(lcm_us, 0.5), pct(lcm_us, 0.99), lcm_us.size());
   std::printf("%-36s %10.1f %10.1f %8zu\n", "ROS (roscpp TCPROS, nodelay)", pct(ros_us, 0.5), pct(ros_us, 0.99),
               ros_us.size());
   std::printf("LCM p50 / ROS p50: %.2f (goal: at most 0.5)\n", pct(lcm_us, 0.5) / std::max(pct(ros_us, 0.5), 1e-9));
   if (!json.empty())
   {
     std::ofstream out(json);
-    out << "{\"lcm_p50_us\": " << pct(lcm_us, 0.5) << ", \"lcm_p99_us\": " << pct(lcm_us, 0.99)
+    out << "{\"lcm_reader\": \"" << reader << "\", \"lcm_p50_us\": " << pct(lcm_us, 0.5) << ", \"lcm_p99_us\": " << pct(lcm_us, 0.99)
         << ", \"ros_p50_us\": " << pct(ros_us, 0.5) << ", \"ros_p99_us\": " << pct(ros_us, 0.99)
         << ", \"lcm_received\": " << lcm_us.size() << ", \"ros_received\": " << ros_us.size() << "}\n";
     std::printf("written %s\n", json.c_str());
