@@ -69,7 +69,7 @@ def main():
             r['goal_real_time_factor'] = goal
             rows.append(r)
             reached = r['real_time_factor'] or 0.0
-            mark = '' if goal is None else ('at least %g x: %s' % (goal, 'met' if reached >= 0.97 * goal else 'MISSED'))
+            mark = '' if goal is None else ('at least %g x: %s' % (goal, 'met' if reached >= goal else 'MISSED'))
             if r['status']:
                 mark = 'FAILED: %s' % (r['error'] or 'status %s' % r['status'])
             ratio = r['cycle_ratio']
@@ -94,8 +94,22 @@ def main():
                             'reference': e_ref, 'met': e_fast <= e_ref})
             print('  %-6s %5g x lockstep %g seed %d: %d against %d  %s' % (vision, speed, lockstep, seed, e_fast, e_ref,
                                                               'met' if e_fast <= e_ref else 'MISSED'))
+    # and the same availability within the seed-to-seed spread of the 10 x runs
+    ref = [x['availability'] for x in rows if x['speed'] == 10.0 and x['availability'] is not None]
+    spread = {}
+    if ref:
+        lo, hi = min(ref), max(ref)
+        print('availability against the spread of the 10 x runs over the seeds (%.3f to %.3f):' % (lo, hi))
+        for vision, speed, lockstep, goal in CASES[1:]:
+            got = [x['availability'] for x in rows if x['speed'] == speed and x['vision'] == vision
+                   and x['lockstep'] == lockstep and x['availability'] is not None]
+            inside = bool(got) and all(lo <= v <= hi for v in got)
+            spread['%s-%g-%g' % (vision, speed, lockstep)] = {'availability': got, 'within': inside}
+            print('  %-6s %5g x lockstep %g: %s  %s' % (vision, speed, lockstep, ', '.join('%.3f' % v for v in got),
+                                                      'within' if inside else 'OUTSIDE'))
     with open(a.out, 'w') as f:
-        json.dump({'seconds': a.seconds, 'seeds': seeds, 'rows': rows, 'exceptions': summary}, f, indent=1)
+        json.dump({'seconds': a.seconds, 'seeds': seeds, 'rows': rows, 'exceptions': summary,
+                   'availability_spread': spread}, f, indent=1)
     print('(plant seconds each: %g; runs one at a time; json: %s)' % (a.seconds, a.out))
 
 
