@@ -219,10 +219,12 @@ def workcell_metrics_main():
         try:
             pub.publish(msg)
         except rospy.ROSException:
-            if not rospy.is_shutdown():
-                raise
             # the timer fired as the node stopped: the topic is closed, nothing is lost (the soak's
-            # one exception in two simulated hours)
+            # one exception in two simulated hours). rospy closes its topics in its client shutdown
+            # hooks, before is_shutdown() turns true: is_shutdown_requested() covers that moment too
+            # (session 22: the soak test failed once so in scripts/test)
+            if not (rospy.is_shutdown() or rospy.core.is_shutdown_requested()):
+                raise
 
     def write():
         with lock:
