@@ -11,6 +11,7 @@ done, availability and the mean plant seconds of a put-in; the goals beside them
 """
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -94,18 +95,25 @@ def main():
                             'reference': e_ref, 'met': e_fast <= e_ref})
             print('  %-6s %5g x lockstep %g seed %d: %d against %d  %s' % (vision, speed, lockstep, seed, e_fast, e_ref,
                                                               'met' if e_fast <= e_ref else 'MISSED'))
-    # and the same availability within the seed-to-seed spread of the 10 x runs
-    ref = [x['availability'] for x in rows if x['speed'] == 10.0 and x['availability'] is not None]
+    # and the same availability within the seed-to-seed spread: each fast run against the 10 x run of its
+    # seed, no farther than the standard deviation of the 10 x runs over the seeds
+    ref = dict((x['seed'], x['availability']) for x in rows if x['speed'] == 10.0 and x['availability'] is not None)
     spread = {}
-    if ref:
-        lo, hi = min(ref), max(ref)
-        print('availability against the spread of the 10 x runs over the seeds (%.3f to %.3f):' % (lo, hi))
+    if len(ref) > 1:
+        mean = sum(ref.values()) / len(ref)
+        sd = math.sqrt(sum((v - mean) ** 2 for v in ref.values()) / (len(ref) - 1))
+        print('availability against the 10 x run of the same seed, within the 10 x runs\' standard deviation '
+              'over the seeds (%.3f):' % sd)
         for vision, speed, lockstep, goal in CASES[1:]:
-            got = [x['availability'] for x in rows if x['speed'] == speed and x['vision'] == vision
-                   and x['lockstep'] == lockstep and x['availability'] is not None]
-            inside = bool(got) and all(lo <= v <= hi for v in got)
-            spread['%s-%g-%g' % (vision, speed, lockstep)] = {'availability': got, 'within': inside}
-            print('  %-6s %5g x lockstep %g: %s  %s' % (vision, speed, lockstep, ', '.join('%.3f' % v for v in got),
+            diffs = []
+            for seed in seeds:
+                fast = [x for x in rows if x['seed'] == seed and x['speed'] == speed and x['vision'] == vision
+                        and x['lockstep'] == lockstep]
+                if fast and fast[0]['availability'] is not None and seed in ref:
+                    diffs.append(fast[0]['availability'] - ref[seed])
+            inside = bool(diffs) and all(abs(d) <= sd for d in diffs)
+            spread['%s-%g-%g' % (vision, speed, lockstep)] = {'differences': diffs, 'sd_10x': sd, 'within': inside}
+            print('  %-6s %5g x lockstep %g: %s  %s' % (vision, speed, lockstep, ', '.join('%+.3f' % d for d in diffs),
                                                       'within' if inside else 'OUTSIDE'))
     with open(a.out, 'w') as f:
         json.dump({'seconds': a.seconds, 'seeds': seeds, 'rows': rows, 'exceptions': summary,
