@@ -652,6 +652,16 @@ TEST(Executor, AStopAcrossTheWayMarksNoUnseenObstacleRoundTheTool)
   EXPECT_EQ(c.exec->held(), "");
 }
 
+// a cylinder at (0.10, 0.20) that the world model has, then the camera blind: p its plant id, id the
+// world model's
+bool seenThenBlind(Cell& c, std::string* p, std::string* id)
+{
+  *p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  *id = c.seen(*p);
+  c.camera = false;
+  return !id->empty();
+}
+
 TEST(Executor, AFingerMeetingAPartTheWorldModelLacksOnTheWayMarksItsSpot)
 {
   // default, seed 2, 130 x: a person put a box on a spare cylinder, and the camera saw the two as one
@@ -661,10 +671,8 @@ TEST(Executor, AFingerMeetingAPartTheWorldModelLacksOnTheWayMarksItsSpot)
   // the cylinder: the spot ahead of the finger that met them is an obstacle the camera does not see,
   // and the next put-in of the cylinder is refused before any motion
   Cell c;
-  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
-  const std::string id = c.seen(p);
-  ASSERT_FALSE(id.empty());
-  c.camera = false;
+  std::string p, id;
+  ASSERT_TRUE(seenThenBlind(c, &p, &id));
   std::vector<std::string> stack;
   Eigen::Vector3d before(0.0, 0.0, 1.0);
   const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-2-2", 0, 0, 60.0, [&] {
@@ -708,10 +716,8 @@ TEST(Executor, AnObjectTheCameraSeesOnlyAsAnUnnamedBlobIsNotReachedFor)
   // (WorldModel::obscured): the put-in of the cylinder is refused before any motion, and once the
   // cylinder is seen by name again it goes in
   Cell c;
-  const std::string p = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
-  const std::string id = c.seen(p);
-  ASSERT_FALSE(id.empty());
-  c.camera = false;
+  std::string p, id;
+  ASSERT_TRUE(seenThenBlind(c, &p, &id));
   for (int k = 0; k < c.model.params().blob_frames; ++k)
     c.model.update({ Detection{ "unknown", 0.106, 0.205, 0.0, 1.0 } }, c.exec->occluders(c.plant.arm()));
   ASSERT_TRUE(c.model.obscured(id));
