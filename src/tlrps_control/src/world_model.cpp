@@ -155,18 +155,17 @@ std::vector<Change> WorldModel::update(const std::vector<Detection>& all, const 
     WorldObject& o = it->second;
     // a blob the classifier could not name (partly hidden, say), or read as another type, where an
     // object is: something is there
-    bool glimpsed = false;
+    bool glimpsed = false, blob = false;  // blob: one the classifier could not name, where it is
     for (const auto& d : all)
-      glimpsed = glimpsed || (std::isfinite(d.x) && std::isfinite(d.y) &&
-                              (((d.type == "unknown" || d.confidence < params_.min_confidence) &&
-                                std::hypot(d.x - o.x, d.y - o.y) <= params_.gate) ||
-                               (d.type != o.type && std::hypot(d.x - o.x, d.y - o.y) < params_.min_separation)));
+    {
+      if (!std::isfinite(d.x) || !std::isfinite(d.y))
+        continue;
+      const double r = std::hypot(d.x - o.x, d.y - o.y);
+      blob = blob || ((d.type == "unknown" || d.confidence < params_.min_confidence) && r <= params_.gate);
+      glimpsed = glimpsed || blob || (d.type != o.type && r < params_.min_separation);
+    }
     if (glimpsed)
       o.missed = 0;
-    bool blob = false;  // a blob the classifier could not name, where it is
-    for (const auto& d : all)
-      blob = blob || (std::isfinite(d.x) && std::isfinite(d.y) && (d.type == "unknown" || d.confidence < params_.min_confidence) &&
-                      std::hypot(d.x - o.x, d.y - o.y) <= params_.gate);
     // only another type seen right on it (and not it): a misread, or a part put on top of it
     bool other_on = false;
     for (const auto& d : dets)

@@ -112,31 +112,31 @@ TEST(UdpmAssembler, AShortMessageAndFragmentsInAnyOrderAreWholeMessagesOnce)
   Got got;
   UdpmAssembler asm_(got.handler());
   const auto s = shortPacket(1, "VISION_WORKSPACE", "hello");
-  asm_.add(s.data(), s.size(), "a");
+  asm_.add(s.data(), s.size(), 1);
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got.messages[0].first, "VISION_WORKSPACE");
   EXPECT_EQ(got.messages[0].second, "hello");
   // "abcdefghij" in three fragments, the last first, one twice
   const auto f0 = fragment(2, 10, 0, 0, 3, "BIG", "abc"), f1 = fragment(2, 10, 3, 1, 3, "", "defg"),
              f2 = fragment(2, 10, 7, 2, 3, "", "hij");
-  asm_.add(f2.data(), f2.size(), "a");
-  asm_.add(f0.data(), f0.size(), "a");
-  asm_.add(f0.data(), f0.size(), "a");
+  asm_.add(f2.data(), f2.size(), 1);
+  asm_.add(f0.data(), f0.size(), 1);
+  asm_.add(f0.data(), f0.size(), 1);
   EXPECT_EQ(got.size(), 1u) << "not whole yet";
-  asm_.add(f1.data(), f1.size(), "a");
+  asm_.add(f1.data(), f1.size(), 1);
   ASSERT_EQ(got.size(), 2u);
   EXPECT_EQ(got.messages[1].first, "BIG");
   EXPECT_EQ(got.messages[1].second, "abcdefghij");
-  asm_.add(f1.data(), f1.size(), "a");  // a late copy starts a message that never ends: nothing handed on
+  asm_.add(f1.data(), f1.size(), 1);  // a late copy starts a message that never ends: nothing handed on
   EXPECT_EQ(got.size(), 2u);
   EXPECT_EQ(asm_.counts().malformed, 0u);
   // two senders' fragments interleaved are two messages
   const auto x0 = fragment(7, 4, 0, 0, 2, "X", "12"), x1 = fragment(7, 4, 2, 1, 2, "", "34");
   const auto y0 = fragment(7, 4, 0, 0, 2, "Y", "ab"), y1 = fragment(7, 4, 2, 1, 2, "", "cd");
-  asm_.add(x0.data(), x0.size(), "x");
-  asm_.add(y0.data(), y0.size(), "y");
-  asm_.add(y1.data(), y1.size(), "y");
-  asm_.add(x1.data(), x1.size(), "x");
+  asm_.add(x0.data(), x0.size(), 2);
+  asm_.add(y0.data(), y0.size(), 3);
+  asm_.add(y1.data(), y1.size(), 3);
+  asm_.add(x1.data(), x1.size(), 2);
   ASSERT_EQ(got.size(), 4u);
   EXPECT_EQ(got.messages[2].second, "abcd");
   EXPECT_EQ(got.messages[3].second, "1234");
@@ -162,17 +162,17 @@ TEST(UdpmAssembler, GarbageAndAMessageLeftUnfinishedAreCountedNotHandedOn)
   bad.push_back(fragment(3, 4, 0, 0, 0, "C", "ab"));        // no fragments at all
   bad.push_back(fragment(3, 0xffffffffu, 0, 0, 2, "C", "ab"));  // a size no message may have
   for (const auto& p : bad)
-    asm_.add(p.data(), p.size(), "s");
+    asm_.add(p.data(), p.size(), 4);
   EXPECT_EQ(got.size(), 0u);
   EXPECT_EQ(asm_.counts().malformed, bad.size());
   // a fragment lost: the sender's next message replaces the unfinished one, which is counted
   const auto a0 = fragment(10, 4, 0, 0, 2, "C", "ab");
-  asm_.add(a0.data(), a0.size(), "s");
+  asm_.add(a0.data(), a0.size(), 4);
   const auto b = shortPacket(11, "C", "next");
-  asm_.add(b.data(), b.size(), "s");  // a short message does not end the partial one
+  asm_.add(b.data(), b.size(), 4);  // a short message does not end the partial one
   const auto c0 = fragment(12, 4, 0, 0, 2, "C", "wx"), c1 = fragment(12, 4, 2, 1, 2, "", "yz");
-  asm_.add(c0.data(), c0.size(), "s");
-  asm_.add(c1.data(), c1.size(), "s");
+  asm_.add(c0.data(), c0.size(), 4);
+  asm_.add(c1.data(), c1.size(), 4);
   ASSERT_EQ(got.size(), 2u);
   EXPECT_EQ(got.messages[0].second, "next");
   EXPECT_EQ(got.messages[1].second, "wxyz");

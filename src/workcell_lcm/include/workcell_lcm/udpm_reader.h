@@ -135,8 +135,8 @@ public:
   {
   }
 
-  /** @brief One datagram from `sender` (any key that tells senders apart). */
-  void add(const std::uint8_t* p, std::size_t n, const std::string& sender)
+  /** @brief One datagram from `sender` (any key that tells senders apart: address and port). */
+  void add(const std::uint8_t* p, std::size_t n, std::uint64_t sender)
   {
     ++packets_;
     if (n < 8)
@@ -260,7 +260,7 @@ private:
   }
 
   Handler handler_;
-  std::map<std::string, Partial> partial_;  // unfinished fragmented messages, by sender
+  std::map<std::uint64_t, Partial> partial_;  // unfinished fragmented messages, by sender
   std::size_t pending_ = 0;
   std::atomic<std::uint64_t> packets_{ 0 }, messages_{ 0 }, malformed_{ 0 }, incomplete_{ 0 };
 };
@@ -385,7 +385,7 @@ private:
       const ssize_t n = ::recvfrom(fd_, buf.data(), buf.size(), 0, reinterpret_cast<sockaddr*>(&from), &from_len);
       if (n < 0)
         continue;  // EINTR, or an ICMP error queued on the socket: the next packet
-      const std::string sender = std::to_string(from.sin_addr.s_addr) + ":" + std::to_string(from.sin_port);
+      const std::uint64_t sender = (std::uint64_t(ntohl(from.sin_addr.s_addr)) << 16) | ntohs(from.sin_port);
       assembler_.add(buf.data(), static_cast<std::size_t>(n), sender);
     }
   }
