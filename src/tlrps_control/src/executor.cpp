@@ -1187,17 +1187,11 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
           // what it met lies ahead of it: the mark's centre goes that way, the finger at its edge (round
           // the finger itself it took in a spare in the next place, which could not be lifted out)
           Eigen::Vector3d ahead;
-          if (piece_ < pieces_.size() && finger(pieces_[piece_][1], &ahead))
+          if (piece_ < pieces_.size() && finger(pieces_[piece_][1], &ahead) && (ahead - pad).head<2>().norm() > 1e-4)
           {
-            {
-              const Eigen::Vector2d d = (ahead - pad).head<2>();
-              if (d.norm() > 1e-4)
-              {
-                const Eigen::Vector2d c = Eigen::Vector2d(mx, my) + d.normalized() * std::max(0.0, params_.unseen_radius - 0.005);
-                mx = c.x();
-                my = c.y();
-              }
-            }
+            const Eigen::Vector2d d = (ahead - pad).head<2>().normalized();
+            mx += d.x() * std::max(0.0, params_.unseen_radius - 0.005);
+            my += d.y() * std::max(0.0, params_.unseen_radius - 0.005);
           }
         }
       }

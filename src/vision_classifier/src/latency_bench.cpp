@@ -118,15 +118,19 @@ int main(int argc, char** argv)
   {
     std::mutex* m;
     std::vector<double>* v;
-    void on(const lcm::ReceiveBuffer* rb, const std::string&)
+    void record(const void* data, std::size_t size)
     {
       const double now = wallUs();
       workcell_lcm::Workspace w;  // decoded as TLRPS decodes it
       std::string why;
-      if (!workcell_lcm::decodeWorkspace(rb->data, rb->data_size, &w, &why))
+      if (!workcell_lcm::decodeWorkspace(data, size, &w, &why))
         return;
       std::lock_guard<std::mutex> g(*m);
       v->push_back(now - static_cast<double>(w.sent_utime));
+    }
+    void on(const lcm::ReceiveBuffer* rb, const std::string&)
+    {
+      record(rb->data, rb->data_size);
     }
   } h{ &m, &lcm_us };
   std::atomic<bool> run{ true };
@@ -143,15 +147,8 @@ int main(int argc, char** argv)
     }
     direct = std::make_unique<workcell_lcm::UdpmReader>(
         address, [&](const std::string& channel, const std::uint8_t* data, std::size_t size) {
-          if (channel != "BENCH_WORKSPACE")
-            return;
-          const double now = wallUs();
-          workcell_lcm::Workspace w;
-          std::string bad;
-          if (!workcell_lcm::decodeWorkspace(data, size, &w, &bad))
-            return;
-          std::lock_guard<std::mutex> g(m);
-          lcm_us.push_back(now - static_cast<double>(w.sent_utime));
+          if (channel == "BENCH_WORKSPACE")
+            h.record(data, size);
         });
     if (!direct->ok())
     {
