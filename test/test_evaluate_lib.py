@@ -2,7 +2,9 @@
 """scripts/lib/evaluate.py's bounds of a scenario from its runs (no ROS): busy, whose lifetimes are all
 exponential, is bounded by the arm's queue at the least motion bound of any run's deinstalls and
 installs; wear-out, whose routine swaps pay, has no such row; runs without the least times (those of
-an older result.json) give none either."""
+an older result.json) give none either. The bound by the spares' arrival times: one for the runs of
+a seed, at the earliest time each spare came in any of them, and each run's bound the least of its
+figures."""
 import os
 import sys
 import unittest
@@ -53,6 +55,45 @@ class TestArmQueueRow(unittest.TestCase):
     def test_runs_without_the_least_times_give_no_arm_queue(self):
         _, b = self.bounds_of('busy', [fake_run(1, None)])
         self.assertFalse([k for k in b if k.startswith('arm queue')], list(b))
+
+
+
+class TestTimedSparePrice(unittest.TestCase):
+
+    def wearout(self):
+        return evaluate.scenario_facts(os.path.join(SCENARIOS, 'wearout.yaml'))
+
+    def test_a_single_put_in_may_be_quicker_than_a_mean(self):
+        runs = [fake_run(1, (6.0, 7.5), mean=(8.0, 9.0)), fake_run(2, (5.5, 8.0), mean=(7.0, 9.0))]
+        self.assertEqual(evaluate.least_install(runs), 5.5)
+        self.assertEqual(evaluate.least_install([fake_run(1, None, mean=(8.0, 9.0)),
+                                                 fake_run(2, None, mean=(7.0, 9.0))]), 7.0)
+        self.assertIsNone(evaluate.least_install([]))
+
+    def test_the_runs_of_a_seed_share_one_bound_at_the_earliest_times(self):
+        f = self.wearout()
+        a = dict(fake_run(1, (6.0, 7.5)), spare_times=[10.0, 300.0], spare_types=['box', 'cylinder'])
+        b = dict(fake_run(1, (6.0, 7.5)), spare_times=[12.0, 296.0], spare_types=['box', 'cylinder'])
+        c = dict(fake_run(1, (6.0, 7.5)), spare_times=[11.0], spare_types=['triangle'])   # another supply
+        old = fake_run(1, (6.0, 7.5))                                                      # no types
+        other = dict(fake_run(2, (6.0, 7.5)), spare_times=[50.0], spare_types=['box'])
+        jobs = evaluate.timed_price_inputs(f, 1800.0, [a, b, c, old, other], (0.9, {'box': 50.0}))
+        self.assertEqual([len(rs) for rs, _ in jobs], [2, 1, 1])
+        self.assertIs(jobs[0][0][0], a)
+        args = jobs[0][1]
+        self.assertEqual(args[4], [(10.0, 'box'), (296.0, 'cylinder')])
+        self.assertEqual(args[6], 6.0)                  # the least install
+        self.assertEqual(args[-1], {'box': 50.0})       # from the constant prices
+        self.assertEqual(jobs[1][1][4], [(11.0, 'triangle')])
+        self.assertEqual(evaluate.timed_price_inputs(f, 1800.0, [a], None), [])
+
+    def test_a_run_is_bounded_by_the_least_of_its_figures(self):
+        f = self.wearout()
+        runs = [dict(fake_run(1, (6.0, 7.5)), _timed=0.3), dict(fake_run(2, (6.0, 7.5)), _timed=0.4)]
+        b = evaluate.scenario_bounds(f, 1800.0, 17.0, runs, (0.95, {'box': 10.0, 'cylinder': 10.0, 'triangle': 10.0}))
+        self.assertAlmostEqual(b["spare price by arrival time (each run's own spares)"], 0.35)
+        self.assertEqual([r['_bound'] for r in runs], [0.3, 0.4])
+        self.assertAlmostEqual(b["BOUND"], 0.35)
 
 
 if __name__ == '__main__':

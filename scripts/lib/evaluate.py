@@ -101,16 +101,28 @@ def seed_plan(text):
     return plan
 
 
+def least_install(runs):
+    """The downtime of an install or a swap for the bounds (s), or None: the least lower bound of any
+    DONE put-in of the runs (the URDF's velocity limits along its motions: no install takes less),
+    and for runs that recorded none (before session 16) the quickest mean put-in of a run. Session 23:
+    the quickest mean had been taken for every run, and a single put-in may be quicker than a mean."""
+    least = [r['command_bound_least']['put-in'] for r in runs if (r.get('command_bound_least') or {}).get('put-in')]
+    if least:
+        return min(least)
+    installs = [r['command_seconds']['put-in'] for r in runs if (r.get('command_seconds') or {}).get('put-in')]
+    return min(installs) if installs else None
+
+
 def spare_price_inputs(f, horizon, runs):
     """The arguments of the scenario's spare-price bound (bounds.spare_price_bound), or None where it
-    has none: the quickest put-in any run measured is the downtime of a swap."""
-    installs = [r['command_seconds']['put-in'] for r in runs if (r.get('command_seconds') or {}).get('put-in')]
-    if not installs or not f.get('groups'):
+    has none: the least install (least_install) is the downtime of a swap."""
+    tau = least_install(runs)
+    if tau is None or not f.get('groups'):
         return None
     sigma = f['spare_rate']
     spares = dict((t, f['stock_by_type'].get(t, 0.0) + sigma * horizon * f['spare_mix'].get(t, 0.0))
                   for t in f['all_laws'])
-    return (f['compartments'], f['groups'], f['all_laws'], spares, horizon, min(installs))
+    return (f['compartments'], f['groups'], f['all_laws'], spares, horizon, tau)
 
 
 def spare_price_bound(inputs):
@@ -125,6 +137,57 @@ def spare_price_bounds(inputs, jobs):
     import concurrent.futures
     with concurrent.futures.ProcessPoolExecutor(max_workers=jobs) as pool:
         return list(pool.map(spare_price_bound, inputs))
+
+
+def replace_cycle(runs):
+    """The measured replace cycle (s): a deinstall and an install, each the mean command of the runs."""
+    took = [sum(r['command_seconds'].values()) / len(r['command_seconds']) for r in runs if r.get('command_seconds')]
+    return 2.0 * (sum(took) / len(took)) if took else 30.0
+
+
+def timed_price_inputs(f, horizon, runs, spare_price):
+    """The arguments of bounds.timed_spare_price_bound for each seed's spare supply, with the runs
+    they bound: [(runs, arguments)]. The runs of a seed have the same arrivals, each timed by its
+    own run a few plant seconds apart (the supply starts with the run's clock): the earliest time
+    of each (a spare sooner only loosens the bound) makes one bound for them all; runs whose arrivals
+    differ in number or type (or recorded no types: before session 23) get none of it."""
+    tau = least_install(runs)
+    if tau is None or not f.get('groups') or spare_price is None:
+        return []
+    by_seed = collections.OrderedDict()
+    for r in runs:
+        if r.get('spare_types') is not None and len(r['spare_types']) == len(r.get('spare_times') or []):
+            by_seed.setdefault(r['seed'], []).append(r)
+    out = []
+    for seed, rs in by_seed.items():
+        groups = collections.OrderedDict()
+        for r in rs:
+            groups.setdefault(tuple(r['spare_types']), []).append(r)
+        for types, same in groups.items():
+            times = [min(t) for t in zip(*[r['spare_times'] for r in same])] if types else []
+            out.append((same, (f['compartments'], f['groups'], f['all_laws'], f['stock_by_type'],
+                               list(zip(times, types)), horizon, tau, 2.0, 60, spare_price[1])))
+    return out
+
+
+def timed_price_bound(inputs):
+    return bounds.timed_spare_price_bound(*inputs)[0]
+
+
+def timed_price_bounds(jobs_list, jobs):
+    """timed_price_bound of every (runs, arguments), jobs at a time: each run gets its '_timed'."""
+    if not jobs_list:
+        return
+    inputs = [a for _, a in jobs_list]
+    if jobs <= 1 or len(inputs) <= 1:
+        values = [timed_price_bound(i) for i in inputs]
+    else:
+        import concurrent.futures
+        with concurrent.futures.ProcessPoolExecutor(max_workers=jobs) as pool:
+            values = list(pool.map(timed_price_bound, inputs))
+    for (rs, _), v in zip(jobs_list, values):
+        for r in rs:
+            r['_timed'] = v
 
 
 def scenario_bounds(f, horizon, cycle, runs, spare_price):
@@ -176,11 +239,10 @@ def scenario_bounds(f, horizon, cycle, runs, spare_price):
         t0, a = bounds.age_replacement(n, mttf, f['weibull_shape'], sigma, cycle, cycle + 5.0 + f['self_test'] / 2.0)
         b['age replacement, long run (t0 %s)' % ('never' if t0 == float('inf') else '%.0f s' % t0)] = a
     # every compartment with an arm of its own and spares at hand, new at 0, down at least an install
-    # (the quickest put-in any run measured) after a planned swap or a failure, a failure also until
-    # its self-test: the best age replacement of the best type it may hold
-    installs = [r['command_seconds']['put-in'] for r in runs if (r.get('command_seconds') or {}).get('put-in')]
-    if installs:
-        tau = min(installs)
+    # (least_install) after a planned swap or a failure, a failure also until its self-test: the best
+    # age replacement of the best type it may hold
+    tau = least_install(runs)
+    if tau is not None:
         best = None
         for name, (mt, dist, k, self_test) in sorted(f['laws'].items()):
             t0, a = bounds.age_replacement_horizon(mt, dist, k, tau, tau, horizon, self_test=self_test)
@@ -191,6 +253,9 @@ def scenario_bounds(f, horizon, cycle, runs, spare_price):
     if spare_price is not None:
         a, prices = spare_price
         b['spare price (a spare worth %s)' % ', '.join('%s %.0f s' % (t, prices[t]) for t in sorted(prices))] = a
+    timed = [r['_timed'] for r in runs if r.get('_timed') is not None]
+    if timed:
+        b["spare price by arrival time (each run's own spares)"] = sum(timed) / len(timed)
     oracles = []
     for r in runs:
         if r.get('failure_times') is not None:
@@ -205,17 +270,17 @@ def scenario_bounds(f, horizon, cycle, runs, spare_price):
     # mean of its own runs' bounds, the scenario's BOUND the mean over all runs
     # the age-replacement figure is the best policy of one kind (a fixed age), and a policy that
     # watches the self-tests can beat it, so it is a bound only where no spare-price figure is
-    price = [v for k, v in b.items() if k.startswith('spare price')]
+    price = [v for k, v in b.items() if k.startswith('spare price (')]
     age = price or [v for k, v in b.items() if k.startswith('age replacement, this')]
     age += [v for k, v in b.items() if k.startswith('arm queue (')]
     for r in runs:
-        own = [v for v in (r.get('_flow_bound'), r.get('_oracle')) if v is not None] + age
+        own = [v for v in (r.get('_flow_bound'), r.get('_oracle'), r.get('_timed')) if v is not None] + age
         if own:
             r['_bound'] = min(own)
     per = [r['_bound'] for r in runs if '_bound' in r]
     b['BOUND'] = sum(per) / len(per) if per else min(
         v for k, v in b.items() if k.startswith('flow, this horizon') or k.startswith('instant') or
-        k.startswith('spare price' if price else 'age replacement, this'))
+        k.startswith('spare price (' if price else 'age replacement, this'))
     return b
 
 
@@ -382,11 +447,13 @@ def main():
                    for s in scenarios)
     priced = dict(zip(scenarios, spare_price_bounds(
         [spare_price_inputs(facts[s], args.seconds, ok_runs[s]) for s in scenarios], args.jobs)))
+    # then, from those prices, each seed's bound with its spares' arrival times (seconds a seed)
+    timed_price_bounds([j for s in scenarios for j in timed_price_inputs(facts[s], args.seconds, ok_runs[s],
+                                                                        priced[s])], args.jobs)
     for s in scenarios:
         f = facts[s]
         runs = ok_runs[s]
-        took = [sum(r['command_seconds'].values()) / len(r['command_seconds']) for r in runs if r.get('command_seconds')]
-        cycle = 2.0 * (sum(took) / len(took)) if took else 30.0   # a replacement: a deinstall and an install
+        cycle = replace_cycle(runs)
         seed_list = seeds_of(s)
         b = scenario_bounds(f, args.seconds, cycle, runs, priced[s])
         rows = []

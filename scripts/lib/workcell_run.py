@@ -63,6 +63,7 @@ class Watch(object):
         self.cycles = []         # /tlrps/cycle: each command's plant seconds against its bound
         self.answered = set()    # commands with a report, the run's end or after
         self.spare_times = []    # when the spare supply brought a spare (put down, or refused: no room)
+        self.spare_types = []    # of which type each was
         self.spares_refused = 0  # of them, those not put down
         self.recent_adds = []    # (t, TLRPS id, ground-truth id) of the Adds of the last REDETECT s
         self.seen_full = False   # a full update has come (the later ones restate what it said)
@@ -141,6 +142,7 @@ class Watch(object):
             # bounds take these, the same for every policy of a seed (a policy that kept room would
             # have had it)
             self.spare_times.append(t)
+            self.spare_types.append(e.type)
             if not e.ok:
                 self.spares_refused += 1
         self.last_event = '%s %s' % (e.action, e.object)
@@ -631,6 +633,7 @@ def main():
         'cycle': cycle,
         'failure_times': [t for t, kind, _ in watch.events if kind == 'failure' and t <= args.seconds],
         'spare_times': [t for t in watch.spare_times if t <= args.seconds],
+        'spare_types': [ty for t, ty in zip(watch.spare_times, watch.spare_types) if t <= args.seconds],
         'spares_refused': watch.spares_refused,
         'churn': {'delete_then_add': len(watch.churn), 'false_deletes': len(watch.false_deletes) + len(watch.churn),
                   'deletes_after_an_agent_moved_it': watch.after_move, 'rejected_unknown_object': unknown,

@@ -299,6 +299,50 @@ class TestSparePrice(unittest.TestCase):
         self.assertGreater(p[0], p[1])
         self.assertGreater(p[1], p[2])
 
+    def test_the_policy_followed_forward_gives_the_values(self):
+        # expected_installs walks the recorded policy forward: its up-time less the price of the
+        # spares it expects to use is the value the backward pass found, from new or from empty, with
+        # a self-test and with two types
+        laws = dict(WEAR, a=EXP['a'])
+        for accepts, installed, price in ((['w'], 'w', 71.0), (['w'], None, 30.0), (['a', 'w'], 'a', 50.0)):
+            record = {}
+            new, empty = bounds.compartment_values(laws, accepts, price, 1800.0, 8.0, record=record)
+            used, up = bounds.expected_installs(record, installed)
+            spent = sum(price * u.sum() for u in used.values())
+            self.assertAlmostEqual(up - spent, new[installed] if installed else empty, places=6)
+            self.assertGreater(sum(u.sum() for u in used.values()), 0.5)
+
+    def test_a_spare_that_comes_late_counts_only_from_then(self):
+        # one compartment, empty, no stock, lifetimes exponential of mean 1000 s; its one spare comes
+        # at 900 s of 1800: installed at once (tau 4 s) it gives E[min(X, 896)] = 1000 (1 - e^-0.896),
+        # where one price for the run, blind to when, lets it work from 4 s: 1000 (1 - e^-1.796)
+        laws = {'a': (1000.0, 'exponential', 1.0, 0.0)}
+        groups = [(1, ['a'], None)]
+        timed, _, _ = bounds.timed_spare_price_bound(1, groups, laws, {}, [(900.0, 'a')], 1800.0, 4.0, dt=1.0)
+        constant, _ = bounds.spare_price_bound(1, groups, laws, {'a': 1.0}, 1800.0, 4.0, dt=1.0)
+        late = 1000.0 * (1.0 - math.exp(-0.896))
+        self.assertGreaterEqual(timed * 1800.0, late - 1e-6)
+        self.assertLess(timed * 1800.0, late + 2.0)           # the grid counts each step from its start
+        self.assertGreater(constant * 1800.0, 1000.0 * (1.0 - math.exp(-1.796)) - 1e-6)
+        # every spare there at 0: the same constraint as the constant price's, which the search starts from
+        a, prices = bounds.spare_price_bound(1, [(1, ['w'], 'w')], WEAR, {'w': 2.0}, 1800.0, 8.0)
+        t2, c2, _ = bounds.timed_spare_price_bound(1, [(1, ['w'], 'w')], WEAR, {'w': 2}, [], 1800.0, 8.0,
+                                                   prices=prices)
+        self.assertAlmostEqual(c2, a, places=9)
+        self.assertLessEqual(t2, c2)
+
+    def test_spares_that_come_late_lower_the_bound_that_knows_when(self):
+        # three wearing compartments, the run's six spares: all at the start, or the same six late
+        groups = [(3, ['w'], 'w')]
+        early, _, _ = bounds.timed_spare_price_bound(3, groups, WEAR, {'w': 6}, [], 1800.0, 8.0, dt=4.0)
+        late, _, _ = bounds.timed_spare_price_bound(3, groups, WEAR, {}, [(t, 'w') for t in
+                                                                          (1200.0, 1300.0, 1400.0, 1500.0, 1600.0, 1700.0)],
+                                                    1800.0, 8.0, dt=4.0)
+        self.assertLess(late, early - 0.03)
+        # the first lives alone, no spare used: a floor any policy reaches
+        first = bounds.expected_uptime(1800.0, 600.0, 'weibull', 3.0)
+        self.assertGreater(late, first / 1800.0 - 1e-6)
+
     def test_the_grid_must_be_finer_than_the_downtime(self):
         with self.assertRaises(ValueError) as cm:
             bounds.compartment_values(WEAR, ['w'], 0.0, 1800.0, 3.0, dt=4.0)

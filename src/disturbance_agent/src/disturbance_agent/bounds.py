@@ -44,6 +44,20 @@ replace cycle. No ROS here.
                    E[up - sum_t p_t spares of t used] for that compartment alone
                    (compartment_values: dynamic programming over time and age, hidden failures
                    included) + sum_t p_t E[spares of t there are]; the least over p found.
+  timed_spare_price_bound  the same for one run's spare supply, with when each spare came: no
+                   policy starts more installs of a type before its k-th arrival than the stock at
+                   0 plus k - 1. A multiplier mu_{t,k} >= 0 for each such constraint makes an install
+                   of type t at time s cost the sum of the mu of the constraints s falls under (a
+                   price that falls as the run's spares come), and the bound is sum over
+                   compartments of compartment_values at those prices + sum mu_{t,k} (S0_t + k - 1).
+                   The least over mu is searched by projected subgradient descent (Shor; Polyak,
+                   Introduction to Optimization, ch. 5.3), the subgradient being the spares each
+                   constraint allows less the installs the relaxed policy expects before it
+                   (expected_installs: the recorded policy followed forward). This is the
+                   Lagrangian relaxation of a weakly coupled dynamic programme (Hawkins 2003;
+                   Adelman and Mersereau, Operations Research 56(3), 2008). It knows the run's
+                   arrival times in advance, which only loosens it: the spares a seed brings are the
+                   same for every policy.
   arm_queue        the arm as the only server, for exponential lifetimes (the machine-interference
                    model with constant service: Gross and Harris, ch. 2.7 and 5, "finite-source
                    queues"): every compartment down is a job for the one arm, a failed one a
@@ -346,10 +360,11 @@ def oracle(n, horizon, failures, arrivals, initially_working, stock0, max_stock=
     return up_time / (n * horizon)
 
 
-def compartment_values(laws, accepts, price, horizon, tau, dt=2.0):
+def compartment_values(laws, accepts, price, horizon, tau, dt=2.0, record=None):
     """One compartment alone, with an arm of its own and spares at hand, each spare of type t costing
     price[t] seconds of up-time (price: a dict, or one figure for every type; a price may be an
-    array, by the step at which the install starts, steps + 1 long): the most of
+    array, by the step at which the new component starts working, steps + 1 long: an install started
+    at step s works from s + floor(tau / dt)): the most of
     E[up-time within [0, horizon]] - E[the price of the spares used], by dynamic programming over
     (time, age of the component inside) on a grid of dt seconds. laws: type -> (mttf, distribution,
     k, self_test); accepts: the types the compartment takes (each install takes the best of them). A
@@ -360,7 +375,8 @@ def compartment_values(laws, accepts, price, horizon, tau, dt=2.0):
     whatever its age, and may leave an empty compartment empty: every non-anticipating policy is one
     of these, so no scheduler does better (the expected up-time of a step is counted from its start,
     where the belief is highest). Returns (value of a component of each type new at 0: type -> s,
-    value of the compartment empty at 0: s)."""
+    value of the compartment empty at 0: s). record, a dict: filled with the policy that attains them
+    (expected_installs follows it forward)."""
     if not isinstance(price, dict):
         price = dict((t, price) for t in accepts)
     if not 0.0 < dt <= tau:
@@ -399,6 +415,12 @@ def compartment_values(laws, accepts, price, horizon, tau, dt=2.0):
     buf = dict((t, np.zeros(steps + 2)) for t in law)
     first = {}
     price = dict((t, np.broadcast_to(np.asarray(p, dtype=float), (steps + 1,))) for t, p in price.items())
+    if record is not None:
+        # the choices, step by step: swap[t][i, a] a component of type t and age a at step i is swapped;
+        # fill[i] an empty compartment gets one; best[i] the type a component starting at i is
+        record.update(steps=steps, k_down=k_down, tables=tables, fill=np.zeros(steps + 1, dtype=bool),
+                      best=[None] * (steps + 1), swap=dict((t, np.zeros((steps + 1, steps + 1), dtype=bool))
+                                                           for t in law))
     for i in range(steps, -1, -1):
         refill = w0[i + k_down]
         for t, (period, ups, survive) in tables.items():
@@ -417,11 +439,56 @@ def compartment_values(laws, accepts, price, horizon, tau, dt=2.0):
             else:
                 v[:] = up
             first[t] = float(v[0])
+            if record is not None:
+                np.less(v, refill, out=record['swap'][t][i])
             np.maximum(v, refill, out=v)                     # keep it, or swap it now
             buf[t], nxt[t] = nxt[t], buf[t]                  # buf[t]'s last entry stays 0
-        w0[i] = max(first[t] - price[t][i] for t in law)
+        w0[i], best = max((first[t] - price[t][i], t) for t in law)
+        if record is not None:
+            record['best'][i] = best
+            record['fill'][i] = refill > empty[i + 1]
         empty[i] = max(empty[i + 1], refill)
     return dict((t, float(first[t])) for t in law), float(empty[0])
+
+
+def expected_installs(record, installed):
+    """The expected number of installs of each type started at each step (type -> array, steps + 1
+    long) by the policy compartment_values recorded, from a compartment that holds a new component
+    of type `installed` at 0 (None: empty), and its expected up-time (s). Forward over the same
+    beliefs: a component found failed at a self-test leaves the compartment empty."""
+    steps, k_down, tables = record['steps'], record['k_down'], record['tables']
+    used = dict((t, np.zeros(steps + 1)) for t in tables)
+    mass = dict((t, np.zeros(steps + 2)) for t in tables)   # by age index: there, not known failed
+    empty = 1.0 if installed is None else 0.0
+    if installed is not None:
+        mass[installed][0] = 1.0
+    coming = np.zeros(steps + k_down + 2)                    # installs that start working at a step
+    up = 0.0
+    for i in range(steps + 1):
+        if coming[i] > 0.0:
+            mass[record['best'][i]][0] += coming[i]
+        starting = 0.0
+        for t in tables:
+            m, swap = mass[t], record['swap'][t][i]
+            swap[0] = False                                  # one new at i stays (as in the values)
+            starting += float(np.dot(m[:steps + 1], swap))
+            m[:steps + 1][swap] = 0.0
+        if empty > 0.0 and record['fill'][i]:
+            starting, empty = starting + empty, 0.0
+        if starting > 0.0 and i + k_down <= steps:
+            used[record['best'][i + k_down]][i] += starting
+            coming[i + k_down] += starting
+        for t, (period, ups, survive) in tables.items():
+            m = mass[t]
+            up += float(np.dot(m[:steps + 1], ups[i % period]))
+            if i < steps and (i + 1) % period == 0:          # a test at the next step
+                empty += float(np.dot(m[:steps + 1], 1.0 - survive))
+                m[1:] = m[:-1] * survive
+            else:
+                m[1:] = m[:-1].copy()
+            m[0] = 0.0
+    return used, up
+
 
 def spare_price_bound(n, groups, laws, spares, horizon, tau, dt=2.0, sweeps=2, iterations=14):
     """An upper bound on availability over [0, horizon] that counts spares and wear-out together,
@@ -478,3 +545,79 @@ def spare_price_bound(n, groups, laws, spares, horizon, tau, dt=2.0, sweeps=2, i
             if value < best:
                 best, prices[t] = value, x
     return min(1.0, best / (n * horizon)), prices
+
+
+def timed_spare_price_bound(n, groups, laws, stock, arrivals, horizon, tau, dt=2.0, iterations=60, prices=None,
+                            step=1.5):
+    """spare_price_bound with the spares' arrival times: for one run's spare supply (arrivals: (time,
+    type) of every spare it brought, also those that found no room; stock: type -> spares at 0), no
+    policy starts more installs of a type before the k-th arrival of it than stock + k - 1. Each of
+    these constraints gets a multiplier mu >= 0 (weak duality again): an install of type t started at
+    s costs the sum of the mu of t's constraints that s falls under (dearer early, never cheaper
+    later), and the bound is sum over compartments of compartment_values at those prices + sum of
+    mu times the spares each constraint allows. Any mu >= 0 gives a bound; the least found by
+    projected subgradient descent (the subgradient: the spares each constraint allows less the
+    installs the relaxed policy expects before it, expected_installs), from one price a type for
+    the whole run (`prices`, e.g. spare_price_bound's, else 0) and `iterations` steps. Returns
+    (bound, the constant prices' bound, iterations done)."""
+    steps = int(round(horizon / dt))
+    k_down = int(math.floor(tau / dt + 1e-9))
+    types = sorted(set(laws) | set(stock) | set(t for _, t in arrivals))
+    # constraints: (type, the first start step not under it, the installs it allows)
+    cons = []
+    for t in types:
+        times = sorted(a for a, ty in arrivals if ty == t and a < horizon)
+        s0 = int(round(stock.get(t, 0)))
+        for k, a in enumerate(times):
+            cons.append((t, int(math.floor(a / dt)), s0 + k))
+        cons.append((t, steps + 1, s0 + len(times)))
+    cap = np.array([c[2] for c in cons], dtype=float)
+    mu = np.zeros(len(cons))
+    for i, c in enumerate(cons):
+        if c[1] == steps + 1 and prices:
+            mu[i] = prices.get(c[0], 0.0)
+    sets = collections.OrderedDict()                         # accepts -> installed at 0 -> how many
+    for count, accepts, installed in groups:
+        members = sets.setdefault(tuple(sorted(accepts)), collections.OrderedDict())
+        members[installed] = members.get(installed, 0) + count
+
+    def dual(mu):
+        by_start = dict((t, np.zeros(steps + 1)) for t in types)
+        for i, (t, b, _) in enumerate(cons):
+            if mu[i] > 0.0:
+                by_start[t][:min(b, steps + 1)] += mu[i]
+        # the values take a price by the step the new component starts working: k_down after its start
+        by_work = dict((t, np.concatenate([np.full(k_down, p[0]), p])[:steps + 1]) for t, p in by_start.items())
+        total = float(np.dot(mu, cap))
+        usage = np.zeros(len(cons))
+        for accepts, members in sets.items():
+            record = {}
+            new, empty = compartment_values(laws, accepts, dict((t, by_work[t]) for t in accepts), horizon, tau, dt,
+                                            record=record)
+            for installed, count in members.items():
+                total += count * (new[installed] if installed else empty)
+                used, _up = expected_installs(record, installed)
+                cum = dict((t, np.concatenate([[0.0], np.cumsum(u)])) for t, u in used.items())
+                for i, (t, b, _) in enumerate(cons):
+                    if t in cum:
+                        usage[i] += count * cum[t][min(b, steps + 1)]
+        return total, cap - usage
+
+    value, g = dual(mu)
+    first = best = value
+    # steps of scale / sqrt(k) along the normalised subgradient (a step a price could take): wearout,
+    # seeds 1 and 2 of session 22's runs, 60 steps found 0.902 and 0.937, 300 steps 0.899 and 0.935
+    # the steps' size: the prices started from, or from none a tenth of the longest mean life (a spare
+    # is worth no more than the up-time it gives)
+    scale = step * max([0.1 * min(horizon, max(law[0] for law in laws.values()))] + [float(m) for m in mu])
+    done = 0
+    for it in range(iterations):
+        norm = float(np.linalg.norm(g))
+        if norm < 1e-9:                                      # every constraint met with equality
+            break
+        mu = np.maximum(0.0, mu - scale / math.sqrt(it + 1.0) * g / norm)
+        value, g = dual(mu)
+        best = min(best, value)
+        done = it + 1
+    return min(1.0, best / (n * horizon)), min(1.0, first / (n * horizon)), done
+
