@@ -248,9 +248,12 @@ bool Executor::validate(const TaskCommand& cmd, TaskReport* report) const
     *report = reject(cmd, d, why);
     return false;
   };
-  if (busy() && homing_)
-    return no("busy: the arm is on its way to the home pose; send the command once it is there", TaskReport::BUSY);
-  if (busy())
+  if (busy() && homing_ && (queued_ || params_.home_idle <= 0.0))
+    return no(queued_ ? "busy: the arm is on its way to the home pose and command " + std::to_string(queued_->id) +
+                            " waits for it; send the next after its report" :
+                        "busy: the arm is on its way to the home pose; send the command once it is there",
+              TaskReport::BUSY);
+  if (busy() && !homing_)
     return no("busy with command " + std::to_string(cmd_.id) + " (" + verbName(cmd_.verb) + " " + cmd_.object +
                   "): send the next command after its report",
               TaskReport::BUSY);
@@ -339,6 +342,12 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
                      TaskReport::NOT_READY);
     return true;
   }
+  if (busy() && homing_)
+  {
+    queued_ = cmd;  // it starts once the arm is home, checked again then
+    return false;
+  }
+  home_due_ = false;
   cmd_ = cmd;
   started_at_ = now;
   bound_ = 0.0;
@@ -425,7 +434,7 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
   if (!carry)
     queuePick();
   queuePlace();
-  if (params_.home_after)
+  if (params_.home_after && params_.home_idle <= 0.0)
     steps_.push_back(Step{ Step::PLAN, home_, {}, 0.0 });
   phase_ = Phase::NEXT_STEP;
   outcome_.reset();
@@ -617,6 +626,7 @@ void Executor::sendPiece(const ArmFeedback& fb, double now, std::vector<ArmComma
   piece_start_ = pieces_[piece_][0];
   traj_base_ = fb.trajectories + before + 1;
   piece_sent_at_ = now;
+  followed_at_ = now;
   sent_wall_ = fb.wall;
   sent_from_ = fb.state;
   resent_ = 0;
@@ -649,13 +659,20 @@ double Executor::remaining() const
   return t;
 }
 
-void Executor::follow(const ArmState& at)
+void Executor::follow(const ArmState& at, double now)
 {
   // the path is a polyline in joint space, and the arm moves straight from point to point: the piece
   // it is in is the nearest to it, searched from the one it was in over the pieces within lookahead
+  // and the plant time since the last look (the arm goes no faster than its trajectory: far faster
+  // than real time seconds of it pass between two ticks, and a search within lookahead alone lost
+  // the arm, its piece left behind; the re-check against a changed world model then tested a chord
+  // from where the arm was to that piece's end, through the bin's wall: busy, 140 x, without the
+  // return home, 6 COLLISIONs and 23 UNREACHABLE_LOCATIONs from it in one run)
+  const double window = params_.lookahead + std::max(0.0, now - followed_at_);
+  followed_at_ = now;
   double best = std::numeric_limits<double>::infinity(), ahead = 0.0;
   std::size_t k_best = piece_;
-  for (std::size_t k = piece_; k < pieces_.size() && ahead <= params_.lookahead + 1e-9; ++k)
+  for (std::size_t k = piece_; k < pieces_.size() && ahead <= window + 1e-9; ++k)
   {
     const auto& a = pieces_[k][0].q;
     const auto& b = pieces_[k][1].q;
@@ -1072,7 +1089,7 @@ void Executor::tickMotion(const ArmFeedback& fb, double now, std::vector<ArmComm
   const bool acknowledged = static_cast<std::int32_t>(fb.trajectories - traj_base_) >= 0;
   if (acknowledged)
   {
-    follow(fb.state);
+    follow(fb.state, now);
     if (!acked_)
     {
       acked_ = true;
@@ -1299,7 +1316,20 @@ bool Executor::finish(const ArmFeedback& fb, TaskReport* report)
   if (homing_)
   {
     homing_ = false;
+    home_due_ = false;
+    if (queued_)
+    {
+      // a command came on the way home: it starts now, and a report it has at once goes out now
+      const TaskCommand next = *queued_;
+      queued_.reset();
+      return submit(next, fb, last_now_, report);
+    }
     return false;  // homing: nobody asked, nobody is told
+  }
+  if (params_.home_after && params_.home_idle > 0.0)
+  {
+    home_due_ = true;
+    idle_since_ = last_now_;
   }
   return true;
 }
@@ -1308,6 +1338,16 @@ bool Executor::tick(const ArmFeedback& fb, double now, std::vector<ArmCommand>* 
                     std::vector<Change>* changes)
 {
   last_now_ = now;
+  if (phase_ == Phase::IDLE && home_due_ && now - idle_since_ >= params_.home_idle)
+  {
+    home_due_ = false;
+    double err = 0.0;
+    for (std::size_t j = 0; j < fb.state.q.size() && j < home_.q.size(); ++j)
+      err = std::max(err, std::abs(fb.state.q[j] - home_.q[j]));
+    // no command for home_idle s: home, out of the camera's view (unless it is there, or holds something)
+    if (err >= 0.01 && held_.empty() && !goHome(fb, now))
+      return false;
+  }
   switch (phase_)
   {
     case Phase::IDLE:

@@ -105,6 +105,7 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   read("control", e.mode, e.mode);
   read("home", e.home, e.home);
   read("home_after", e.home_after, e.home_after);
+  read("home_idle", e.home_idle, e.home_idle);
   read("recovery", e.recovery, e.recovery);
   // the overhead camera's viewpoint, for what the arm hides from it ("" = straight down)
   read("camera_file", p.camera_file, desc + "/config/camera.yaml");
@@ -507,14 +508,15 @@ private:
       send(c);
     if (u.seq > 0)
       update_pub_.publish(toMsg(u));
+    const bool busy = tlrps_.executor().busy();
     if (ended)
-    {
       report(r);
-      // the arm commands nothing more until the next task: a simulated plant in lockstep (arm_sim)
-      // need not wait its whole limit at real time for a motion that does not come
-      if (!tlrps_.executor().busy())
-        idle_pub_.publish(std_msgs::Empty());
-    }
+    // the arm commands nothing more until the next task (after a report, or once home with no command
+    // waiting): a simulated plant in lockstep (arm_sim) need not wait its whole limit at real time for
+    // a motion that does not come
+    if (!busy && (ended || was_busy_))
+      idle_pub_.publish(std_msgs::Empty());
+    was_busy_ = busy;
     writeState(now);
     if (tlrps_.frames() == 0)
       ROS_WARN_THROTTLE(10.0, "tlrps: no workspace description yet on %s",
@@ -559,6 +561,7 @@ private:
   bool kick_ = false;  // the next joint state after a status change runs a step of the executor
   Tlrps tlrps_;
   unsigned long malformed_ = 0;
+  bool was_busy_ = false;  // the executor was busy at the last tick (arm/idle once it is not)
   ros::Publisher update_pub_, report_pub_, cycle_pub_, traj_pub_, gripper_pub_, idle_pub_, marker_pub_, control_pub_;
   ros::Subscriber command_sub_, health_sub_, joints_sub_, status_sub_, vision_sub_;
   ros::ServiceServer control_srv_;

@@ -50,6 +50,8 @@ struct Cell
   std::deque<std::pair<double, ArmCommand>> in_flight;  // trajectories on their way, by when they arrive
   std::vector<ArmCommand> delivered;                    // every trajectory the arm received, in order
   double status_lag = 0.0;  // s of plant time by which the arm's count of trajectories reaches TLRPS late
+  int tick_every = 2;       // plant steps of 5 ms between two ticks of the executor (far faster than real
+                            // time a tick of a few wall ms is a second of plant time or more)
   std::deque<std::pair<double, std::uint32_t>> counts;  // the count as it was, by time
 
   explicit Cell(const ExecutorParams& params = ExecutorParams(), const std::string& scenario = "") : d(scenario)
@@ -151,7 +153,7 @@ struct Cell
         script();
       if (camera && k % 20 == 0)
         frame();
-      if (k % 2 == 0)
+      if (k % tick_every == 0)
       {
         std::vector<ArmCommand> out;
         TaskReport r;
@@ -342,6 +344,7 @@ TEST(Executor, UpAcrossAndDownGoAsOneTrajectoryAndSoDoUpAndHome)
   {
     ExecutorParams p;
     p.blend = blend;
+    p.home_idle = 0.0;  // home within the command, before its report
     Cell c(p);
     const std::string part = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
     const std::string id = c.seen(part);
@@ -356,6 +359,109 @@ TEST(Executor, UpAcrossAndDownGoAsOneTrajectoryAndSoDoUpAndHome)
   }
   EXPECT_EQ(sent[1] + 3, sent[0]) << "3 trajectories fewer: across and down joined the lift, home the last lift";
   EXPECT_LE(took[1], took[0] + 1e-9);
+}
+
+TEST(Executor, BackToBackCommandsSkipTheTripHomeAndAWaitingArmWaitsAtHome)
+{
+  // home_idle: the report comes once the part is released and the hand up; the arm goes home only
+  // when no command has come for home_idle s. Against home within each command (home_idle 0)
+  std::vector<double> took;
+  for (const double idle : { 0.0, 1.0 })
+  {
+    ExecutorParams p;
+    p.home_idle = idle;
+    Cell c(p);
+    const std::string part = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+    const std::string id = c.seen(part);
+    const double t0 = c.t;
+    TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1");
+    ASSERT_EQ(r.outcome, TaskReport::DONE) << idle << ": " << r.detail;
+    EXPECT_FALSE(c.exec->busy()) << idle;
+    if (idle > 0.0)
+      EXPECT_GT(c.fromHome(), 0.05) << "not home: no trip before the report";
+    else
+      EXPECT_LT(c.fromHome(), 0.01);
+    // the next command at once: from where the arm is
+    r = c.command(TaskCommand::PUT_AT, id, "", 0.15, 0.20);
+    ASSERT_EQ(r.outcome, TaskReport::DONE) << idle << ": " << r.detail;
+    took.push_back(c.t - t0);
+    EXPECT_EQ(c.plant.objects().at(part).compartment, "") << idle;
+    // then nothing: home within home_idle s and the trip, and idle there
+    c.run(idle + 4.0);
+    EXPECT_LT(c.fromHome(), 0.01) << idle << ": the arm waits at home";
+    EXPECT_FALSE(c.exec->busy()) << idle;
+    EXPECT_EQ(c.reports.size(), 2u) << idle << ": homing reports nothing";
+  }
+  EXPECT_LT(took[1], took[0] - 1.0) << "the two commands without the trip home between them and after the first";
+}
+
+TEST(Executor, ACommandThatComesOnTheWayHomeStartsOnceTheArmIsThere)
+{
+  Cell c;
+  const std::string part = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  const std::string id = c.seen(part);
+  ASSERT_EQ(c.command(TaskCommand::PUT_IN, id, "compartment-1-1").outcome, TaskReport::DONE);
+  // on its way home (home_idle after the report): busy, but with no command
+  for (int i = 0; i < 300 && !c.exec->busy(); ++i)
+    c.run(0.01);  // (the executor ticks every other plant step of 5 ms)
+  ASSERT_TRUE(c.exec->busy());
+  EXPECT_EQ(c.exec->inFlight(), nullptr);
+  TaskCommand cmd;
+  cmd.id = 7;
+  cmd.source = "csr";
+  cmd.verb = TaskCommand::PUT_AT;
+  cmd.object = id;
+  cmd.x = 0.15;
+  cmd.y = 0.20;
+  TaskReport r;
+  EXPECT_FALSE(c.exec->submit(cmd, c.feedback(), c.t, &r)) << "taken, not refused: " << r.detail;
+  ASSERT_NE(c.exec->inFlight(), nullptr);
+  EXPECT_EQ(c.exec->inFlight()->id, 7u);
+  // a second one while the first waits: busy
+  TaskCommand second = cmd;
+  second.id = 8;
+  EXPECT_TRUE(c.exec->submit(second, c.feedback(), c.t, &r));
+  EXPECT_EQ(r.outcome, TaskReport::REJECTED);
+  EXPECT_EQ(r.rejection, TaskReport::BUSY);
+  EXPECT_NE(r.detail.find("command 7 waits"), std::string::npos) << r.detail;
+  // a bad command is still refused for what is wrong with it
+  TaskCommand bad = cmd;
+  bad.id = 9;
+  bad.object = "no-such-part";
+  EXPECT_TRUE(c.exec->submit(bad, c.feedback(), c.t, &r));
+  EXPECT_EQ(r.rejection, TaskReport::BUSY) << "busy comes first: " << r.detail;
+  ASSERT_TRUE(c.run(60.0));
+  EXPECT_EQ(c.reports.back().command_id, 7u);
+  EXPECT_EQ(c.reports.back().outcome, TaskReport::DONE) << c.reports.back().detail;
+  EXPECT_LT(std::hypot(c.plant.objects().at(part).position.x() - 0.15, c.plant.objects().at(part).position.y() - 0.20),
+            0.005);
+}
+
+TEST(Executor, FarFasterThanRealTimeTheRecheckFollowsTheArmAlongItsPath)
+{
+  // a tick every 1.5 s of plant time, more than the lookahead: a part the camera comes to see on the
+  // way makes the executor check the rest of the path again, from where the arm is along it. It had
+  // searched for the arm's piece within the lookahead only, lost it, and checked a chord from the arm
+  // to a piece behind it, through the bin's wall (busy, 140 x: COLLISIONs "finger would hit bin")
+  for (const double when : { 1.5, 3.0, 4.5, 6.0, 7.5, 9.0 })
+  {
+    Cell c;
+    const std::string part = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+    const std::string id = c.seen(part);
+    c.tick_every = 300;
+    const double t0 = c.t;
+    bool added = false;
+    const TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1", 0.0, 0.0, 120.0, [&]() {
+      if (!added && c.t - t0 >= when)
+      {
+        added = true;
+        c.plant.addObject("box", 0.05, -0.22, 0.0);
+      }
+    });
+    EXPECT_EQ(r.outcome, TaskReport::DONE) << "a part seen " << when << " s in: " << r.detail;
+    EXPECT_EQ(c.stops, 0) << when;
+    EXPECT_EQ(c.plant.objects().at(part).compartment, "compartment-1-1") << when;
+  }
 }
 
 TEST(Executor, EveryShapeGoesInAndComesOutAgain)
@@ -1058,7 +1164,7 @@ TEST(ExecutorProperties, RandomCommandsOnRandomScenes)
       EXPECT_EQ(c.reports.size(), reports + 1) << at << ": one report";
       EXPECT_EQ(c.plant.objects().size(), n) << at << ": an object lost or invented";
       EXPECT_TRUE(c.plant.held().empty()) << at << ": " << c.plant.held() << " left in the hand; " << r.detail;
-      EXPECT_FALSE(c.exec->busy()) << at;
+      EXPECT_EQ(c.exec->inFlight(), nullptr) << at << ": a command still under way after its report";
       if (bad)
         EXPECT_NE(r.outcome, TaskReport::DONE) << at << ": a bad command done: " << r.detail;
       if (r.outcome == TaskReport::REJECTED || r.outcome == TaskReport::UNREACHABLE_LOCATION)

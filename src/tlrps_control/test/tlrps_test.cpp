@@ -502,7 +502,9 @@ TEST(Tlrps, ARestartedTlrpsCarriesOnFromItsStateWithTheSameIdsAndWhatTheHandHold
   EXPECT_EQ(after, before);
   // the command sent again puts the held box where it was to go
   sendAgainAndPutDown(h, c, reports);
-  // a new object continues the numbering: no id is used twice in the run
+  // a new object continues the numbering: no id is used twice in the run (put there once the arm,
+  // idle, has gone home: ~home_idle)
+  h.run(5.0);
   h.plant.addObject("box", 0.05, -0.245, 0.0);
   h.run(3.0);
   EXPECT_TRUE(h.tlrps->model().find("box-2") != nullptr);

@@ -59,7 +59,12 @@ struct ExecutorParams
   double safety_margin = 0.001;   // m: TLRPS keeps the arm this far from everything it has not to touch
                                   // (the world model is a few tenths of a millimetre off the world)
   std::string mode = "csr";       // who is in control at start: csr | user
-  bool home_after = true;         // go home after each command: the camera sees the whole table again
+  bool home_after = true;         // go home after commands: the camera sees the whole table again
+  // with home_after, s of plant time without a command after a report before the arm goes home: back
+  // to back commands go straight from one to the next (busy, 140 x, seeds 1 and 2: a put-at 9.7 s with
+  // the trip home, 6.3 without), and whenever the arm waits it waits at home. A command that comes
+  // while it is on its way there starts once it is. 0: home within each command, before its report
+  double home_idle = 1.0;
   // a line and the motion after it go as one trajectory: up from a grasp, across and down to the
   // release; up from a release and home (no stop, no round trip of messages between them)
   bool blend = true;
@@ -195,7 +200,9 @@ public:
   /** @brief The command under way, nullptr if none (homing is none). */
   const TaskCommand* inFlight() const
   {
-    return busy() && !homing_ ? &cmd_ : nullptr;
+    if (busy() && homing_)
+      return queued_ ? &*queued_ : nullptr;
+    return busy() ? &cmd_ : nullptr;
   }
 
   /** @brief The motion under way (planned waypoints), for display. */
@@ -301,8 +308,8 @@ private:
   bool blendNext(std::vector<ArmState>* wp);
   /** @brief Seconds of motion from the piece the arm is in to the end of the path. */
   double remaining() const;
-  /** @brief Moves piece_ on to the piece the arm is in (at: its joint state). */
-  void follow(const ArmState& at);
+  /** @brief Moves piece_ on to the piece the arm is in (at: its joint state at plant time now). */
+  void follow(const ArmState& at, double now);
   bool pieceFree(std::size_t k, const ArmState* from, Contact* c);
   std::string blockerOf(const Contact& c) const;
   /** @brief The collision world to the world model, if it changed (refined: also if only the means of
@@ -331,6 +338,9 @@ private:
 
   Phase phase_ = Phase::IDLE;
   bool homing_ = false;        // the motion under way is the executor's own (goHome): no report
+  bool home_due_ = false;      // home_idle: a command ended away from home, at idle_since_
+  double idle_since_ = 0.0;
+  std::optional<TaskCommand> queued_;  // came while homing: starts once the arm is home
   TaskCommand cmd_;
   std::string type_;
   std::string compartment_;    // PUT_IN: the target
@@ -346,6 +356,7 @@ private:
   std::vector<std::vector<ArmState>> pieces_;  // each: start, end
   std::vector<double> durations_;
   std::size_t piece_ = 0;
+  double followed_at_ = 0.0;      // plant time of the last follow (or of the trajectory's sending)
   // the cycle time of the command under way
   double started_at_ = 0.0, last_now_ = 0.0, bound_ = 0.0, grip_from_ = 0.0;
   Cycle cycle_;
