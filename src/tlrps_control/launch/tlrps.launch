@@ -8,6 +8,8 @@
   <arg name="vision" default="lcm"/>
   <arg name="control" default="csr"/>
   <arg name="recovery" default="return"/>
+  <!-- home_idle: plant s without a command before the idle arm goes home; 0: home within each command -->
+  <arg name="home_idle" default="1.0"/>
   <arg name="scenario" default=""/>
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
   <arg name="lcm_url" default=""/>   <!-- "" = LCM's default, udpm://239.255.76.67:7667?ttl=0 -->
@@ -18,6 +20,7 @@
     <param name="vision" value="$(arg vision)"/>
     <param name="control" value="$(arg control)"/>
     <param name="recovery" value="$(arg recovery)"/>
+    <param name="home_idle" value="$(arg home_idle)"/>
     <param name="scenario_file" value="$(arg scenario)"/>
     <param name="workcell_file" value="$(arg workcell)"/>
     <param name="component_types_file" value="$(arg component_types)"/>

@@ -14,6 +14,25 @@ CollisionWorld::CollisionWorld(const ArmModel& arm, const workcell_description::
 
 void CollisionWorld::sync(const WorldModel& model)
 {
+  where_.clear();
+  for (const auto& kv : model.objects())
+    if (!kv.second.held)
+      where_[kv.first] = { kv.second.x, kv.second.y };
+  for (auto it = unseen_.begin(); it != unseen_.end();)
+  {
+    bool explained = false;
+    for (const auto& w : where_)
+      if (!it->second.near.count(w.first) &&
+          std::hypot(w.second.first - it->second.x, w.second.second - it->second.y) <= it->second.radius)
+        explained = true;
+    if (explained)
+    {
+      scene_.removeObject(it->first);
+      it = unseen_.erase(it);
+    }
+    else
+      ++it;
+  }
   for (auto it = present_.begin(); it != present_.end();)
   {
     if (!model.find(it->first))
@@ -64,7 +83,13 @@ std::string CollisionWorld::markUnseen(double x, double y, double radius, double
 {
   const std::string id = "unseen-" + std::to_string(++unseen_count_);
   scene_.setObstacle(id, x, y, radius, std::max(height, 0.005));
-  unseen_[id] = until;
+  Unseen u{ until, x, y, radius, {} };
+  // what the model has there already does not explain it later (a part on the hidden one, the part
+  // the fingers were going down beside): only one that comes
+  for (const auto& w : where_)
+    if (std::hypot(w.second.first - x, w.second.second - y) <= radius + 0.05)
+      u.near.insert(w.first);
+  unseen_[id] = u;
   return id;
 }
 
@@ -77,7 +102,7 @@ void CollisionWorld::removeUnseen(const std::string& id)
 void CollisionWorld::expireUnseen(double now)
 {
   for (auto it = unseen_.begin(); it != unseen_.end();)
-    if (it->second <= now)
+    if (it->second.until <= now)
     {
       scene_.removeObject(it->first);
       it = unseen_.erase(it);

@@ -161,6 +161,27 @@ TEST(CollisionWorld, AnUnseenObstacleStopsTheArmUntilItsTimeIsUp)
   EXPECT_TRUE(f.world.valid(over, &c)) << c.link << " " << c.object;
 }
 
+// The arm ran into what the model did not have yet (a spare put down where the arm was going, seen
+// only after: default, seed 1, 130 x): once the model has an object there, the mark is explained and
+// goes, and the object can be grasped. One the model had beside the mark when it was made does not
+// explain it (the part on the hidden one, the part the fingers went down beside)
+TEST(CollisionWorld, AnUnseenObstacleGoesWhenTheCameraComesToSeeWhatItWas)
+{
+  Fixture f;
+  f.see({ { "cylinder", 0.10, -0.15, 0.0, 1.0 } });
+  const std::string beside = f.world.markUnseen(0.12, -0.15, 0.025, 0.08, 100.0);
+  const std::string spare = f.world.markUnseen(0.05, 0.195, 0.025, 0.06, 100.0);
+  EXPECT_EQ(f.world.unseenCount(), 2u);
+  f.see({ { "cylinder", 0.10, -0.15, 0.0, 1.0 } });   // nothing new: both stay
+  EXPECT_EQ(f.world.unseenCount(), 2u);
+  f.see({ { "cylinder", 0.101, -0.15, 0.0, 1.0 }, { "box", 0.052, 0.195, 0.0, 1.0 } });
+  EXPECT_TRUE(f.world.unseen(beside));
+  EXPECT_FALSE(f.world.unseen(spare)) << "explained by the box now seen there";
+  ASSERT_NE(f.model.find("box-1"), nullptr);
+  Contact c;
+  EXPECT_TRUE(f.world.valid(f.at(0.052, 0.195, 0.10, 0.0), &c)) << c.link << " " << c.object;
+}
+
 // The arm stopped at contact where the check finds nothing (a touch shallower than its tolerance, a
 // shape a little off): the object right there is named, not taken for something the camera missed
 TEST(CollisionWorld, TheObjectATouchingArmStoppedAtIsNamed)

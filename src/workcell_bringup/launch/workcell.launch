@@ -23,6 +23,10 @@
        wait_for_more: NODE:TOPIC entries the start gate waits for too (a test's or a runner's own node)
        lockstep: wall seconds, at most, the plant goes at real time once the arm comes to rest, waiting
                for TLRPS's next motion (0: off; workcell_sim/README.md)
+       home_idle: plant s without a command before TLRPS sends the idle arm home (tlrps_control's
+               ~home_idle); default 0 with the camera (home within each command: far faster than real
+               time the camera gives about a picture a plant second, and the trip home after every
+               command gives it the whole table in time), 1 with truth_vision (nothing to see for)
        tf: true (the default) runs robot_state_publisher and the static workcell frames (rviz, and the
                classifier's camera pose); false leaves them out where nothing reads tf: vision:=truth
                headless (an evaluation run: 7 % of the run's CPU)
@@ -35,6 +39,7 @@
   <arg name="lockstep" default="0.1"/>
   <arg name="policy" default="csr"/>
   <arg name="vision" default="camera"/>
+  <arg name="home_idle" default="$(eval 0.0 if vision == 'camera' else 1.0)"/>
   <arg name="recovery" default="return"/>
   <arg name="seed" default="-1"/>
   <arg name="record" default="false"/>
@@ -85,6 +90,7 @@
   <include file="$(find tlrps_control)/launch/tlrps.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="recovery" value="$(arg recovery)"/>
+    <arg name="home_idle" value="$(arg home_idle)"/>
     <arg name="lcm_url" value="$(arg tlrps_lcm_url)"/>
   </include>
   <include unless="$(eval policy == 'none')" file="$(find csr_reasoner)/launch/csr.launch">

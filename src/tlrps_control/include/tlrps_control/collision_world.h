@@ -17,7 +17,9 @@ public:
   CollisionWorld(const ArmModel& arm, const workcell_description::ComponentTypes& types,
                  const workcell_description::Workcell& workcell, double penetration = 2e-4);
 
-  /** @brief Take the world model's objects: each at rest where the model believes it (stacking included). */
+  /** @brief Take the world model's objects: each at rest where the model believes it (stacking included).
+   *  An unseen obstacle under an object the model did not have near it when it was marked goes: the
+   *  camera now sees what the arm ran into (a spare put down where the arm was going, seen only after). */
   void sync(const WorldModel& model);
 
   /** @brief Something the arm ran into at (x y) that the world model does not have (a part under
@@ -74,7 +76,13 @@ private:
   workcell_description::ComponentTypes types_;
   Scene scene_;
   std::map<std::string, std::string> present_;  // object id -> type
-  std::map<std::string, double> unseen_;        // unseen obstacle id -> until (plant s)
+  struct Unseen
+  {
+    double until, x, y, radius;
+    std::set<std::string> near;  // the objects the model had over or beside it when it was marked
+  };
+  std::map<std::string, Unseen> unseen_;        // unseen obstacle id -> it
+  std::map<std::string, std::pair<double, double>> where_;  // object id -> (x, y) at the last sync
   int unseen_count_ = 0;
   long checks_ = 0;
 };
