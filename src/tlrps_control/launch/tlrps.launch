@@ -9,7 +9,7 @@
   <arg name="control" default="csr"/>
   <arg name="recovery" default="return"/>
   <!-- home_idle: plant s without a command before the idle arm goes home; 0: home within each command -->
-  <arg name="home_idle" default="1.0"/>
+  <arg name="home_idle" default="0.0"/>
   <arg name="scenario" default=""/>
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
   <arg name="lcm_url" default=""/>   <!-- "" = LCM's default, udpm://239.255.76.67:7667?ttl=0 -->

@@ -397,7 +397,9 @@ TEST(Executor, BackToBackCommandsSkipTheTripHomeAndAWaitingArmWaitsAtHome)
 
 TEST(Executor, ACommandThatComesOnTheWayHomeStartsOnceTheArmIsThere)
 {
-  Cell c;
+  ExecutorParams p;
+  p.home_idle = 1.0;
+  Cell c(p);
   const std::string part = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
   const std::string id = c.seen(part);
   ASSERT_EQ(c.command(TaskCommand::PUT_IN, id, "compartment-1-1").outcome, TaskReport::DONE);

@@ -24,9 +24,9 @@
        lockstep: wall seconds, at most, the plant goes at real time once the arm comes to rest, waiting
                for TLRPS's next motion (0: off; workcell_sim/README.md)
        home_idle: plant s without a command before TLRPS sends the idle arm home (tlrps_control's
-               ~home_idle); default 0 with the camera (home within each command: far faster than real
-               time the camera gives about a picture a plant second, and the trip home after every
-               command gives it the whole table in time), 1 with truth_vision (nothing to see for)
+               ~home_idle); default 0: home within each command (far faster than real time the camera
+               gives about a picture a plant second, and the trip home after every command gives it
+               the whole table in time; with truth_vision 1 s is quicker but had FAILED_GRASPs at 480 x)
        tf: true (the default) runs robot_state_publisher and the static workcell frames (rviz, and the
                classifier's camera pose); false leaves them out where nothing reads tf: vision:=truth
                headless (an evaluation run: 7 % of the run's CPU)
@@ -39,7 +39,7 @@
   <arg name="lockstep" default="0.1"/>
   <arg name="policy" default="csr"/>
   <arg name="vision" default="camera"/>
-  <arg name="home_idle" default="$(eval 0.0 if vision == 'camera' else 1.0)"/>
+  <arg name="home_idle" default="0.0"/>
   <arg name="recovery" default="return"/>
   <arg name="seed" default="-1"/>
   <arg name="record" default="false"/>

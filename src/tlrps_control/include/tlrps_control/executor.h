@@ -63,8 +63,10 @@ struct ExecutorParams
   // with home_after, s of plant time without a command after a report before the arm goes home: back
   // to back commands go straight from one to the next (busy, 140 x, seeds 1 and 2: a put-at 9.7 s with
   // the trip home, 6.3 without), and whenever the arm waits it waits at home. A command that comes
-  // while it is on its way there starts once it is. 0: home within each command, before its report
-  double home_idle = 1.0;
+  // while it is on its way there starts once it is. 0 (the default): home within each command, before
+  // its report (with 1 s, truth_vision at 480 x, the default scenario, seed 1 had FAILED_GRASPs at a
+  // staging place that 0 does not have; not understood yet, so not the default)
+  double home_idle = 0.0;
   // a line and the motion after it go as one trajectory: up from a grasp, across and down to the
   // release; up from a release and home (no stop, no round trip of messages between them)
   bool blend = true;
