@@ -1340,13 +1340,13 @@ bool Executor::tick(const ArmFeedback& fb, double now, std::vector<ArmCommand>* 
   last_now_ = now;
   if (phase_ == Phase::IDLE && home_due_ && now - idle_since_ >= params_.home_idle)
   {
-    home_due_ = false;
     double err = 0.0;
     for (std::size_t j = 0; j < fb.state.q.size() && j < home_.q.size(); ++j)
       err = std::max(err, std::abs(fb.state.q[j] - home_.q[j]));
-    // no command for home_idle s: home, out of the camera's view (unless it is there, or holds something)
-    if (err >= 0.01 && held_.empty() && !goHome(fb, now))
-      return false;
+    // no command for home_idle s: home, out of the camera's view (unless it is there, or holds
+    // something); with no feedback yet, at a later tick
+    if (err < 0.01 || !held_.empty() || goHome(fb, now))
+      home_due_ = false;
   }
   switch (phase_)
   {

@@ -559,7 +559,7 @@ def timed_spare_price_bound(n, groups, laws, stock, arrivals, horizon, tau, dt=2
     projected subgradient descent (the subgradient: the spares each constraint allows less the
     installs the relaxed policy expects before it, expected_installs), from one price a type for
     the whole run (`prices`, e.g. spare_price_bound's, else 0) and `iterations` steps. Returns
-    (bound, the constant prices' bound, iterations done)."""
+    (bound, the bound at those starting prices, iterations done)."""
     steps = int(round(horizon / dt))
     k_down = int(math.floor(tau / dt + 1e-9))
     types = sorted(set(laws) | set(stock) | set(t for _, t in arrivals))
