@@ -129,14 +129,20 @@ def spare_price_bound(inputs):
     return None if inputs is None else bounds.spare_price_bound(*inputs)
 
 
+def pool_map(fn, inputs, jobs):
+    """[fn(i) for i in inputs], jobs at a time in processes of their own where there is more than one
+    to do (None inputs count as nothing to do)."""
+    if jobs <= 1 or sum(1 for i in inputs if i is not None) <= 1:
+        return [fn(i) for i in inputs]
+    import concurrent.futures
+    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs) as pool:
+        return list(pool.map(fn, inputs))
+
+
 def spare_price_bounds(inputs, jobs):
     """spare_price_bound of each scenario's inputs, jobs at a time in processes of their own (the
     dynamic programme takes seconds a scenario; the rest of the bounds, milliseconds)."""
-    if jobs <= 1 or sum(1 for i in inputs if i is not None) <= 1:
-        return [spare_price_bound(i) for i in inputs]
-    import concurrent.futures
-    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs) as pool:
-        return list(pool.map(spare_price_bound, inputs))
+    return pool_map(spare_price_bound, inputs, jobs)
 
 
 def replace_cycle(runs):
@@ -176,15 +182,7 @@ def timed_price_bound(inputs):
 
 def timed_price_bounds(jobs_list, jobs):
     """timed_price_bound of every (runs, arguments), jobs at a time: each run gets its '_timed'."""
-    if not jobs_list:
-        return
-    inputs = [a for _, a in jobs_list]
-    if jobs <= 1 or len(inputs) <= 1:
-        values = [timed_price_bound(i) for i in inputs]
-    else:
-        import concurrent.futures
-        with concurrent.futures.ProcessPoolExecutor(max_workers=jobs) as pool:
-            values = list(pool.map(timed_price_bound, inputs))
+    values = pool_map(timed_price_bound, [a for _, a in jobs_list], jobs)
     for (rs, _), v in zip(jobs_list, values):
         for r in rs:
             r['_timed'] = v
