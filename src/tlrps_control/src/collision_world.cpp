@@ -7,9 +7,59 @@
 namespace tlrps_control
 {
 CollisionWorld::CollisionWorld(const ArmModel& arm, const workcell_description::ComponentTypes& types,
-                               const workcell_description::Workcell& workcell, double penetration)
-  : arm_(arm), types_(types), scene_(arm, types, workcell, penetration)
+                               const workcell_description::Workcell& workcell, double penetration, double step,
+                               double stride)
+  : arm_(arm)
+  , types_(types)
+  , scene_(arm, types, workcell, penetration, step > 0.0 ? std::max(0.0, stride) : 0.0)
+  , step_(std::max(0.0, step))
+  , stride_(step > 0.0 ? std::max(0.0, stride) : 0.0)
 {
+  // each axis's lever: the farthest the frame of a link it moves comes from the axis (through the
+  // frame of its child link), over configurations spread across the limits, plus what lies beyond
+  // a link's frame (its shape, the fingers' length and a held part: 8 cm is more than them)
+  const auto& axes = arm_.axes();
+  levers_.assign(axes.size(), 0.0);
+  std::vector<ArmState> states;
+  const int per = 5;
+  for (int k = 0; k < 400; ++k)
+  {
+    ArmState s;
+    int code = k;
+    for (std::size_t j = 0; j < axes.size(); ++j)
+    {
+      const int i = code % per;
+      code /= per;
+      s.q[j] = axes[j].lower + (axes[j].upper - axes[j].lower) * (i + 0.5 * (k % 2)) / per;
+    }
+    states.push_back(s);
+  }
+  for (const auto& s : states)
+  {
+    const LinkPoses poses = arm_.forward(s);
+    for (std::size_t j = 0; j < axes.size(); ++j)
+    {
+      const auto o = poses.find(axes[j].child);
+      if (o == poses.end())
+        continue;
+      ArmState t = s;
+      t.q[j] += 1e-3;
+      const LinkPoses moved = arm_.forward(t);
+      for (const auto& kv : poses)
+      {
+        const auto m = moved.find(kv.first);
+        if (m == moved.end() || !m->second.isApprox(kv.second, 1e-9))
+        {
+          // the distance from the axis's line
+          const Eigen::Vector3d u = (o->second.linear() * axes[j].axis).normalized();
+          const Eigen::Vector3d d = kv.second.translation() - o->second.translation();
+          levers_[j] = std::max(levers_[j], (d - d.dot(u) * u).norm());
+        }
+      }
+    }
+  }
+  for (auto& l : levers_)
+    l += 0.08;
 }
 
 void CollisionWorld::sync(const WorldModel& model)
@@ -145,21 +195,64 @@ std::string CollisionWorld::nearestObject(const ArmState& s, double within, cons
 }
 
 bool CollisionWorld::motionValid(const ArmState& a, const ArmState& b, double resolution, Contact* contact,
-                                 ArmState* last_valid, const std::string& grasped)
+                                 ArmState* last_valid, const std::string& grasped, bool recheck)
 {
   double span = std::abs(b.finger - a.finger) / 0.01;  // fingers: a step per centimetre
   for (std::size_t j = 0; j < a.q.size(); ++j)
     span = std::max(span, std::abs(b.q[j] - a.q[j]) / resolution);
-  const int steps = std::max(1, static_cast<int>(std::ceil(span)));
-  ArmState prev = a;
-  for (int k = 1; k <= steps; ++k)
+  const int coarse = std::max(1, static_cast<int>(std::ceil(span)));
+  // how far any point of the arm or what it holds may move from a to b (m)
+  double sweep = 0.0;
+  if (step_ > 0.0)
   {
-    const double t = static_cast<double>(k) / steps;
+    sweep = std::abs(b.finger - a.finger);
+    for (std::size_t j = 0; j < a.q.size() && j < levers_.size(); ++j)
+      sweep += std::abs(b.q[j] - a.q[j]) * levers_[j];
+  }
+  struct Tolerance
+  {
+    Scene& scene;
+    double was;
+    ~Tolerance()
+    {
+      scene.setPenetration(was);
+    }
+  } tolerance{ scene_, scene_.penetration() };
+  if (recheck && step_ > 0.0)
+    scene_.setPenetration(std::max(tolerance.was, 0.5 * step_ + 5e-5));
+  const auto at = [&](double t) {
     ArmState s = a;
     for (std::size_t j = 0; j < a.q.size(); ++j)
       s.q[j] = a.q[j] + t * (b.q[j] - a.q[j]);
     s.finger = a.finger + t * (b.finger - a.finger);
-    if (!valid(s, contact, grasped))
+    return s;
+  };
+  // the states checked: at most `resolution` apart in each joint, and with a step, no point of the
+  // arm moving more than it between two (between them the arm comes at most half a step into
+  // anything; at 0.01 rad a joint alone, up to 7 mm: a finger clipped a wall's edge between two
+  // states found free, and the arm ran into the bin). Where the arm is `stride` clear of everything
+  // (Scene::clear) nothing it can reach within a stride's sweep is hit: the next state is that far on
+  const double fine = step_ > 0.0 && sweep > 0.0 ? step_ / sweep : 1.0;
+  const double far = step_ > 0.0 && sweep > 0.0 ? stride_ / sweep : 1.0;
+  double t = 0.0, since_clear = 0.0;
+  bool clear = stride_ > 0.0 && sweep > 0.0 && arm_.withinLimits(a) && scene_.clear(a, grasped);
+  ArmState prev = a;
+  while (t < 1.0)
+  {
+    const double dt = std::min(1.0 / coarse, clear ? far : fine);
+    t = std::min(1.0, t + dt);
+    since_clear += dt;
+    const ArmState s = at(t);
+    // a state clear of everything by a stride is valid (the stride exceeds the clearance a check keeps)
+    const bool in_limits = arm_.withinLimits(s);
+    clear = false;
+    if (stride_ > 0.0 && sweep > 0.0 && in_limits && since_clear * sweep >= 0.5 * stride_)
+    {
+      since_clear = 0.0;
+      ++checks_;
+      clear = scene_.clear(s, grasped);
+    }
+    if (!clear && !valid(s, contact, grasped))
     {
       if (last_valid)
         *last_valid = prev;

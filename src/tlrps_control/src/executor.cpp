@@ -68,7 +68,7 @@ Executor::Executor(const ArmModel& arm, const workcell_description::ComponentTyp
   , model_(model)
   , params_(params)
   , ik_(arm, baseOf(workcell))
-  , world_(arm, types, workcell, -params.safety_margin)
+  , world_(arm, types, workcell, -params.safety_margin, params.check_step)
   , pick_place_(arm, ik_, types, workcell, world_, params.pick_place)
   , planner_(world_, arm, params.planner, &ik_)
 {
@@ -520,7 +520,10 @@ bool Executor::pieceFree(std::size_t k, const ArmState* from, Contact* c)
   a.finger = pieces_[k][0].finger;  // as planned: the joint states may lag the gripper
   ArmState b = pieces_[k][1];
   b.finger = a.finger;
-  return world_.motionValid(a, b, params_.check_resolution, c, nullptr, grasped_);
+  // a re-check, at other states than the plan's: between two of those the arm may come half a step
+  // into something, and a world model that did not change there must not stop it (busy, 140 x:
+  // "finger_right_link would hit bin" at a state between two the planner had found free)
+  return world_.motionValid(a, b, params_.check_resolution, c, nullptr, grasped_, true);
 }
 
 void Executor::fail(const ArmFeedback& fb, TaskReport::Outcome outcome, const std::string& blocker,

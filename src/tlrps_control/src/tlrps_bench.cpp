@@ -1,6 +1,7 @@
 // TLRPS core benchmark (no ROS): planning time and success over 200 random pick and place queries in
 // the default workcell, arm-versus-world collision checks per second, IK solves per second, and
 // world-model association time per frame with 100 objects. Prints a table and writes JSON.
+#include "tlrps_control/executor.h"
 #include "tlrps_control/geometry.h"
 #include "tlrps_control/pick_place.h"
 #include "tlrps_control/planner.h"
@@ -75,7 +76,10 @@ int main(int argc, char** argv)
     scene_dets.push_back(Detection{ o.type, o.x, o.y, o.theta, 1.0 });
   for (int k = 0; k < 3; ++k)
     seen.update(scene_dets, {});
-  CollisionWorld world(arm, sc.component_types, sc.workcell);
+  // checked as the executor checks (its clearance, and no point of the arm moving more than its
+  // check step between two states checked)
+  const ExecutorParams executor;
+  CollisionWorld world(arm, sc.component_types, sc.workcell, -executor.safety_margin, executor.check_step);
   world.sync(seen);
   Planner planner(world, arm, PlannerParams(), &ik);
   std::vector<std::pair<double, double>> places;
@@ -110,7 +114,7 @@ int main(int argc, char** argv)
   // hard queries: from the hand down inside one compartment (fingers 32 mm apart, at 25 mm) to inside
   // another, in an empty bin: the straight joint-space path goes through the walls. TLRPS's planner
   // (up, over and down, then OMPL), and OMPL alone on the same queries
-  CollisionWorld empty_world(arm, sc.component_types, sc.workcell);
+  CollisionWorld empty_world(arm, sc.component_types, sc.workcell, -executor.safety_margin, executor.check_step);
   empty_world.sync(WorldModel());
   Planner hard_planner(empty_world, arm, PlannerParams(), &ik);
   PlannerParams ompl_params;

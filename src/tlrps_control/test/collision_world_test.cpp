@@ -5,6 +5,9 @@
 #include "tlrps_control/geometry.h"
 #include <workcell_geometry/testing.h>
 
+#include <cstdio>
+#include <random>
+
 using namespace tlrps_control;
 namespace wd = workcell_description;
 
@@ -75,6 +78,59 @@ TEST(CollisionWorld, AMotionIsCheckedAlongItsLengthAndStopsBeforeTheContact)
   EXPECT_GT(tool_z, 0.04);   // stopped above the box's top (40 mm) ...
   EXPECT_LT(tool_z, 0.07);   // ... near it
   EXPECT_TRUE(f.world.motionValid(high, f.at(0.10, 0.22, 0.12, 0.0), 0.01, &c)) << c.link << " " << c.object;
+}
+
+// Session 24: checked at 0.01 rad a joint, a motion's states lie up to 7 mm apart at the fingers, and a
+// finger clipped a wall's edge between two states found free (busy, 140 x: "finger_right_link would
+// hit bin", the arm stopped at contact with the bin, an unseen obstacle marked on the wall, then ten
+// UNREACHABLE_LOCATIONs). With a check step, a motion found free is free at every state along it by the
+// arm's own controller (0.2 mm), and a re-check from anywhere along it finds it free again.
+TEST(CollisionWorld, AMotionFoundFreeTouchesNothingBetweenItsStatesAndARecheckAgrees)
+{
+  Fixture f;
+  f.see({});
+  CollisionWorld stepped{ f.arm, f.types, f.wc, -0.001, 0.0004 };
+  stepped.sync(f.model);
+  std::mt19937 rng(24);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int coarse_missed = 0, found_free = 0, tried = 0;
+  for (int i = 0; i < 1000; ++i)
+  {
+    // from over one compartment to over another, the finger tips near the walls' top, the fingers open
+    const double x = 0.18 + 0.12 * u(rng), y = -0.09 + 0.18 * u(rng), z = 0.028 + 0.014 * u(rng);
+    const double finger = 0.012 + 0.012 * u(rng), deg = 180.0 * u(rng);
+    const IkResult ra = f.ik.topDown(x, y, z, deg, finger);
+    const IkResult rb = f.ik.topDown(0.18 + 0.12 * u(rng), -0.09 + 0.18 * u(rng), 0.040 + 0.02 * u(rng),
+                                     180.0 * u(rng), finger);
+    if (!ra.ok || !rb.ok || !f.world.valid(ra.state) || !f.world.valid(rb.state))
+      continue;
+    ++tried;
+    // every 1/4000 of the way, as the arm's controller would meet it (0.2 mm deep)
+    bool touches = false;
+    for (int k = 0; k <= 4000 && !touches; ++k)
+    {
+      ArmState s = ra.state;
+      for (std::size_t j = 0; j < s.q.size(); ++j)
+        s.q[j] += (rb.state.q[j] - ra.state.q[j]) * k / 4000.0;
+      touches = !f.world.valid(s);
+    }
+    if (touches && f.world.motionValid(ra.state, rb.state, 0.01))
+      ++coarse_missed;
+    if (!stepped.motionValid(ra.state, rb.state, 0.01))
+      continue;
+    ++found_free;
+    EXPECT_FALSE(touches) << "a motion found free touches the bin at x " << x << " y " << y << " z " << z;
+    ArmState from = ra.state;
+    const double t = u(rng);
+    for (std::size_t j = 0; j < from.q.size(); ++j)
+      from.q[j] += (rb.state.q[j] - ra.state.q[j]) * t;
+    EXPECT_TRUE(stepped.motionValid(from, rb.state, 0.01, nullptr, nullptr, "", true))
+        << "a re-check from " << t << " of the way stops a motion the plan found free";
+  }
+  std::printf("%d motions, %d free at the coarse states only, %d found free\n", tried, coarse_missed, found_free);
+  EXPECT_GT(tried, 100);
+  EXPECT_GT(coarse_missed, 0) << "no motion here that 0.01 rad a joint finds free but touches: the test shows nothing";
+  EXPECT_GT(found_free, 20);
 }
 
 TEST(CollisionWorld, SyncFollowsTheWorldModelAndTheHeldObjectCounts)

@@ -149,6 +149,8 @@ struct Scene::Bullet
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::map<std::string, btConvexShape*> type_shapes;
   std::map<std::string, btConvexShape*> narrow_shapes;   // 5 % narrower (restHeight)
+  std::map<std::string, btConvexShape*> inflated_types;  // larger by the inflation (clear())
+  std::vector<btCollisionShape*> inflated_links;         // per link, larger by the inflation
   std::vector<std::unique_ptr<btCollisionObject>> statics;
   std::map<std::string, std::unique_ptr<btCollisionObject>> objects;
   std::vector<std::pair<LinkShape, std::unique_ptr<btCollisionObject>>> links;
@@ -184,8 +186,12 @@ struct Scene::Bullet
 };
 
 Scene::Scene(const ArmModel& arm, const workcell_description::ComponentTypes& types,
-             const workcell_description::Workcell& workcell, double penetration)
-  : arm_(arm), types_(types), penetration_(penetration), bullet_(std::make_unique<Bullet>())
+             const workcell_description::Workcell& workcell, double penetration, double inflate)
+  : arm_(arm)
+  , types_(types)
+  , penetration_(penetration)
+  , inflate_(std::max(0.0, inflate))
+  , bullet_(std::make_unique<Bullet>())
 {
   Bullet& b = *bullet_;
   base_.translation() = Eigen::Vector3d(workcell.base_x, workcell.base_y, 0.0);
@@ -216,27 +222,33 @@ Scene::Scene(const ArmModel& arm, const workcell_description::ComponentTypes& ty
   for (int j = 0; j <= workcell.rows; ++j)
     wall(0.0, -ly / 2.0 + j * workcell.pitch_y, lx + wx, wy);
 
-  // one shape per component type, centred on the component's centre; and one 5 % narrower, for
-  // restHeight's second cast
+  // one shape per component type, centred on the component's centre; one 5 % narrower, for
+  // restHeight's second cast; and, with an inflation, one that much larger on every side (clear())
   for (const auto& kv : types)
   {
     const auto& ty = kv.second;
-    for (const double k : { 1.0, 0.95 })
+    for (const double k : { 1.0, 0.95, -1.0 })
     {
+      if (k < 0.0 && inflate_ <= 0.0)
+        continue;
+      const double f = k < 0.0 ? 1.0 : k, e = k < 0.0 ? inflate_ : 0.0;
       btConvexShape* shape = nullptr;
       if (ty.shape == workcell_description::Shape::CYLINDER)
-        shape = b.shape<btCylinderShapeZ>(toBt(k * ty.size[0] / 2.0, k * ty.size[0] / 2.0, ty.size[1] / 2.0));
+        shape = b.shape<btCylinderShapeZ>(
+            toBt(f * ty.size[0] / 2.0 + e, f * ty.size[0] / 2.0 + e, ty.size[1] / 2.0 + e));
       else if (ty.shape == workcell_description::Shape::BOX)
-        shape = b.shape<btBoxShape>(toBt(k * ty.size[0] / 2.0, k * ty.size[1] / 2.0, ty.size[2] / 2.0));
-      else  // any other outline, as a convex prism
+        shape = b.shape<btBoxShape>(toBt(f * ty.size[0] / 2.0 + e, f * ty.size[1] / 2.0 + e, ty.size[2] / 2.0 + e));
+      else  // any other outline, as a convex prism (inflated: its margin, which GJK adds all round)
       {
         auto* hull = b.shape<btConvexHullShape>();
         for (const auto& p : ty.outline())
           for (double z : { -ty.size[1] / 2.0, ty.size[1] / 2.0 })
-            hull->addPoint(toBt(k * p.first, k * p.second, z));
+            hull->addPoint(toBt(f * p.first, f * p.second, z));
+        if (e > 0.0)
+          hull->setMargin((MARGIN + e) * UNIT);
         shape = hull;
       }
-      (k == 1.0 ? b.type_shapes : b.narrow_shapes)[kv.first] = shape;
+      (k == 1.0 ? b.type_shapes : k > 0.0 ? b.narrow_shapes : b.inflated_types)[kv.first] = shape;
     }
   }
 
@@ -251,6 +263,13 @@ Scene::Scene(const ArmModel& arm, const workcell_description::ComponentTypes& ty
     std::unique_ptr<btCollisionObject> o(
         b.add(std::make_unique<btCollisionObject>(), s, btTransform::getIdentity(), LINK, ls.link));
     b.links.emplace_back(ls, std::move(o));
+    const double e = inflate_;
+    if (e > 0.0)
+      b.inflated_links.push_back(
+          ls.type == LinkShape::BOX ?
+              static_cast<btCollisionShape*>(
+                  b.shape<btBoxShape>(toBt(ls.size.x() / 2.0 + e, ls.size.y() / 2.0 + e, ls.size.z() / 2.0 + e))) :
+              b.shape<btCylinderShapeZ>(toBt(ls.size.x() + e, ls.size.x() + e, ls.size.y() / 2.0 + e)));
   }
 
   const std::vector<std::string> bases = arm_.baseLinks();
@@ -409,6 +428,16 @@ bool Scene::check(const ArmState& s, Contact* contact, const std::string& graspe
   return probe(s, grasped, contact, nullptr);
 }
 
+bool Scene::clear(const ArmState& s, const std::string& grasped)
+{
+  if (inflate_ <= 0.0)
+    return false;
+  inflating_ = true;
+  const bool hit = probe(s, grasped, nullptr, nullptr);
+  inflating_ = false;
+  return !hit;
+}
+
 double Scene::lowest(const ArmState& s, const std::string& part) const
 {
   const LinkPoses poses = linkPoses(s);
@@ -442,7 +471,7 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
     const bool finger = link.find("finger") != std::string::npos;
     Collector c;
     c.self = entry.second.get();
-    c.tolerance = penetration_;
+    c.tolerance = inflating_ ? 0.0 : penetration_;
     c.skip_table = true;
     std::map<const btCollisionObject*, Touch> touches;
     if (all)
@@ -459,7 +488,12 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
         return true;  // the fingers closing on the object they grasp
       return false;
     };
+    // clear(): the link's inflated shape, for this test only (nothing else tests against a link)
+    btCollisionShape* own = entry.second->getCollisionShape();
+    if (inflating_)
+      entry.second->setCollisionShape(b.inflated_links[li]);
     b.world.contactTest(entry.second.get(), c);
+    entry.second->setCollisionShape(own);
     for (auto& t : touches)
     {
       t.second.origin = poses.at(link).translation();
@@ -482,7 +516,7 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
     const double low = lowestZ(ls, poses.at(ls.link));
     if (all && low < within)
       (*all)[{ ls.link, "table" }] = Touch{ low, Eigen::Vector3d::UnitZ(), poses.at(ls.link).translation() };
-    if (low < -penetration_ && !all)
+    if ((inflating_ ? low < inflate_ : low < -penetration_) && !all)
     {
       if (contact)
         *contact = Contact{ ls.link, "table" };
@@ -493,7 +527,7 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
   {
     Collector c;
     c.self = held;
-    c.tolerance = penetration_;
+    c.tolerance = inflating_ ? 0.0 : penetration_;
     c.ignore = [&](const btCollisionObject* other) { return other->getUserIndex() == LINK; };
     std::map<const btCollisionObject*, Touch> touches;
     if (all)
@@ -501,7 +535,13 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
       c.touches = &touches;
       c.m_closestDistanceThreshold = static_cast<btScalar>(within * UNIT);
     }
-    b.world.contactTest(const_cast<btCollisionObject*>(held), c);
+    btCollisionObject* h = const_cast<btCollisionObject*>(held);
+    btCollisionShape* own = h->getCollisionShape();
+    const auto inflated = b.inflated_types.find(b.types[attached_]);
+    if (inflating_ && inflated != b.inflated_types.end())
+      h->setCollisionShape(inflated->second);
+    b.world.contactTest(h, c);
+    h->setCollisionShape(own);
     const Eigen::Vector3d o = fromBt(held->getWorldTransform().getOrigin());
     for (auto& t : touches)
     {

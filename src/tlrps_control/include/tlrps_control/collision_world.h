@@ -14,8 +14,13 @@ namespace tlrps_control
 class CollisionWorld
 {
 public:
+  /** @brief penetration: as Scene's. step (m, 0: none): motionValid also checks a motion at states
+   *  no point of the arm or what it holds moves more than this between, so that between two states
+   *  found free the arm comes at most half a step into anything; where the arm is `stride` (m) clear
+   *  of everything the next state checked is a stride's sweep on. */
   CollisionWorld(const ArmModel& arm, const workcell_description::ComponentTypes& types,
-                 const workcell_description::Workcell& workcell, double penetration = 2e-4);
+                 const workcell_description::Workcell& workcell, double penetration = 2e-4, double step = 0.0,
+                 double stride = 0.003);
 
   /** @brief Take the world model's objects: each at rest where the model believes it (stacking included).
    *  An unseen obstacle under an object the model did not have near it when it was marked goes: the
@@ -52,10 +57,21 @@ public:
   std::string nearestObject(const ArmState& s, double within, const std::set<std::string>& exclude,
                             const std::string& grasped = "");
 
-  /** @brief Check the straight joint-space motion a -> b at steps of at most `resolution` rad per joint.
-   *  On the first invalid state returns false with the contact and the last valid state before it. */
+  /** @brief Check the straight joint-space motion a -> b at steps of at most `resolution` rad per joint
+   *  (and of at most the step for any point of the arm, with one).
+   *  On the first invalid state returns false with the contact and the last valid state before it.
+   *  `recheck`: the motion was found valid at other states along it (a plan), and only a change of
+   *  the world is to stop it: contacts up to half a step deep are let pass (between two states the
+   *  plan checked the arm may come that far into something without touching anything but it). */
   bool motionValid(const ArmState& a, const ArmState& b, double resolution, Contact* contact = nullptr,
-                   ArmState* last_valid = nullptr, const std::string& grasped = "");
+                   ArmState* last_valid = nullptr, const std::string& grasped = "", bool recheck = false);
+
+  /** @brief The most any point of the arm or what it holds moves, per radian of each axis (m/rad):
+   *  a bound over the arm's workspace (the links beyond the axis, the fingers and a held part). */
+  const std::vector<double>& levers() const
+  {
+    return levers_;
+  }
 
   /** @brief Number of single-configuration checks made so far (for benchmarks). */
   long checks() const
@@ -85,6 +101,9 @@ private:
   std::map<std::string, std::pair<double, double>> where_;  // object id -> (x, y) at the last sync
   int unseen_count_ = 0;
   long checks_ = 0;
+  double step_ = 0.0;
+  double stride_ = 0.0;
+  std::vector<double> levers_;
 };
 
 }  // namespace tlrps_control

@@ -56,6 +56,9 @@ struct ExecutorParams
   double resend_after = 1.0;
   double gripper_speed = 0.02;    // m/s of each finger, for the gripper's timeout
   double check_resolution = 0.01; // rad between the states checked along a piece
+  double check_step = 0.0004;     // m: and no point of the arm moving more than this between two
+                                  // (half of it is as deep as the arm can go into something between
+                                  // them: the arm's controller stops at 0.2 mm)
   double safety_margin = 0.001;   // m: TLRPS keeps the arm this far from everything it has not to touch
                                   // (the world model is a few tenths of a millimetre off the world)
   std::string mode = "csr";       // who is in control at start: csr | user

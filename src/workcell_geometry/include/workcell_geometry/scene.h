@@ -35,8 +35,9 @@ class Scene
 {
 public:
   /** @brief penetration: contacts deeper than this (m) are collisions; touching is not. */
+  /** inflate (m, 0: none): what clear() asks. */
   Scene(const ArmModel& arm, const workcell_description::ComponentTypes& types,
-        const workcell_description::Workcell& workcell, double penetration);
+        const workcell_description::Workcell& workcell, double penetration, double inflate = 0.0);
   ~Scene();
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
@@ -81,6 +82,12 @@ public:
   };
   /** @brief (link or held object, what it is near) to how near. */
   using Touches = std::map<std::pair<std::string, std::string>, Touch>;
+  /** @brief True if the arm at s, and what it holds, are at least the constructor's `inflate` from
+   *  everything but the object `grasped` (for the fingers) and one another: checked with each link and
+   *  the held object that much larger on every side (Bullet reports two boxes only once they overlap,
+   *  so no query of a distance would do). False when the scene inflates nothing. */
+  bool clear(const ArmState& s, const std::string& grasped = "");
+
   /** @brief Pose the arm at s and find everything within `within` m of a link or the held object,
    *  overlaps however shallow included (check() ignores those within the penetration tolerance). */
   Touches contacts(const ArmState& s, const std::string& grasped = "", double within = 1e-3);
@@ -99,6 +106,15 @@ public:
   {
     return arm_;
   }
+  /** @brief The tolerance of check() from now on (m, as the constructor's penetration). */
+  void setPenetration(double penetration)
+  {
+    penetration_ = penetration;
+  }
+  double penetration() const
+  {
+    return penetration_;
+  }
 
 private:
   struct Bullet;
@@ -108,6 +124,8 @@ private:
   ArmModel arm_;
   workcell_description::ComponentTypes types_;
   double penetration_;
+  double inflate_ = 0.0;
+  bool inflating_ = false;  // probe() for clear(): the inflated shapes, any overlap a contact
   Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
   std::unique_ptr<Bullet> bullet_;
   std::string attached_;
