@@ -20,7 +20,7 @@ SCENARIOS = os.path.join(HERE, '..', 'src', 'workcell_description', 'config', 's
 def fake_run(seed, least, mean=(9.0, 10.5)):
     """The parts of a run's result.json the bounds read: a run in which nothing failed and plenty of
     spares came, so that only the arm can be the limit."""
-    r = {'seed': seed, 'status': 0, 'policy': 'csr',
+    r = {'seed': seed, 'status': 0, 'policy': 'csr', 'commands': 100,
          'command_seconds': {'put-in': mean[0], 'put-at': mean[1]},
          'failure_times': [], 'spare_times': [20.0 * i for i in range(1, 90)]}
     if least is not None:
@@ -46,11 +46,28 @@ class TestArmQueueRow(unittest.TestCase):
         self.assertLess(b[rows[0]], 0.97)
         # nothing failed in the runs, so their oracles are 1: the arm is each run's bound
         self.assertAlmostEqual(b['BOUND'], expected)
-        self.assertTrue(any(k.startswith('arm queue at the mean') for k in b), list(b))
+
+    def test_busy_with_this_arm_is_bounded_by_the_quickest_mean_of_each_kind(self):
+        # the issue's bound takes the arm's measured times: the least mean of each kind over the runs
+        # that made ten commands or more (a run that made two says little of the arm)
+        few = dict(fake_run(3, (5.0, 6.0), mean=(4.0, 5.0)), commands=2)
+        runs = [fake_run(1, (6.0, 7.5), mean=(9.0, 10.5)), fake_run(2, (5.5, 8.0), mean=(8.5, 11.0)), few]
+        f, b = self.bounds_of('busy', runs)
+        rows = [k for k in b if k.startswith(evaluate.ARM_MEASURED)]
+        self.assertEqual(len(rows), 1, list(b))
+        self.assertIn('installs 8.5 s, deinstalls 10.5 s', rows[0])
+        expected = bounds.arm_queue(9, 240.0, 8.5, 10.5, 1800.0, working0=f['installed'], empty0=9 - f['installed'])
+        self.assertAlmostEqual(b[rows[0]], expected)
+        strict = bounds.arm_queue(9, 240.0, 5.0, 6.0, 1800.0, working0=f['installed'], empty0=9 - f['installed'])
+        self.assertAlmostEqual(b['BOUND'], strict)          # the least motion times: any arm's bound
+        self.assertLess(expected, strict)
+        self.assertAlmostEqual(b[evaluate.BOUND_ARM], expected)
+        self.assertEqual([r['_bound_arm'] for r in runs], [expected] * 3)
 
     def test_wearout_has_no_arm_queue(self):
         _, b = self.bounds_of('wearout', [fake_run(1, (6.0, 7.5))])
         self.assertFalse([k for k in b if k.startswith('arm queue')], list(b))
+        self.assertNotIn(evaluate.BOUND_ARM, b)
 
     def test_runs_without_the_least_times_give_no_arm_queue(self):
         _, b = self.bounds_of('busy', [fake_run(1, None)])

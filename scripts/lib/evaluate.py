@@ -188,6 +188,10 @@ def timed_price_bounds(jobs_list, jobs):
             r['_timed'] = v
 
 
+ARM_MEASURED = "arm queue at the arm's measured command times"
+BOUND_ARM = 'BOUND with this arm'
+
+
 def scenario_bounds(f, horizon, cycle, runs, spare_price):
     """The bounds of a scenario (see disturbance_agent/bounds.py), cycle the measured replace cycle;
     spare_price: the scenario's spare_price_bound (computed for all scenarios at once, in processes
@@ -230,9 +234,18 @@ def scenario_bounds(f, horizon, cycle, runs, spare_price):
         d_out = min(x['put-at'] for x in least)
         b['arm queue (lives of %.0f s, installs %.1f s, deinstalls %.1f s: the least motion bounds)' % (longest, d_in, d_out)] = \
             bounds.arm_queue(n, longest, d_in, d_out, horizon, working0=f['installed'], empty0=n - f['installed'])
-        b['arm queue at the mean command times (%.1f s each; a model, no bound)' % (cycle / 2.0)] = \
-            bounds.arm_queue(n, f['mttf'], cycle / 2.0, cycle / 2.0, horizon, working0=f['installed'],
-                             empty0=n - f['installed'])
+        # the arm as it is (the issue's measured replace cycle): each kind of command at the least mean
+        # any run of the scenario had (ten commands or more); one arm serving at a fixed time is the
+        # most a service time of that mean allows (the finite-source queue's idle chance grows with the
+        # spread of the service time: Jensen on its Laplace transform, Takacs), so no scheduler of this
+        # arm does better, unless it makes the arm's commands quicker than any run did
+        measured = [r['command_seconds'] for r in runs if (r.get('commands') or 0) >= 10 and
+                    (r.get('command_seconds') or {}).get('put-in') and r['command_seconds'].get('put-at')]
+        if measured:
+            m_in = min(x['put-in'] for x in measured)
+            m_out = min(x['put-at'] for x in measured)
+            b[ARM_MEASURED + ' (installs %.1f s, deinstalls %.1f s)' % (m_in, m_out)] = \
+                bounds.arm_queue(n, longest, m_in, m_out, horizon, working0=f['installed'], empty0=n - f['installed'])
     if f['weibull_shape'] and f['weibull_shape'] > 1.0:
         t0, a = bounds.age_replacement(n, mttf, f['weibull_shape'], sigma, cycle, cycle + 5.0 + f['self_test'] / 2.0)
         b['age replacement, long run (t0 %s)' % ('never' if t0 == float('inf') else '%.0f s' % t0)] = a
@@ -275,7 +288,14 @@ def scenario_bounds(f, horizon, cycle, runs, spare_price):
         own = [v for v in (r.get('_flow_bound'), r.get('_oracle'), r.get('_timed')) if v is not None] + age
         if own:
             r['_bound'] = min(own)
+    measured = [v for k, v in b.items() if k.startswith(ARM_MEASURED)]
+    for r in runs:
+        if '_bound' in r:
+            r['_bound_arm'] = min([r['_bound']] + measured)
     per = [r['_bound'] for r in runs if '_bound' in r]
+    per_arm = [r['_bound_arm'] for r in runs if '_bound_arm' in r]
+    if measured and per_arm:
+        b[BOUND_ARM] = sum(per_arm) / len(per_arm)
     b['BOUND'] = sum(per) / len(per) if per else min(
         v for k, v in b.items() if k.startswith('flow, this horizon') or k.startswith('instant') or
         k.startswith('spare price (' if price else 'age replacement, this'))
@@ -465,6 +485,8 @@ def main():
             row = {'policy': p, 'runs': len(ok), 'failed_runs': [(r or {}).get('error') for r in bad]}
             own = [r['_bound'] for r in ok if '_bound' in r]
             row['bound'] = sum(own) / len(own) if own else b['BOUND']
+            own_arm = [r['_bound_arm'] for r in ok if '_bound_arm' in r]
+            row['bound_arm'] = sum(own_arm) / len(own_arm) if own_arm else b.get(BOUND_ARM, row['bound'])
             for key in ('availability', 'failures', 'repairs', 'routine_replacements', 'mean_time_to_repair',
                         'spares_used'):
                 row[key] = mean_ci([r['metrics'][key] for r in ok])
@@ -492,11 +514,13 @@ def main():
                                                    f['mttf'], ', Weibull k=%.1f' % f['weibull_shape'] if f['weibull_shape'] else '',
                                                    sc['cycle']))
         for name, v in sc['bounds'].items():
-            print('  %-44s %.3f' % (('bound: ' + name) if name != 'BOUND' else
-                                    'BOUND (each run: the least of its flow, its oracle, the spare-price figure and the arm queue; mean)', v))
-        print('  %-16s %5s %-15s %6s %7s %7s %7s %7s %7s %7s %7s  %s' % (
-            'policy', 'runs', 'availability', 'of own', 'fail', 'repair', 'routine', 'MTTR s', 'spares', 'wasted',
-            'cmd/h', 'exceptions per run'))
+            label = {'BOUND': 'BOUND (each run: the least of its flow, its oracle, the spare-price figure and the arm '
+                              'queue at its least motion times; mean)',
+                     BOUND_ARM: "BOUND with this arm (the same, the arm queue at the arm's measured times; mean)"}
+            print('  %-44s %.3f' % (label.get(name, 'bound: ' + name), v))
+        print('  %-16s %5s %-15s %6s %6s %7s %7s %7s %7s %7s %7s %7s  %s' % (
+            'policy', 'runs', 'availability', 'of own', 'of arm', 'fail', 'repair', 'routine', 'MTTR s', 'spares',
+            'wasted', 'cmd/h', 'exceptions per run'))
         for r in sc['rows']:
             a, h = r['availability']
             avail = '-' if a is None else ('%.3f' % a + (' +- %.3f' % h if h is not None else ''))
@@ -505,8 +529,9 @@ def main():
                 v = r[key][0]
                 return '-' if v is None else fmt % v
             frac = '-' if a is None or not r.get('bound') else '%.0f%%' % (100.0 * a / r['bound'])
-            print('  %-16s %5d %-15s %6s %7s %7s %7s %7s %7s %7s %7s  %s' % (
-                r['policy'], r['runs'], avail, frac, m('failures'), m('repairs'), m('routine_replacements'),
+            frac_arm = '-' if a is None or not r.get('bound_arm') else '%.0f%%' % (100.0 * a / r['bound_arm'])
+            print('  %-16s %5d %-15s %6s %6s %7s %7s %7s %7s %7s %7s %7s  %s' % (
+                r['policy'], r['runs'], avail, frac, frac_arm, m('failures'), m('repairs'), m('routine_replacements'),
                 m('mean_time_to_repair', '%.0f'), m('spares_used'), m('spares_wasted'), m('commands_per_hour', '%.0f'),
                 ', '.join('%s %s' % kv for kv in sorted(r['exceptions'].items())) or '-'))
         if sc['paired']:

@@ -61,8 +61,9 @@ public:
    *  (and of at most the step for any point of the arm, with one).
    *  On the first invalid state returns false with the contact and the last valid state before it.
    *  `recheck`: the motion was found valid at other states along it (a plan), and only a change of
-   *  the world is to stop it: contacts up to half a step deep are let pass (between two states the
-   *  plan checked the arm may come that far into something without touching anything but it). */
+   *  the world is to stop it: checked at the joint resolution alone, and contacts up to half a step
+   *  deep are let pass (between two states the plan checked the arm may come that far into
+   *  something without touching anything but it). */
   bool motionValid(const ArmState& a, const ArmState& b, double resolution, Contact* contact = nullptr,
                    ArmState* last_valid = nullptr, const std::string& grasped = "", bool recheck = false);
 
