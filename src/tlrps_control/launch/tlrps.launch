@@ -10,6 +10,9 @@
   <arg name="recovery" default="return"/>
   <!-- home_idle: plant s without a command before the idle arm goes home; 0: home within each command -->
   <arg name="home_idle" default="0.0"/>
+  <!-- check_step: m, at most, any point of the arm moves between two states checked along a motion (0:
+       the joint resolution alone; 0.0004: no clip of a wall between them; tlrps_control/README.md) -->
+  <arg name="check_step" default="0.0"/>
   <arg name="scenario" default=""/>
   <arg name="workcell" default="$(find workcell_description)/config/workcell.yaml"/>
   <arg name="lcm_url" default=""/>   <!-- "" = LCM's default, udpm://239.255.76.67:7667?ttl=0 -->
@@ -21,6 +24,7 @@
     <param name="control" value="$(arg control)"/>
     <param name="recovery" value="$(arg recovery)"/>
     <param name="home_idle" value="$(arg home_idle)"/>
+    <param name="check_step" value="$(arg check_step)"/>
     <param name="scenario_file" value="$(arg scenario)"/>
     <param name="workcell_file" value="$(arg workcell)"/>
     <param name="component_types_file" value="$(arg component_types)"/>

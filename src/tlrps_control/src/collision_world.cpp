@@ -168,6 +168,12 @@ void CollisionWorld::attach(const std::string& id, const Eigen::Isometry3d& in_h
 
 bool CollisionWorld::valid(const ArmState& s, Contact* contact, const std::string& grasped)
 {
+  return validOnly(s, contact, grasped, nullptr);
+}
+
+bool CollisionWorld::validOnly(const ArmState& s, Contact* contact, const std::string& grasped,
+                               const std::vector<bool>* only)
+{
   ++checks_;
   if (!arm_.withinLimits(s))
   {
@@ -175,7 +181,7 @@ bool CollisionWorld::valid(const ArmState& s, Contact* contact, const std::strin
       *contact = Contact{ "", "joint limits" };
     return false;
   }
-  return !scene_.check(s, contact, grasped);
+  return !scene_.check(s, contact, grasped, only);
 }
 
 std::string CollisionWorld::nearestObject(const ArmState& s, double within, const std::set<std::string>& exclude,
@@ -237,8 +243,11 @@ bool CollisionWorld::motionValid(const ArmState& a, const ArmState& b, double re
   // (Scene::clear) nothing it can reach within a stride's sweep is hit: the next state is that far on
   const double fine = step_ > 0.0 && sweep > 0.0 ? step_ / sweep : 1.0;
   const double far = step_ > 0.0 && sweep > 0.0 ? stride_ / sweep : 1.0;
+  // the parts (links, the held object) not clear at the last look: the others cannot meet anything
+  // within a stride's sweep of it, and the states in between check only these
+  std::vector<bool> near;
   double t = 0.0, since_clear = 0.0;
-  bool clear = stride_ > 0.0 && sweep > 0.0 && arm_.withinLimits(a) && scene_.clear(a, grasped);
+  bool clear = stride_ > 0.0 && sweep > 0.0 && arm_.withinLimits(a) && scene_.clear(a, grasped, &near);
   ArmState prev = a;
   while (t < 1.0)
   {
@@ -253,9 +262,9 @@ bool CollisionWorld::motionValid(const ArmState& a, const ArmState& b, double re
     {
       since_clear = 0.0;
       ++checks_;
-      clear = scene_.clear(s, grasped);
+      clear = scene_.clear(s, grasped, &near);
     }
-    if (!clear && !valid(s, contact, grasped))
+    if (!clear && !validOnly(s, contact, grasped, near.empty() ? nullptr : &near))
     {
       if (last_valid)
         *last_valid = prev;

@@ -116,6 +116,7 @@ TlrpsNodeParams loadParams(const ros::NodeHandle& pnh)
   }
   read("piece_duration", e.piece_duration, e.piece_duration);
   read("lookahead", e.lookahead, e.lookahead);
+  read("check_step", e.check_step, e.check_step);
   read("timeout_margin", e.timeout_margin, e.timeout_margin);
   read("resend_after", e.resend_after, e.resend_after);
   read("blend", e.blend, e.blend);

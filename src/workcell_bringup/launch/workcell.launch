@@ -27,6 +27,8 @@
                ~home_idle); default 0: home within each command (far faster than real time the camera
                gives about a picture a plant second, and the trip home after every command gives it
                the whole table in time; with truth_vision 1 s is quicker but had FAILED_GRASPs at 480 x)
+       check_step: m, at most, any point of the arm moves between two states TLRPS checks along a
+               motion (tlrps_control's ~check_step); default 0: the joint resolution alone
        tf: true (the default) runs robot_state_publisher and the static workcell frames (rviz, and the
                classifier's camera pose); false leaves them out where nothing reads tf: vision:=truth
                headless (an evaluation run: 7 % of the run's CPU)
@@ -40,6 +42,7 @@
   <arg name="policy" default="csr"/>
   <arg name="vision" default="camera"/>
   <arg name="home_idle" default="0.0"/>
+  <arg name="check_step" default="0.0"/>
   <arg name="recovery" default="return"/>
   <arg name="seed" default="-1"/>
   <arg name="record" default="false"/>
@@ -91,6 +94,7 @@
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="recovery" value="$(arg recovery)"/>
     <arg name="home_idle" value="$(arg home_idle)"/>
+    <arg name="check_step" value="$(arg check_step)"/>
     <arg name="lcm_url" value="$(arg tlrps_lcm_url)"/>
   </include>
   <include unless="$(eval policy == 'none')" file="$(find csr_reasoner)/launch/csr.launch">

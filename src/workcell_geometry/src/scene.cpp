@@ -423,17 +423,24 @@ void Scene::pose(const ArmState& /*s*/, const LinkPoses& poses)
   }
 }
 
-bool Scene::check(const ArmState& s, Contact* contact, const std::string& grasped)
+bool Scene::check(const ArmState& s, Contact* contact, const std::string& grasped, const std::vector<bool>* only)
 {
-  return probe(s, grasped, contact, nullptr);
+  return probe(s, grasped, contact, nullptr, 0.0, only);
 }
 
-bool Scene::clear(const ArmState& s, const std::string& grasped)
+std::size_t Scene::linkCount() const
 {
+  return bullet_->links.size();
+}
+
+bool Scene::clear(const ArmState& s, const std::string& grasped, std::vector<bool>* near)
+{
+  if (near)
+    near->assign(bullet_->links.size() + 1, true);
   if (inflate_ <= 0.0)
     return false;
   inflating_ = true;
-  const bool hit = probe(s, grasped, nullptr, nullptr);
+  const bool hit = probe(s, grasped, nullptr, nullptr, 0.0, nullptr, near);
   inflating_ = false;
   return !hit;
 }
@@ -455,8 +462,13 @@ Scene::Touches Scene::contacts(const ArmState& s, const std::string& grasped, do
   return all;
 }
 
-bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contact, Touches* all, double within)
+bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contact, Touches* all, double within,
+                  const std::vector<bool>* only, std::vector<bool>* hits)
 {
+  // hits (clear()): every part tested, each flagged whether it met anything
+  if (hits)
+    hits->assign(bullet_->links.size() + 1, false);
+  bool any = false;
   Bullet& b = *bullet_;
   const LinkPoses poses = linkPoses(s);
   pose(s, poses);
@@ -465,6 +477,8 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
   const btCollisionObject* candidate = grasped.empty() || !b.objects.count(grasped) ? nullptr : b.objects.at(grasped).get();
   for (std::size_t li = 0; li < b.links.size(); ++li)
   {
+    if (only && !(*only)[li])
+      continue;
     auto& entry = b.links[li];
     const std::string& link = entry.first.link;
     const bool base_link = base_link_[li];
@@ -499,6 +513,11 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
       t.second.origin = poses.at(link).translation();
       nearest(all, { link, b.names.at(t.first) }, t.second);
     }
+    if (c.hit && hits)
+    {
+      (*hits)[li] = any = true;
+      continue;
+    }
     if (c.hit && !all)
     {
       if (contact)
@@ -510,12 +529,17 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
   // and cylinders, and far cheaper than Bullet's penetration solver on a large box)
   for (std::size_t li = 0; li < b.links.size(); ++li)
   {
-    if (base_link_[li])
+    if (base_link_[li] || (only && !(*only)[li]))
       continue;  // the base stands on the table
     const LinkShape& ls = b.links[li].first;
     const double low = lowestZ(ls, poses.at(ls.link));
     if (all && low < within)
       (*all)[{ ls.link, "table" }] = Touch{ low, Eigen::Vector3d::UnitZ(), poses.at(ls.link).translation() };
+    if ((inflating_ ? low < inflate_ : low < -penetration_) && hits)
+    {
+      (*hits)[li] = any = true;
+      continue;
+    }
     if ((inflating_ ? low < inflate_ : low < -penetration_) && !all)
     {
       if (contact)
@@ -523,7 +547,7 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
       return true;
     }
   }
-  if (held)
+  if (held && (!only || (*only)[b.links.size()]))
   {
     Collector c;
     c.self = held;
@@ -542,19 +566,23 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
       h->setCollisionShape(inflated->second);
     b.world.contactTest(h, c);
     h->setCollisionShape(own);
+    if (c.hit && hits)
+      (*hits)[b.links.size()] = any = true;
     const Eigen::Vector3d o = fromBt(held->getWorldTransform().getOrigin());
     for (auto& t : touches)
     {
       t.second.origin = o;
       nearest(all, { attached_, b.names.at(t.first) }, t.second);
     }
-    if (c.hit && !all)
+    if (c.hit && !all && !hits)
     {
       if (contact)
         *contact = Contact{ attached_, b.names.at(c.hit) };
       return true;
     }
   }
+  if (hits)
+    return any;
   if (all)
     for (const auto& d : *all)
       if (d.second.distance < -penetration_)

@@ -89,6 +89,8 @@ public:
   }
 
 private:
+  // valid() with the parts flagged in `only` alone (Scene::check's), all for nullptr
+  bool validOnly(const ArmState& s, Contact* contact, const std::string& grasped, const std::vector<bool>* only);
   ArmModel arm_;
   workcell_description::ComponentTypes types_;
   Scene scene_;

@@ -56,9 +56,11 @@ struct ExecutorParams
   double resend_after = 1.0;
   double gripper_speed = 0.02;    // m/s of each finger, for the gripper's timeout
   double check_resolution = 0.01; // rad between the states checked along a piece
-  double check_step = 0.0004;     // m: and no point of the arm moving more than this between two
-                                  // (half of it is as deep as the arm can go into something between
-                                  // them: the arm's controller stops at 0.2 mm)
+  double check_step = 0.0;        // m (0: off): and no point of the arm moving more than this between
+                                  // two (half of it is as deep as the arm can go into something between
+                                  // them; the arm's controller stops at 0.2 mm): 0.0004 takes every clip
+                                  // of a wall the joint resolution misses, but under load (three runs on
+                                  // two cores, 140 x) made the commands 15 to 35 % longer: off by default
   double safety_margin = 0.001;   // m: TLRPS keeps the arm this far from everything it has not to touch
                                   // (the world model is a few tenths of a millimetre off the world)
   std::string mode = "csr";       // who is in control at start: csr | user

@@ -71,8 +71,12 @@ public:
   void pose(const ArmState& s);
   /** @brief The same, with the link poses already computed. */
   void pose(const ArmState& s, const LinkPoses& poses);
-  /** @brief Pose the arm at s and report the first contact; the fingers may touch `grasped`. */
-  bool check(const ArmState& s, Contact* contact = nullptr, const std::string& grasped = "");
+  /** @brief Pose the arm at s and report the first contact; the fingers may touch `grasped`. `only`
+   *  (one flag per collision link, then one for the held object): check those alone. */
+  bool check(const ArmState& s, Contact* contact = nullptr, const std::string& grasped = "",
+             const std::vector<bool>* only = nullptr);
+  /** @brief Collision links (check()'s `only` has one more flag, the held object's). */
+  std::size_t linkCount() const;
   /** @brief How near a link (or the held object) is to one thing, at its closest point. */
   struct Touch
   {
@@ -85,8 +89,9 @@ public:
   /** @brief True if the arm at s, and what it holds, are at least the constructor's `inflate` from
    *  everything but the object `grasped` (for the fingers) and one another: checked with each link and
    *  the held object that much larger on every side (Bullet reports two boxes only once they overlap,
-   *  so no query of a distance would do). False when the scene inflates nothing. */
-  bool clear(const ArmState& s, const std::string& grasped = "");
+   *  so no query of a distance would do). False when the scene inflates nothing. `near` (given):
+   *  one flag per link and one for the held object, true for each part that is not that clear. */
+  bool clear(const ArmState& s, const std::string& grasped = "", std::vector<bool>* near = nullptr);
 
   /** @brief Pose the arm at s and find everything within `within` m of a link or the held object,
    *  overlaps however shallow included (check() ignores those within the penetration tolerance). */
@@ -120,7 +125,8 @@ private:
   struct Bullet;
   // check() (all null: stop at the first contact deeper than the tolerance) and contacts() (all given:
   // every overlap, whatever its depth)
-  bool probe(const ArmState& s, const std::string& grasped, Contact* contact, Touches* all, double within = 0.0);
+  bool probe(const ArmState& s, const std::string& grasped, Contact* contact, Touches* all, double within = 0.0,
+             const std::vector<bool>* only = nullptr, std::vector<bool>* hits = nullptr);
   ArmModel arm_;
   workcell_description::ComponentTypes types_;
   double penetration_;
