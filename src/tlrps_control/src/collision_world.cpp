@@ -17,9 +17,12 @@ CollisionWorld::CollisionWorld(const ArmModel& arm, const workcell_description::
 {
   // each axis's lever: the farthest the frame of a link it moves comes from the axis (through the
   // frame of its child link), over configurations spread across the limits, plus what lies beyond
-  // a link's frame (its shape, the fingers' length and a held part: 8 cm is more than them)
+  // a link's frame (its shape, the fingers' length and a held part: 8 cm is more than them). Only a
+  // check step reads them
   const auto& axes = arm_.axes();
   levers_.assign(axes.size(), 0.0);
+  if (step_ <= 0.0)
+    return;
   std::vector<ArmState> states;
   const int per = 5;
   for (int k = 0; k < 400; ++k)
@@ -207,10 +210,10 @@ bool CollisionWorld::motionValid(const ArmState& a, const ArmState& b, double re
   for (std::size_t j = 0; j < a.q.size(); ++j)
     span = std::max(span, std::abs(b.q[j] - a.q[j]) / resolution);
   const int coarse = std::max(1, static_cast<int>(std::ceil(span)));
-  // how far any point of the arm or what it holds may move from a to b (m)
-  // a re-check (the world changed under a motion found free): the plan's guarantee stands between
-  // its states, and only a change is to be found, at the joint resolution (the fine states cost
-  // their time at every picture the camera sends: busy with the camera, 100 x asked, ran at 33 x)
+  // how far any point of the arm or what it holds may move from a to b (m); none for a re-check (the
+  // world changed under a motion found free): the plan's guarantee stands between its states, and
+  // only a change is to be found, at the joint resolution (the fine states cost their time at every
+  // picture the camera sends: busy with the camera, 100 x asked, ran at 33 x)
   double sweep = 0.0;
   if (step_ > 0.0 && !recheck)
   {

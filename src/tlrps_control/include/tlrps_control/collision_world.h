@@ -68,7 +68,8 @@ public:
                    ArmState* last_valid = nullptr, const std::string& grasped = "", bool recheck = false);
 
   /** @brief The most any point of the arm or what it holds moves, per radian of each axis (m/rad):
-   *  a bound over the arm's workspace (the links beyond the axis, the fingers and a held part). */
+   *  a bound over the arm's workspace (the links beyond the axis, the fingers and a held part); zeros
+   *  without a check step. */
   const std::vector<double>& levers() const
   {
     return levers_;
