@@ -428,11 +428,6 @@ bool Scene::check(const ArmState& s, Contact* contact, const std::string& graspe
   return probe(s, grasped, contact, nullptr, 0.0, only);
 }
 
-std::size_t Scene::linkCount() const
-{
-  return bullet_->links.size();
-}
-
 bool Scene::clear(const ArmState& s, const std::string& grasped, std::vector<bool>* near)
 {
   if (near)
@@ -535,12 +530,13 @@ bool Scene::probe(const ArmState& s, const std::string& grasped, Contact* contac
     const double low = lowestZ(ls, poses.at(ls.link));
     if (all && low < within)
       (*all)[{ ls.link, "table" }] = Touch{ low, Eigen::Vector3d::UnitZ(), poses.at(ls.link).translation() };
-    if ((inflating_ ? low < inflate_ : low < -penetration_) && hits)
+    const bool in_table = inflating_ ? low < inflate_ : low < -penetration_;
+    if (in_table && hits)
     {
       (*hits)[li] = any = true;
       continue;
     }
-    if ((inflating_ ? low < inflate_ : low < -penetration_) && !all)
+    if (in_table && !all)
     {
       if (contact)
         *contact = Contact{ ls.link, "table" };

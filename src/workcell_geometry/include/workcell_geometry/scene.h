@@ -72,11 +72,9 @@ public:
   /** @brief The same, with the link poses already computed. */
   void pose(const ArmState& s, const LinkPoses& poses);
   /** @brief Pose the arm at s and report the first contact; the fingers may touch `grasped`. `only`
-   *  (one flag per collision link, then one for the held object): check those alone. */
+   *  (one flag per collision link, then one for the held object, as clear() fills it): check those alone. */
   bool check(const ArmState& s, Contact* contact = nullptr, const std::string& grasped = "",
              const std::vector<bool>* only = nullptr);
-  /** @brief Collision links (check()'s `only` has one more flag, the held object's). */
-  std::size_t linkCount() const;
   /** @brief How near a link (or the held object) is to one thing, at its closest point. */
   struct Touch
   {
