@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """The short evaluation: scripts/lib/evaluate.py on the default scenario, one seed, 600 simulated
 seconds, policies csr and none; the table has the scenario's bounds and a row per policy, every run
-finished, and csr's availability is above none's (nothing is repaired without CSR); run again with
---resume, it keeps both runs and runs nothing. Stopped by SIGTERM, it leaves no node of its runs running."""
+finished, csr's availability is above none's (nothing is repaired without CSR), and the causes of the
+down time add up to it; run again with --resume, it keeps both runs and runs nothing. Stopped by SIGTERM, it leaves no node of its runs running."""
 import json
 import os
 import signal
@@ -44,6 +44,13 @@ class TestEvaluate(unittest.TestCase):
         self.assertGreater(csr, none, 'csr %.3f, none %.3f' % (csr, none))
         self.assertEqual(rows['none']['repairs'][0], 0.0, 'nothing is repaired without CSR')
         self.assertIn('default:', text)   # the table was printed
+        # where the down time went: the causes account for all of it (one less the availability)
+        self.assertIn('where the down time went', text)
+        for name, r in rows.items():
+            self.assertIsNotNone(r['downtime'], name)
+            self.assertAlmostEqual(sum(r['downtime'].values()), 1.0 - r['availability'][0], delta=0.01,
+                                   msg='%s: causes %s, availability %.3f' % (name, r['downtime'], r['availability'][0]))
+        self.assertEqual(rows['none']['downtime']['arm on it'], 0.0, 'no command without CSR')
 
         # --resume: the same evaluation again keeps both runs and runs nothing; the figures are the same
         p = subprocess.run([sys.executable, os.path.join(ROOT, 'scripts', 'lib', 'evaluate.py'), '--scenarios', 'default',

@@ -113,5 +113,22 @@ class TestTimedSparePrice(unittest.TestCase):
         self.assertAlmostEqual(b["BOUND"], 0.35)
 
 
+
+class TestMeanDowntime(unittest.TestCase):
+    """A row's causes of down time: the mean over the runs that have them."""
+
+    def test_the_mean_of_the_runs_that_have_causes(self):
+        a = dict((c, 0.0) for c in evaluate.DOWNTIME_CAUSES)
+        b = dict(a)
+        a['no spare'], b['no spare'], b['arm idle'] = 0.2, 0.1, 0.04
+        d = evaluate.mean_downtime([{'downtime': a}, {'downtime': b}, {'downtime': None}, {}])
+        self.assertAlmostEqual(d['no spare'], 0.15)
+        self.assertAlmostEqual(d['arm idle'], 0.02)
+        self.assertEqual(sorted(d), sorted(evaluate.DOWNTIME_CAUSES))
+
+    def test_runs_without_causes_give_none(self):
+        self.assertIsNone(evaluate.mean_downtime([{}, {'downtime': None}]))
+
+
 if __name__ == '__main__':
     unittest.main()

@@ -4,7 +4,8 @@ CSR, the agents, the failures, the metrics) for every scenario x policy x seed, 
 with truth_vision, plus one run per scenario with the camera and the classifier (policy csr); then
 prints one table per scenario: the bounds no scheduler can beat, and for each policy the
 availability (mean and 95% interval over seeds), failures, repairs, routine replacements, mean time
-to repair, spares used and wasted, commands per hour and exceptions by kind. Writes evaluation.json
+to repair, spares used and wasted, commands per hour and exceptions by kind, and where the down time
+went (unseen, the arm on it, no spare, the arm elsewhere, the arm idle: downtime.py). Writes evaluation.json
 and operating.png (operating compartments over time, a line per policy, the band its seeds span)
 under --out."""
 import argparse
@@ -20,6 +21,7 @@ import time
 from disturbance_agent import bounds
 from disturbance_agent.failures import FailureSampler, installation_key
 from workcell_description import config
+from downtime import CAUSES as DOWNTIME_CAUSES
 from runs import run_tag, seeds, stop_on_sigterm, sweep
 
 T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228}
@@ -396,8 +398,10 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--scenarios', default='default,wearout,short_spares,busy,large')
     ap.add_argument('--policies', default='csr,reactive,fifo,predictive,none')
-    ap.add_argument('--seeds', default='1-4',
-                    help='the seeds of every scenario ("1-4"), or of some apart ("1-4;wearout=1-8;short_spares=1-8")')
+    # wear-out gets eight: its goal is csr's own interval clear of reactive's and fifo's, and over four
+    # seeds csr's spread (0.767 to 0.903, session 24) left it wide; twenty runs more cost about 4 min
+    ap.add_argument('--seeds', default='1-4;wearout=1-8',
+                    help='the seeds of every scenario ("1-4"), or of some apart (the default, "1-4;wearout=1-8")')
     ap.add_argument('--seconds', type=float, default=1800.0)
     ap.add_argument('--speed', type=float, default=140.0, help='real-time factor asked of the truth_vision runs')
     ap.add_argument('--camera-speed', type=float, default=100.0, help='real-time factor asked of the camera runs')
@@ -501,6 +505,7 @@ def main():
             row['real_time_factor'] = mean_ci([r['real_time_factor'] for r in ok if r.get('real_time_factor')])[0]
             row['series'] = [series(r['out']) for r in ok]
             row['by_seed'] = dict((r['seed'], r['metrics']['availability']) for r in ok if vision == 'truth')
+            row['downtime'] = mean_downtime(ok)
             rows.append(row)
         report['scenarios'].append({'facts': f, 'cycle': cycle, 'bounds': b, 'rows': rows,
                                     'paired': paired(rows)})
@@ -534,6 +539,15 @@ def main():
                 r['policy'], r['runs'], avail, frac, frac_arm, m('failures'), m('repairs'), m('routine_replacements'),
                 m('mean_time_to_repair', '%.0f'), m('spares_used'), m('spares_wasted'), m('commands_per_hour', '%.0f'),
                 ', '.join('%s %s' % kv for kv in sorted(r['exceptions'].items())) or '-'))
+        if any(r.get('downtime') for r in sc['rows']):
+            print("  where the down time went (share of the compartments' time, mean of the runs; "
+                  "scripts/lib/downtime.py):")
+            print('    %-16s' % 'policy' + ''.join(' %13s' % c for c in DOWNTIME_CAUSES) + ' %13s' % 'all')
+            for r in sc['rows']:
+                d = r.get('downtime')
+                if d:
+                    print('    %-16s' % r['policy'] + ''.join(' %13.3f' % d[c] for c in DOWNTIME_CAUSES) +
+                          ' %13.3f' % sum(d.values()))
         if sc['paired']:
             print('  paired over the seeds (a seed gives every policy the same arrivals and agents, and a component\n'
                   '  the same life whenever it goes in; the runs still differ by timing):\n    ' +
@@ -546,6 +560,15 @@ def main():
         len(results), ' tabulated' if args.report_only else '', wall, failed_runs, os.path.join(args.out, 'evaluation.json'),
         os.path.join(args.out, 'operating.png')))
     return 1 if failed_runs else 0
+
+
+def mean_downtime(runs):
+    """Each cause's share of the compartments' time (downtime.py), the mean over the runs that have it;
+    None when none has (runs from before session 25)."""
+    have = [r['downtime'] for r in runs if r.get('downtime')]
+    if not have:
+        return None
+    return dict((c, sum(d.get(c, 0.0) for d in have) / len(have)) for c in DOWNTIME_CAUSES)
 
 
 def paired(rows):

@@ -10,7 +10,8 @@ would, and writes into --out:
   metrics.csv    the ground-truth metrics' time series (workcell_metrics)
   result.json    the settings, the final metrics, commands and reports by outcome, exceptions by kind,
                  the ids' churn, the real-time factor reached, CSR's belief against the ground truth
-                 at the end, each node's share of one core while the clock ran (cpu_share), and with
+                 at the end, each node's share of one core while the clock ran (cpu_share), where the
+                 compartments' down time went (downtime: downtime.py's causes, shares of their time), and with
                  --memory each node's resident memory as it went
   run.bag        with --bag: the interface topics, the vision mirror, CSR's belief, the ground truth, /clock
   plot.png       with --plot: operating compartments over time, failures and repairs marked
@@ -28,7 +29,9 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
+from downtime import Downtime
 from runs import TAG, free_port, free_udp_port, run_tag, stop_on_sigterm, sweep
 
 VERBS = {0: 'put-in', 1: 'put-at', 2: 'put-down'}
@@ -70,6 +73,8 @@ class Watch(object):
         self.truth_msg = None    # the latest /sim/objects
         self.placed_at = {}      # TLRPS id -> when TLRPS last said where it is (Add or Move)
         self.truth_sig, self.truth_changed = None, 0.0  # what the plant's objects were, and since when
+        self.downtime = None     # a Downtime, given the workcell: where the compartments' down time goes
+        self.lock = threading.Lock()   # the callbacks come on threads of their own; the Downtime is one
 
     def name(self, tid):
         g = self.plant_of.get(tid)
@@ -103,6 +108,18 @@ class Watch(object):
 
     def on_objects(self, msg):
         self.truth_msg = msg
+        t = msg.header.stamp.to_sec()
+        if self.downtime is not None and t <= self.until:
+            with self.lock:
+                self.downtime.observe(t, msg.objects)
+
+    def compartment_of(self, tid):
+        """The compartment the ground-truth object TLRPS calls tid is in ('' none, or not known)."""
+        g = self.plant_of.get(tid)
+        if g is None and tid in self.world:
+            g = self.match(*self.world[tid])
+        o = self.truth.get(g) if g else None
+        return o.compartment if o is not None and not o.held else ''
 
     def check_truth(self):
         """Notes when the plant's objects last moved (truth_changed), from the latest /sim/objects: called
@@ -134,6 +151,9 @@ class Watch(object):
         self.timeline.append((t, text))
         if e.ok and e.action == 'fail':
             self.hidden.add(e.object)        # a hidden failure: it happened at t, its break comes later
+            if self.downtime is not None:
+                with self.lock:
+                    self.downtime.hidden_failure(t, e.object)
             self.events.append((t, 'failure', e.object))
         elif e.ok and e.action == 'break' and e.object not in self.hidden:
             self.events.append((t, 'failure', e.object))
@@ -163,6 +183,9 @@ class Watch(object):
                 continue  # a later full update restates the Fails CSR has been told of
             if c.kind == ObjectChange.FAIL:
                 inside = [o.id for o in self.truth.values() if o.compartment == c.object]
+                if self.downtime is not None:
+                    with self.lock:
+                        self.downtime.fail(t, c.object)
                 self.timeline.append((t, 'TLRPS -> CSR Fail %s [%s]' % (c.object, ', '.join(inside) or 'empty')))
                 continue
             if c.object == 'workcell' or c.object.startswith('compartment-'):
@@ -222,6 +245,11 @@ class Watch(object):
             return
         self.commands[c.id] = c
         self.issued_at[c.id] = c.header.stamp.to_sec() or self.now
+        if self.downtime is not None:
+            # what the arm works for: the compartment it installs into, or the one it takes a part from
+            cpt = c.compartment if c.verb == 0 else (self.compartment_of(c.object) if c.object else '')
+            with self.lock:
+                self.downtime.command(self.issued_at[c.id], c.id, cpt)
         arg = c.compartment if c.verb == 0 else '(%.3f, %.3f)' % (c.x, c.y)
         self.timeline.append((self.now, '%s -> TLRPS %-8s %-24s %s  [command %d]' % (
             c.source.upper() or '?', VERBS.get(c.verb, c.verb), self.name(c.object) if c.object else '(held)', arg, c.id)))
@@ -231,6 +259,9 @@ class Watch(object):
         self.answered.add(r.command_id)
         if (r.header.stamp.to_sec() or self.now) > self.until:
             return
+        if self.downtime is not None:
+            with self.lock:
+                self.downtime.report(r.header.stamp.to_sec() or self.now, r.command_id)
         self.reports.append(r)
         name = OUTCOMES[r.outcome] if r.outcome < len(OUTCOMES) else str(r.outcome)
         self.timeline.append((r.header.stamp.to_sec() or self.now, 'TLRPS -> CSR %s [command %d]: %s' % (
@@ -374,6 +405,14 @@ def plot(path, csv_rows, events, title, compartments):
     plt.close(fig)
 
 
+def downtime_shares(watch, seconds):
+    if watch.downtime is None:
+        return None
+    with watch.lock:
+        watch.downtime.finish(min(seconds, watch.now))
+        return watch.downtime.shares()
+
+
 def wall_phases(launched, started, clock_end, stopping, stopped):
     """{'start', 'run', 'end', 'stop', 'all'}: wall seconds from roslaunch to the plant's clock moving,
     the clock running, from its end to stopping the nodes, stopping them; None where a phase did not
@@ -442,6 +481,13 @@ def main():
     proc = subprocess.Popen(launch, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
     watch = Watch()
     watch.until = args.seconds
+    try:
+        from workcell_description import config
+        wc = config.load_scenario(scenario).workcell
+        watch.downtime = Downtime(dict((c.id, c.accepts) for c in wc.compartments),
+                                  [wc.areas[a] for a in ('staging', 'store') if a in wc.areas])
+    except Exception as e:  # roslaunch will say what is wrong with the scenario; the run goes on without
+        log.write('workcell_run: no downtime causes: %s\n' % e)
     status, died = 1, None
     wall0 = time.time()
     clock_end = stopping = stopped = None
@@ -641,6 +687,9 @@ def main():
         'belief': agreement if args.policy != 'none' else None,
         'memory_kb': dict(memory) if args.memory > 0 else None,
         'cpu_share': dict(sorted(cpu_share.items(), key=lambda kv: -kv[1])),
+        # each compartment-second down given to its cause (downtime.py), as a share of the compartments'
+        # time over the run: they add up to one less the availability
+        'downtime': downtime_shares(watch, args.seconds),
     }
     with open(os.path.join(out, 'result.json'), 'w') as f:
         json.dump(result, f, indent=1)
