@@ -256,13 +256,13 @@ public:
     // who commands TLRPS, latched: CSR issues nothing while a user is in control
     control_pub_ = nh.advertise<std_msgs::String>("tlrps/control", 1, true);
     publishControl();
-    command_sub_ = nh.subscribe("tlrps/command", 0, &TlrpsNode::onCommand, this);
-    health_sub_ = nh.subscribe("workcell/health", 10, &TlrpsNode::onHealth, this);
-    joints_sub_ = nh.subscribe("joint_states", 10, &TlrpsNode::onJoints, this);
-    status_sub_ = nh.subscribe("arm/status", 10, &TlrpsNode::onStatus, this);
+    command_sub_ = nh.subscribe("tlrps/command", 0, &TlrpsNode::onCommand, this, ros::TransportHints().tcpNoDelay());
+    health_sub_ = nh.subscribe("workcell/health", 10, &TlrpsNode::onHealth, this, ros::TransportHints().tcpNoDelay());
+    joints_sub_ = nh.subscribe("joint_states", 10, &TlrpsNode::onJoints, this, ros::TransportHints().tcpNoDelay());
+    status_sub_ = nh.subscribe("arm/status", 10, &TlrpsNode::onStatus, this, ros::TransportHints().tcpNoDelay());
     control_srv_ = nh.advertiseService("tlrps/set_control", &TlrpsNode::onSetControl, this);
     if (p.vision == "ros")
-      vision_sub_ = nh.subscribe("vision/workspace", 10, &TlrpsNode::onVisionRos, this);
+      vision_sub_ = nh.subscribe("vision/workspace", 10, &TlrpsNode::onVisionRos, this, ros::TransportHints().tcpNoDelay());
     else
     {
       workcell_lcm::UdpmAddress udpm;

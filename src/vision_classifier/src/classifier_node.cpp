@@ -100,8 +100,8 @@ public:
     if (!lcm_.good())
       throw std::runtime_error("LCM could not start on '" + p.lcm_url + "'");
     pub_ = nh.advertise<workcell_msgs::WorkspaceDescription>("vision/workspace", 10);
-    info_sub_ = nh.subscribe("camera/camera_info", 1, &ClassifierNode::onInfo, this);
-    image_sub_ = nh.subscribe("camera/image_raw", 2, &ClassifierNode::onImage, this);
+    info_sub_ = nh.subscribe("camera/camera_info", 1, &ClassifierNode::onInfo, this, ros::TransportHints().tcpNoDelay());
+    image_sub_ = nh.subscribe("camera/image_raw", 2, &ClassifierNode::onImage, this, ros::TransportHints().tcpNoDelay());
     ROS_INFO("classifier_node: model %s (%s); workspace descriptions on LCM %s and /vision/workspace",
              p.model_file.c_str(), classifier_.model().trained_from.c_str(), p.lcm_channel.c_str());
   }

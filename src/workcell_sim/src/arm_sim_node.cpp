@@ -119,9 +119,9 @@ public:
     objects_pub_ = nh.advertise<workcell_msgs::SimState>("sim/objects", 10, true);
     if (own_clock_)
       clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    traj_sub_ = nh.subscribe("arm/trajectory", 10, &ArmSim::onTrajectory, this);
-    gripper_sub_ = nh.subscribe("arm/gripper", 10, &ArmSim::onGripper, this);
-    idle_sub_ = nh.subscribe("arm/idle", 10, &ArmSim::onIdle, this);
+    traj_sub_ = nh.subscribe("arm/trajectory", 10, &ArmSim::onTrajectory, this, ros::TransportHints().tcpNoDelay());
+    gripper_sub_ = nh.subscribe("arm/gripper", 10, &ArmSim::onGripper, this, ros::TransportHints().tcpNoDelay());
+    idle_sub_ = nh.subscribe("arm/idle", 10, &ArmSim::onIdle, this, ros::TransportHints().tcpNoDelay());
     services_.push_back(nh.advertiseService("sim/spawn", &ArmSim::onSpawn, this));
     services_.push_back(nh.advertiseService("sim/move", &ArmSim::onMove, this));
     services_.push_back(nh.advertiseService("sim/remove", &ArmSim::onRemove, this));

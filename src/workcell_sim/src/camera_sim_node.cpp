@@ -100,8 +100,8 @@ public:
     base_.linear() = Eigen::AngleAxisd(wc.base_theta * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     image_pub_ = nh.advertise<sensor_msgs::Image>("camera/image_raw", 2);
     info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/camera_info", 2, true);
-    truth_sub_ = nh.subscribe("sim/objects", 1, &CameraSim::onTruth, this);
-    joints_sub_ = nh.subscribe("joint_states", 100, &CameraSim::onJoints, this);
+    truth_sub_ = nh.subscribe("sim/objects", 1, &CameraSim::onTruth, this, ros::TransportHints().tcpNoDelay());
+    joints_sub_ = nh.subscribe("joint_states", 100, &CameraSim::onJoints, this, ros::TransportHints().tcpNoDelay());
     const double rate = p.rate > 0.0 ? p.rate : cam_.rate;
     timer_ = nh.createTimer(ros::Duration(1.0 / rate), &CameraSim::onTimer, this);
     ROS_INFO("camera_sim: %dx%d at %.1f Hz, %zu arm link shapes", cam_.width, cam_.height, rate, arm_.shapes().size());

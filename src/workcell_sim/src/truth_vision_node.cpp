@@ -61,7 +61,7 @@ public:
     if (!lcm_.good())
       throw std::runtime_error("LCM could not start on '" + p.lcm_url + "'");
     pub_ = nh.advertise<workcell_msgs::WorkspaceDescription>("vision/workspace", 10);
-    sub_ = nh.subscribe("sim/objects", 1, &TruthVision::onTruth, this);
+    sub_ = nh.subscribe("sim/objects", 1, &TruthVision::onTruth, this, ros::TransportHints().tcpNoDelay());
     timer_ = nh.createTimer(ros::Duration(1.0 / p.rate), &TruthVision::onTimer, this);
   }
 
