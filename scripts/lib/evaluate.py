@@ -398,10 +398,11 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--scenarios', default='default,wearout,short_spares,busy,large')
     ap.add_argument('--policies', default='csr,reactive,fifo,predictive,none')
-    # wear-out gets eight: its goal is csr's own interval clear of reactive's and fifo's, and over four
-    # seeds csr's spread (0.767 to 0.903, session 24) left it wide; twenty runs more cost about 4 min
-    ap.add_argument('--seeds', default='1-4;wearout=1-8',
-                    help='the seeds of every scenario ("1-4"), or of some apart (the default, "1-4;wearout=1-8")')
+    # wear-out gets twelve: its goal is csr's own interval clear of reactive's and fifo's; over four
+    # seeds csr's spread (0.767 to 0.903, session 24) left it wide, over eight fifo's overlapped it by
+    # 0.01 (session 26); each four seeds more cost about 3 min
+    ap.add_argument('--seeds', default='1-4;wearout=1-12',
+                    help='the seeds of every scenario ("1-4"), or of some apart (the default, "1-4;wearout=1-12")')
     ap.add_argument('--seconds', type=float, default=1800.0)
     ap.add_argument('--speed', type=float, default=140.0, help='real-time factor asked of the truth_vision runs')
     ap.add_argument('--camera-speed', type=float, default=100.0, help='real-time factor asked of the camera runs')
