@@ -39,6 +39,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test_runs_lib.py)
   catkin_add_nosetests(test_evaluate_lib.py)
   catkin_add_nosetests(test_downtime_lib.py)
+  catkin_add_nosetests(test_workcell_run_lib.py)
   add_rostest(vision_restart.test)
   # the vision pipeline: camera_sim (workcell_sim) to classifier_node (vision_classifier) to LCM and ROS
   add_rostest_gtest(vision_rostest vision.test vision_rostest.cpp)

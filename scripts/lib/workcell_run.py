@@ -16,8 +16,11 @@ would, and writes into --out:
   run.bag        with --bag: the interface topics, the vision mirror, CSR's belief, the ground truth, /clock
   plot.png       with --plot: operating compartments over time, failures and repairs marked
 
-Exit status: 0 when the run reached --seconds; 3 when a node died (its error is printed); 1 otherwise.
-Used by scripts/demo, scripts/evaluate and scripts/churn."""
+Arguments NAME:=VALUE after the scenario go to workcell.launch as they are, for its arguments that
+have no option here (home_idle:=1, check_step:=0.0004); one the runner sets itself is refused (exit 2).
+
+Exit status: 0 when the run reached --seconds; 3 when a node died (its error is printed); 2 for a bad
+argument; 1 otherwise. Used by scripts/demo, scripts/evaluate and scripts/churn."""
 import argparse
 import collections
 import csv
@@ -424,6 +427,22 @@ def wall_phases(launched, started, clock_end, stopping, stopped):
             'stop': span(stopping, stopped), 'all': span(launched, stopped)}
 
 
+# workcell.launch's arguments that this runner sets from its own options (or must, for the watcher)
+RUNNER_ARGS = ('scenario', 'real_time_factor', 'policy', 'seed', 'vision', 'recovery', 'lockstep',
+               'wait_for_more', 'lcm_url', 'record', 'bag', 'tf')
+
+
+def launch_args_problem(items):
+    """What is wrong with the NAME:=VALUE arguments passed on to workcell.launch, or '' (none)."""
+    for item in items:
+        name, sep, _value = item.partition(':=')
+        if not sep or not name or not name.replace('_', '').isalnum():
+            return '%r is no launch argument: give NAME:=VALUE (home_idle:=1)' % item
+        if name in RUNNER_ARGS:
+            return '%s is set by this runner (%s); use its own option' % (name, item)
+    return ''
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('scenario')
@@ -448,10 +467,17 @@ def main():
                          'under way) at which to compare CSR\'s belief with the ground truth (0: compare at once)')
     ap.add_argument('--memory', type=float, default=0.0, metavar='SECONDS',
                     help='sample each node\'s resident memory every this many wall seconds (0: not)')
-    args = ap.parse_args()
+    ap.add_argument('launch_args', nargs='*', metavar='NAME:=VALUE',
+                    help='more arguments of workcell_bringup\'s workcell.launch (home_idle:=1, check_step:=0.0004); '
+                         'not those this runner sets itself')
+    args = ap.parse_intermixed_args()   # NAME:=VALUE may come among the options
     scenario = os.path.abspath(args.scenario)
     if not os.path.isfile(scenario):
         print('run: no scenario file %s' % scenario, file=sys.stderr)
+        return 2
+    bad = launch_args_problem(args.launch_args)
+    if bad:
+        print('run: %s' % bad, file=sys.stderr)
         return 2
     out = os.path.abspath(args.out)
     ros_home = os.path.join(out, 'ros_home')
@@ -475,6 +501,7 @@ def main():
         launch += ['record:=true', 'bag:=' + os.path.join(out, 'run.bag')]
     if args.no_tf:
         launch += ['tf:=false']
+    launch += args.launch_args
     # roslaunch runs in a session of its own (a Ctrl-C at the terminal reaches this script, which stops
     # it): a SIGTERM (kill, timeout, a cancelled job) must stop it too, through the finally below
     stop_on_sigterm()
