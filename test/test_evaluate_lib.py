@@ -130,5 +130,39 @@ class TestMeanDowntime(unittest.TestCase):
         self.assertIsNone(evaluate.mean_downtime([{}, {'downtime': None}]))
 
 
+class TestResume(unittest.TestCase):
+    """--resume keeps a run only if it was run as this evaluation would run it, launch arguments too."""
+
+    def setUp(self):
+        import argparse
+        import json
+        import tempfile
+        self.tmp = tempfile.TemporaryDirectory()
+        self.args = argparse.Namespace(out=self.tmp.name, seconds=600.0, speed=140.0, camera_speed=100.0,
+                                       launch_args=[])
+        self.key = (os.path.join(SCENARIOS, 'busy.yaml'), 'csr', 1, 'truth')
+        out = evaluate.run_dir(self.args, self.key)
+        os.makedirs(out)
+        self.result = {'status': 0, 'seconds': 600.0, 'speed': 140.0, 'vision': 'truth', 'policy': 'csr', 'seed': 1}
+        self.write = lambda r: json.dump(r, open(os.path.join(out, 'result.json'), 'w'))
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_a_run_without_launch_arguments_is_kept_for_an_evaluation_without_them(self):
+        self.write(self.result)   # an older result.json, before it recorded them
+        self.assertIsNotNone(evaluate.finished(self.args, self.key))
+        self.write(dict(self.result, launch_args=[]))
+        self.assertIsNotNone(evaluate.finished(self.args, self.key))
+
+    def test_a_run_with_other_launch_arguments_runs_again(self):
+        self.write(dict(self.result, launch_args=['home_idle:=1']))
+        self.assertIsNone(evaluate.finished(self.args, self.key))
+        self.args.launch_args = ['home_idle:=1']
+        self.assertIsNotNone(evaluate.finished(self.args, self.key))
+        self.args.launch_args = ['home_idle:=2']
+        self.assertIsNone(evaluate.finished(self.args, self.key))
+
+
 if __name__ == '__main__':
     unittest.main()

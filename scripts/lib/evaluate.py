@@ -23,6 +23,7 @@ from disturbance_agent.failures import FailureSampler, installation_key
 from workcell_description import config
 from downtime import CAUSES as DOWNTIME_CAUSES
 from runs import run_tag, seeds, stop_on_sigterm, sweep
+from workcell_run import launch_args_problem
 
 T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228}
 
@@ -312,7 +313,7 @@ def run_dir(args, key):
 
 def finished(args, key):
     """The result of a run already under --out, if it finished (status 0) as this evaluation would run it:
-    the same simulated seconds, speed asked and vision; None otherwise."""
+    the same simulated seconds, speed asked, vision and launch arguments; None otherwise."""
     scen, policy, seed, vision = key
     out = run_dir(args, key)
     try:
@@ -322,7 +323,8 @@ def finished(args, key):
         return None
     speed = args.speed if vision == 'truth' else args.camera_speed
     if (r.get('status') != 0 or r.get('seconds') != args.seconds or r.get('speed') != speed or
-            r.get('vision') != vision or r.get('policy') != policy or r.get('seed') != seed):
+            r.get('vision') != vision or r.get('policy') != policy or r.get('seed') != seed or
+            r.get('launch_args', []) != args.launch_args):
         return None
     r['out'] = out
     return r
@@ -360,7 +362,7 @@ def run_queue(args, root, todo, running):
                    '--seed', str(seed), '--seconds', str(args.seconds), '--speed',
                    str(args.speed if vision == 'truth' else args.camera_speed), '--vision', vision, '--out', out,
                    # CSR's belief against the truth is no part of the figure: no waiting for a quiet moment
-                   '--settle', '0'] + (['--no-tf'] if vision == 'truth' else [])
+                   '--settle', '0'] + (['--no-tf'] if vision == 'truth' else []) + args.launch_args
             running.append((key, out, subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)))
         time.sleep(0.5)
         for item in list(running):
@@ -414,9 +416,15 @@ def main():
     ap.add_argument('--out', default=os.path.join(root, 'results', 'evaluate'))
     ap.add_argument('--report-only', action='store_true', help='tabulate the runs already under --out, run nothing')
     ap.add_argument('--resume', action='store_true',
-                    help='keep the runs already under --out that finished with the same seconds, speed and vision, '
-                         'and run only the others (more seeds, another policy)')
-    args = ap.parse_args()
+                    help='keep the runs already under --out that finished with the same seconds, speed, vision '
+                         'and launch arguments, and run only the others (more seeds, another policy)')
+    ap.add_argument('launch_args', nargs='*', metavar='NAME:=VALUE',
+                    help='arguments of workcell_bringup\'s workcell.launch for every run (home_idle:=1), as '
+                         'workcell_run.py takes them')
+    args = ap.parse_intermixed_args()   # NAME:=VALUE may come among the options
+    problem = launch_args_problem(args.launch_args)
+    if problem:
+        ap.error(problem)
     args.out = os.path.abspath(args.out)
     os.makedirs(args.out, exist_ok=True)
     scenarios = [s if s.endswith('.yaml') else os.path.join(scen_dir, s + '.yaml') for s in args.scenarios.split(',')]
@@ -434,9 +442,10 @@ def main():
     # the longest first (the camera's, then the large breadboard's), so that the last to finish are short
     todo.sort(key=lambda key: (key[3] != 'camera', 'large' not in os.path.basename(key[0])))
     print('evaluate: %d scenarios x %d policies x seeds %s, %.0f simulated s each at %gx (truth_vision)%s, '
-          '%d at a time; under %s' % (len(scenarios), len(policies), args.seeds, args.seconds, args.speed,
-                                      '' if args.no_camera else ', and one csr run per scenario with the camera at %gx'
-                                      % args.camera_speed, args.jobs, args.out))
+          '%d at a time%s; under %s' % (len(scenarios), len(policies), args.seeds, args.seconds, args.speed,
+                                        '' if args.no_camera else ', and one csr run per scenario with the camera '
+                                        'at %gx' % args.camera_speed, args.jobs,
+                                        ', with ' + ' '.join(args.launch_args) if args.launch_args else '', args.out))
     t0 = time.time()
     if args.report_only:
         results = {}
@@ -460,7 +469,7 @@ def main():
         results.update(kept)
     wall = time.time() - t0
 
-    report = {'seconds': args.seconds, 'speed': args.speed,
+    report = {'seconds': args.seconds, 'speed': args.speed, 'launch_args': args.launch_args,
               'seeds': dict((os.path.splitext(os.path.basename(s))[0], seeds_of(s)) for s in scenarios),
               'wall_seconds': round(wall),
               'scenarios': []}

@@ -693,6 +693,7 @@ def main():
     result = {
         'scenario': scenario, 'policy': args.policy, 'seed': args.seed, 'seconds': args.seconds,
         'speed': args.speed, 'vision': args.vision, 'recovery': args.recovery, 'lockstep': args.lockstep,
+        'launch_args': args.launch_args,
         'status': status, 'error': died, 'real_time_factor': round(rtf, 2) if status != 3 else None,
         # where the run's wall time went: launch to the plant's clock starting, the clock running,
         # from there to the stop (the last reports, the belief), the nodes stopping
