@@ -77,7 +77,10 @@ Executor::Executor(const ArmModel& arm, const workcell_description::ComponentTyp
   if (!params_.camera.empty() && params_.camera.size() != 3)
     throw std::runtime_error("executor: camera must be [x, y, z] or empty");
   for (const auto& kv : types_)
+  {
     tallest_ = std::max(tallest_, kv.second.height());
+    widest_ = std::max(widest_, kv.second.footprint());
+  }
   const IkResult r = ik_.topDown(params_.home[0], params_.home[1], params_.home[2], params_.home_opening_deg,
                                  arm.finger().upper);
   if (!r.ok)
@@ -314,6 +317,28 @@ bool Executor::validate(const TaskCommand& cmd, TaskReport* report) const
   return true;
 }
 
+bool Executor::hidesTarget(const TaskCommand& cmd, const ArmState& s) const
+{
+  std::vector<std::pair<double, double>> at;  // the object to take (unless in the hand) and where it goes
+  if (held_.empty())
+    if (const WorldObject* o = model_.find(cmd.object))
+      at.emplace_back(o->x, o->y);
+  if (cmd.verb == TaskCommand::PUT_IN)
+  {
+    if (const auto* cpt = workcell_.compartment(cmd.compartment))
+      at.emplace_back(cpt->x, cpt->y);
+  }
+  else if (cmd.verb != TaskCommand::PUT_DOWN)
+    at.emplace_back(cmd.x, cmd.y);
+  // as far out as a part reaches from its middle, and the world model's leeway for one that moved
+  const double margin = 0.5 * widest_ + model_.params().move_threshold;
+  for (const Occluder& d : occluders(s))
+    for (const auto& p : at)
+      if (std::hypot(p.first - d.x, p.second - d.y) < d.radius + margin)
+        return true;
+  return false;
+}
+
 bool Executor::goHome(const ArmFeedback& fb, double now)
 {
   (void)now;
@@ -345,6 +370,16 @@ bool Executor::submit(const TaskCommand& cmd, const ArmFeedback& fb, double now,
   if (busy() && homing_)
   {
     queued_ = cmd;  // it starts once the arm is home, checked again then
+    return false;
+  }
+  if (home_due_ && hidesTarget(cmd, fb.state) && goHome(fb, now))
+  {
+    // home_idle: the arm waits where its last command left it, and the camera has not seen what lies
+    // in its shadow since it came there (a person may have put something on the part, or taken it):
+    // home first, as without home_idle, and the command once it is there, planned from what the
+    // camera shows by then
+    home_due_ = false;
+    queued_ = cmd;
     return false;
   }
   home_due_ = false;

@@ -373,6 +373,7 @@ TEST(Executor, BackToBackCommandsSkipTheTripHomeAndAWaitingArmWaitsAtHome)
     Cell c(p);
     const std::string part = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
     const std::string id = c.seen(part);
+    const std::string other = c.seen(c.plant.addObject("box", 0.05, 0.245, 0.0));
     const double t0 = c.t;
     TaskReport r = c.command(TaskCommand::PUT_IN, id, "compartment-1-1");
     ASSERT_EQ(r.outcome, TaskReport::DONE) << idle << ": " << r.detail;
@@ -381,11 +382,11 @@ TEST(Executor, BackToBackCommandsSkipTheTripHomeAndAWaitingArmWaitsAtHome)
       EXPECT_GT(c.fromHome(), 0.05) << "not home: no trip before the report";
     else
       EXPECT_LT(c.fromHome(), 0.01);
-    // the next command at once: from where the arm is
-    r = c.command(TaskCommand::PUT_AT, id, "", 0.15, 0.20);
+    // the next command at once, for a part the waiting arm does not hide: from where the arm is
+    r = c.command(TaskCommand::PUT_AT, other, "", 0.15, 0.20);
     ASSERT_EQ(r.outcome, TaskReport::DONE) << idle << ": " << r.detail;
     took.push_back(c.t - t0);
-    EXPECT_EQ(c.plant.objects().at(part).compartment, "") << idle;
+    EXPECT_EQ(c.plant.objects().at(part).compartment, "compartment-1-1") << idle;
     // then nothing: home within home_idle s and the trip, and idle there
     c.run(idle + 4.0);
     EXPECT_LT(c.fromHome(), 0.01) << idle << ": the arm waits at home";
@@ -393,6 +394,44 @@ TEST(Executor, BackToBackCommandsSkipTheTripHomeAndAWaitingArmWaitsAtHome)
     EXPECT_EQ(c.reports.size(), 2u) << idle << ": homing reports nothing";
   }
   EXPECT_LT(took[1], took[0] - 1.0) << "the two commands without the trip home between them and after the first";
+}
+
+TEST(Executor, ACommandForWhatTheWaitingArmHidesGoesHomeFirst)
+{
+  // home_idle: the arm waits over the compartment it filled, hiding it from the camera; a command that
+  // takes the part from there (or puts one there) goes home first, as without home_idle, so that the
+  // camera shows what a person did meanwhile, and then from home
+  ExecutorParams p;
+  p.home_idle = 5.0;
+  Cell c(p);
+  const std::string part = c.plant.addObject("cylinder", 0.10, 0.20, 0.0);
+  const std::string id = c.seen(part);
+  const std::string far = c.seen(c.plant.addObject("box", 0.05, 0.245, 0.0));
+  ASSERT_EQ(c.command(TaskCommand::PUT_IN, id, "compartment-1-1").outcome, TaskReport::DONE);
+  ASSERT_GT(c.fromHome(), 0.05) << "home_idle: the arm waits where it was";
+  TaskCommand back;
+  back.verb = TaskCommand::PUT_AT;
+  back.object = id;
+  back.x = 0.15;
+  back.y = 0.20;
+  EXPECT_TRUE(c.exec->hidesTarget(back, c.plant.arm())) << "the part it just put in lies under the arm";
+  TaskCommand elsewhere = back;
+  elsewhere.object = far;
+  elsewhere.x = 0.10;
+  elsewhere.y = 0.20;
+  EXPECT_FALSE(c.exec->hidesTarget(elsewhere, c.plant.arm())) << "nor does it hide the staging area";
+  TaskCommand into = elsewhere;
+  into.verb = TaskCommand::PUT_IN;
+  into.compartment = "compartment-1-1";
+  EXPECT_TRUE(c.exec->hidesTarget(into, c.plant.arm())) << "a put-in into the compartment under it";
+  double nearest = 1.0;
+  const TaskReport r = c.command(TaskCommand::PUT_AT, id, "", 0.15, 0.20, 60.0,
+                                 [&] { nearest = std::min(nearest, c.fromHome()); });
+  ASSERT_EQ(r.outcome, TaskReport::DONE) << r.detail;
+  EXPECT_LT(nearest, 0.01) << "by way of home";
+  EXPECT_LT(std::hypot(c.plant.objects().at(part).position.x() - 0.15, c.plant.objects().at(part).position.y() - 0.20),
+            0.005);
+  EXPECT_GT(c.fromHome(), 0.05) << "and it waits where that command left it";
 }
 
 TEST(Executor, ACommandThatComesOnTheWayHomeStartsOnceTheArmIsThere)

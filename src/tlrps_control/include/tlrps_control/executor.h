@@ -223,6 +223,9 @@ public:
   }
   /** @brief The places the arm hides from an overhead camera in state s (the world model's occluders). */
   std::vector<Occluder> occluders(const ArmState& s) const;
+
+  /** @brief Whether the arm in state s hides from the camera the object cmd takes or the place it puts it. */
+  bool hidesTarget(const TaskCommand& cmd, const ArmState& s) const;
   CollisionWorld& world()
   {
     return world_;
@@ -404,6 +407,7 @@ private:
   Eigen::Isometry3d in_hand_ = Eigen::Isometry3d::Identity();
   double held_width_ = 0.0;
   double tallest_ = 0.0;  // the tallest component type (m): the highest tops the arm's shadow falls on
+  double widest_ = 0.0;   // the widest footprint of a component type (m)
   double finger_ = -1.0;  // the fingers' position as last commanded; < 0: take the arm's word for it
 };
 
