@@ -1,4 +1,5 @@
 """The CSR core, no master: update processing, the agenda manager, exceptions, policies, Figure 3."""
+import math
 import os
 import unittest
 
@@ -849,6 +850,46 @@ class TestExceptions(unittest.TestCase):
         self.assertTrue(WORKCELL.areas['staging'].contains(move_cmd.x, move_cmd.y))
         retry = h.report(120.0, move_cmd)
         self.assertEqual((retry.verb, retry.object, retry.compartment), (m.PUT_IN, 'cylinder-3', 'compartment-1-1'))
+
+    def test_a_move_takes_a_part_elsewhere_not_to_the_spot_it_lies_on(self):
+        # evaluations of session 26: a part moved out of the way went onto its own spot (clear of all
+        # else), a whole pick and place for nothing
+        h, cmd = self.repair()
+        lies = (h.comp('cylinder-5').x, h.comp('cylinder-5').y)
+        move_cmd = h.report(111.0, cmd, m.COLLISION, object_in_path='cylinder-5')
+        self.assertEqual((move_cmd.verb, move_cmd.object), (m.PUT_AT, 'cylinder-5'))
+        self.assertGreaterEqual(math.hypot(move_cmd.x - lies[0], move_cmd.y - lies[1]), h.csr.clearance,
+                                'moved to (%.3f, %.3f), where it lies' % (move_cmd.x, move_cmd.y))
+
+    def test_a_part_lying_where_a_put_at_was_to_go_sends_it_to_another_place_now(self):
+        # busy (session 26): a spare came onto the place CSR had just chosen for a failed part, before
+        # CSR heard of it; TLRPS refused the release there (COLLISION, the spare in the way). The spare
+        # was moved onto its own spot and the deinstall sent again; now the deinstall goes elsewhere
+        h = Harness()
+        h.initial(extra=[add('cylinder-3', 0.05, 0.21)])
+        cmd = h.update(100.0, [m.Change(m.FAIL, 'compartment-1-1')])
+        self.assertEqual((cmd.verb, cmd.object), (m.PUT_AT, 'cylinder-1'))
+        spot = (cmd.x, cmd.y)
+        self.assertIsNone(h.update(101.0, [add('box-9', cmd.x + 0.002, cmd.y - 0.001)]))
+        again = h.report(105.0, cmd, m.COLLISION, object_in_path='box-9')
+        self.assertIsNotNone(again, 'at once, not after a retry_period')
+        self.assertEqual((again.verb, again.object), (m.PUT_AT, 'cylinder-1'), 'box-9 is not moved')
+        self.assertGreaterEqual(math.hypot(again.x - spot[0], again.y - spot[1]), h.csr.clearance)
+        self.assertTrue(any('lies where' in line for line in h.lines), h.lines[-3:])
+        # taken places each time: at most max_retries more, then the deinstall is dropped
+        t = 105.0
+        for _ in range(h.csr.params.max_retries + 2):
+            if again is None or again.object != 'cylinder-1':
+                break
+            t += 1.0
+            blocker = 'box-%d' % (10 + int(t))
+            h.update(t, [add(blocker, again.x, again.y)])
+            again = h.report(t + 0.5, again, m.COLLISION, object_in_path=blocker)
+            while again is None and t < 2000.0:   # three COLLISIONs in a row: CSR waits for the arm
+                t += 1.0
+                again = h.tick(t)
+        self.assertTrue(any('every place chosen was taken' in line for line in h.lines + h.errors),
+                        (h.lines + h.errors)[-3:])
 
     def test_a_blocker_that_cannot_be_reached_is_not_moved_again_at_once(self):
         # busy, reactive, seed 10 (session 16): box-5 blocked every grasp of box-3, and box-5 itself was

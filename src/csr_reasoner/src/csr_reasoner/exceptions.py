@@ -1,10 +1,13 @@
 """TLRPS's exceptions (paper, section 2.2.2): how CSR takes a report that ends the command in
 flight. DONE completes the primitive task; FAILED_GRASP retries once an update mentions the object;
-COLLISION moves a blocking component out of the way (or retries later); UNREACHABLE_OBJECT and
+COLLISION moves a blocking component out of the way (or retries later; a part lying where the
+command was to put its own goes to another place instead); UNREACHABLE_OBJECT and
 UNREACHABLE_LOCATION stop offering the object or the spot; REJECTED drops the task. No ROS here.
 
 TlrpsExceptions is one part of the Reasoner (reasoner.py), which holds the state it works on.
 """
+import math
+
 from csr_reasoner import agenda as ag
 from csr_reasoner import messages as m
 from csr_reasoner.objects import FAILED, HELD, NEW, REMOVED, TABLE, UNREACHABLE
@@ -206,6 +209,21 @@ class TlrpsExceptions(object):
             task.blocked_until = float('inf')   # until the put-down is done
             return
         blocker = self.components.get(report.object_in_path)
+        if (blocker is not None and blocker.present and blocker.location == TABLE and blocker.id != task.component
+                and task.kind in (ag.DEINSTALL_COMPONENT, ag.MOVE_COMPONENT)
+                and math.hypot(blocker.x - task.x, blocker.y - task.y) < self.clearance):
+            # the part lies where CSR chose to put this one (it came, a spare delivered say, after the
+            # choice and before CSR heard of it): another free place, now, rather than move that part
+            # out of the way, which put it on its own spot again with a whole pick and place
+            task.retries += 1
+            if task.retries > self.params.max_retries:
+                self._drop(task, 'COLLISION: every place chosen was taken, %d times' % task.retries)
+                return
+            self.info('COLLISION: %s lies where %r was to put %s: another place, now' % (
+                blocker.id, task, task.component))
+            self.agenda.set_status(task, ag.EXECUTABLE)
+            task.blocked_until = self.now
+            return
         # a blocker CSR knows it cannot reach where it is (UNREACHABLE_OBJECT, or refused) is not moved:
         # its move would fail at once, and the next COLLISION make another (busy, seed 10: 200 commands
         # in 0.2 s of plant time); the task retries later, as for a blocker CSR cannot move
