@@ -542,17 +542,17 @@ def main():
         from workcell_msgs.msg import (CycleTime, SimEvent, SimState, TaskCommand, TaskReport, WorkcellMetrics,
                                        WorldUpdate)
         rospy.init_node(WATCHER, disable_signals=True)
-        rospy.Subscriber('/clock', Clock, watch.on_clock, tcp_nodelay=True)
-        rospy.Subscriber('/sim/objects', SimState, watch.on_objects, tcp_nodelay=True)
-        rospy.Subscriber('/sim/events', SimEvent, watch.on_event, queue_size=100, tcp_nodelay=True)
-        rospy.Subscriber('/tlrps/update', WorldUpdate, watch.on_update, queue_size=100, tcp_nodelay=True)
-        rospy.Subscriber('/tlrps/command', TaskCommand, watch.on_command, queue_size=100, tcp_nodelay=True)
-        rospy.Subscriber('/tlrps/report', TaskReport, watch.on_report, queue_size=100, tcp_nodelay=True)
-        rospy.Subscriber('/tlrps/cycle', CycleTime, watch.on_cycle, queue_size=100, tcp_nodelay=True)
-        rospy.Subscriber('/metrics', WorkcellMetrics, watch.on_metrics, tcp_nodelay=True)
+        rospy.Subscriber('/clock', Clock, watch.on_clock)
+        rospy.Subscriber('/sim/objects', SimState, watch.on_objects)
+        rospy.Subscriber('/sim/events', SimEvent, watch.on_event, queue_size=100)
+        rospy.Subscriber('/tlrps/update', WorldUpdate, watch.on_update, queue_size=100)
+        rospy.Subscriber('/tlrps/command', TaskCommand, watch.on_command, queue_size=100)
+        rospy.Subscriber('/tlrps/report', TaskReport, watch.on_report, queue_size=100)
+        rospy.Subscriber('/tlrps/cycle', CycleTime, watch.on_cycle, queue_size=100)
+        rospy.Subscriber('/metrics', WorkcellMetrics, watch.on_metrics)
         from workcell_msgs.msg import WorkcellState
         belief = [None]
-        rospy.Subscriber('/csr/workcell', WorkcellState, lambda m: belief.__setitem__(0, m), tcp_nodelay=True)
+        rospy.Subscriber('/csr/workcell', WorkcellState, lambda m: belief.__setitem__(0, m))
         memory, last_sample = collections.defaultdict(list), 0.0
         # the plant's clock runs at --speed once every node is up; allow for starting and for a slow machine
         deadline = time.time() + args.seconds / args.speed * 3.0 + 90.0

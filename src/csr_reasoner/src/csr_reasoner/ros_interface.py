@@ -167,7 +167,7 @@ class CsrNode(object):
         rospy.Subscriber('tlrps/update', WorldUpdate, self.on_update, queue_size=100, tcp_nodelay=True)
         rospy.Subscriber('tlrps/report', TaskReport, self.on_report, queue_size=100, tcp_nodelay=True)
         # who commands TLRPS (latched): while a user does, CSR keeps its agenda and issues nothing
-        rospy.Subscriber('tlrps/control', String, self.on_control, queue_size=10, tcp_nodelay=True)
+        rospy.Subscriber('tlrps/control', String, self.on_control, queue_size=10)
         self.timer = rospy.Timer(rospy.Duration(params.cycle_period), self.on_timer)
         self.writer = threading.Thread(target=self.write_output, name='csr_output', daemon=True)
         self.writer.start()

@@ -113,12 +113,12 @@ def external_agent_main():
     sim = SimClient()
     lock = threading.Lock()
     state = {'world': None}
-    rospy.Subscriber('sim/objects', SimState, lambda m: state.__setitem__('world', world_from(m)), tcp_nodelay=True)
+    rospy.Subscriber('sim/objects', SimState, lambda m: state.__setitem__('world', world_from(m)))
 
     def on_command(cmd):
         with lock:
             agent.on_command(cmd.object, rospy.Time.now().to_sec())
-    rospy.Subscriber('tlrps/command', TaskCommand, on_command, tcp_nodelay=True)
+    rospy.Subscriber('tlrps/command', TaskCommand, on_command)
     rospy.loginfo('external_agent: scenario %s, %d scripted events, adversarial %s', scenario.name,
                   len(scenario.events), scenario.adversarial)
     rate = rospy.Rate(1.0 / p.period)
@@ -174,7 +174,7 @@ def component_failures_main():
     def on_objects(msg):
         latest['objects'] = [(o.id, o.type, o.compartment, o.failed, o.installed_at) for o in msg.objects]
         check()
-    rospy.Subscriber('sim/objects', SimState, on_objects, queue_size=1, tcp_nodelay=True)
+    rospy.Subscriber('sim/objects', SimState, on_objects, queue_size=1)
     # failure times come due between ground-truth messages too
     rospy.Timer(rospy.Duration(p.period), check)
     rospy.loginfo('component_failures: seed %d', seed)
@@ -237,9 +237,9 @@ def workcell_metrics_main():
         if ev.source == 'failure' and ev.action == 'fail' and ev.ok:
             with lock:
                 metrics.hidden_failure(ev.header.stamp.to_sec(), ev.object)
-    rospy.Subscriber('sim/objects', SimState, on_objects, queue_size=10, tcp_nodelay=True)
-    rospy.Subscriber('sim/events', SimEvent, on_event, queue_size=100, tcp_nodelay=True)
-    rospy.Subscriber('csr/workcell', WorkcellState, on_belief, queue_size=1, tcp_nodelay=True)
+    rospy.Subscriber('sim/objects', SimState, on_objects, queue_size=10)
+    rospy.Subscriber('sim/events', SimEvent, on_event, queue_size=100)
+    rospy.Subscriber('csr/workcell', WorkcellState, on_belief, queue_size=1)
     rospy.Timer(rospy.Duration(p.period), publish)
     rospy.on_shutdown(write)
     rospy.spin()
