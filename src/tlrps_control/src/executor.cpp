@@ -328,8 +328,8 @@ bool Executor::hidesTarget(const TaskCommand& cmd, const ArmState& s) const
     if (const auto* cpt = workcell_.compartment(cmd.compartment))
       at.emplace_back(cpt->x, cpt->y);
   }
-  else if (cmd.verb != TaskCommand::PUT_DOWN)
-    at.emplace_back(cmd.x, cmd.y);
+  else
+    at.emplace_back(cmd.x, cmd.y);  // put-at, and put-down of what the hand holds
   // as far out as a part reaches from its middle, and the world model's leeway for one that moved
   const double margin = 0.5 * widest_ + model_.params().move_threshold;
   for (const Occluder& d : occluders(s))

@@ -424,6 +424,14 @@ TEST(Executor, ACommandForWhatTheWaitingArmHidesGoesHomeFirst)
   into.verb = TaskCommand::PUT_IN;
   into.compartment = "compartment-1-1";
   EXPECT_TRUE(c.exec->hidesTarget(into, c.plant.arm())) << "a put-in into the compartment under it";
+  TaskCommand down;
+  down.verb = TaskCommand::PUT_DOWN;
+  down.x = c.plant.objects().at(part).position.x();
+  down.y = c.plant.objects().at(part).position.y();
+  EXPECT_TRUE(c.exec->hidesTarget(down, c.plant.arm())) << "a put-down under it";
+  down.x = 0.10;
+  down.y = 0.20;
+  EXPECT_FALSE(c.exec->hidesTarget(down, c.plant.arm())) << "a put-down on the staging area";
   double nearest = 1.0;
   const TaskReport r = c.command(TaskCommand::PUT_AT, id, "", 0.15, 0.20, 60.0,
                                  [&] { nearest = std::min(nearest, c.fromHome()); });
