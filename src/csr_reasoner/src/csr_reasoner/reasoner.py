@@ -29,7 +29,6 @@ Priorities, where the paper is unclear (its list of examples is garbled in the s
   - a move-component that clears a blocking object (COLLISION) or takes an unaccepted component
     out of a compartment is now: nothing else can proceed in that place until it is done.
 """
-import math
 from collections import OrderedDict
 
 from csr_reasoner import agenda as ag
@@ -343,14 +342,12 @@ class Reasoner(ActiveObjects, AgendaManager, TlrpsExceptions):
             spots = self.scrap if (task.kind == ag.DEINSTALL_COMPONENT or comp.failed or to_scrap) else self.staging
             if to_store:
                 spots = self.store
-            # a move takes a part on the table somewhere else: not to the spot it lies on (which is clear
-            # of all else), a whole pick and place for nothing
-            here = (comp.x, comp.y) if comp.location == TABLE and comp.id != self.in_hand else None
+            # only the part in the hand leaves its spot free: one on the table is taken somewhere else,
+            # not onto the spot it lies on (a whole pick and place for nothing)
+            ignore = comp.id if comp.id == self.in_hand else ''
 
             def is_clear(x, y):
-                if here is not None and math.hypot(x - here[0], y - here[1]) < self.clearance:
-                    return False
-                return self.occupancy.clear_of(x, y, self.clearance, ignore=comp.id)
+                return self.occupancy.clear_of(x, y, self.clearance, ignore=ignore)
             spot = spots.free(is_clear)
             if spot is None and to_store:
                 self._drop(task, 'the store has no free place', retry=False)
